@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(RollerRigWorkbench VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Lateral dynamics (hunting) of a 1/5-scale three-piece freight truck on a roller rig")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RRW_BUILD_GUI "Build the Qt GUI (ui/ and app/gui)" ON)
+option(RRW_BUILD_TESTS "Build the tests" ON)
+option(RRW_BUILD_BENCH "Build the Google Benchmark programs (not run by ctest)" ON)
+option(RRW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RRW_WERROR "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings (and sanitizers) for the project's own targets only, through one interface target.
+add_library(rrw_options INTERFACE)
+target_compile_options(rrw_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+                       -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+if(RRW_WERROR)
+  target_compile_options(rrw_options INTERFACE -Werror)
+endif()
+if(RRW_SANITIZE)
+  target_compile_options(rrw_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(rrw_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app/cli)
+
+if(RRW_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport
+               Concurrent Test)
+  find_package(QCustomPlotQt6 REQUIRED)  # after Qt6: its config does not load Qt itself
+  find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgViewer osgGA osgDB osgUtil osgText)
+  set(CMAKE_AUTOMOC ON)
+  add_subdirectory(ui)
+  add_subdirectory(app/gui)
+endif()
+
+if(RRW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(RRW_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+add_subdirectory(packaging)

@@ -1,0 +1,13 @@
+find_package(CLI11 REQUIRED)
+add_executable(rollerrig-cli
+  main.cpp
+  cli_common.cpp
+  cmd_params.cpp
+  cmd_eig.cpp
+  cmd_critical.cpp
+  cmd_simulate.cpp
+)
+target_link_libraries(rollerrig-cli PRIVATE rrw_core CLI11::CLI11 nlohmann_json::nlohmann_json
+                      rrw_options)
+target_compile_definitions(rollerrig-cli PRIVATE RRW_VERSION="${PROJECT_VERSION}")
+install(TARGETS rollerrig-cli RUNTIME DESTINATION bin)

@@ -1,0 +1,132 @@
+// rollerrig-cli eig / locus: the linear model's modes at one speed or over a speed range.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "rrw/csv_export.hpp"
+#include "rrw/modal_analysis.hpp"
+
+namespace rrw::cli {
+namespace {
+
+nlohmann::ordered_json component(std::complex<double> c) {
+  return {{"re", c.real()},
+          {"im", c.imag()},
+          {"magnitude", std::abs(c)},
+          {"phase_deg", std::arg(c) * 180.0 / std::numbers::pi}};
+}
+
+nlohmann::ordered_json modesJson(const ModalAnalysis& m, const CommonOptions& o) {
+  nlohmann::ordered_json modes = nlohmann::ordered_json::array();
+  for (const Mode& mode : m.modes)
+    modes.push_back({{"re", mode.eigenvalue.real()},
+                     {"im", mode.eigenvalue.imag()},
+                     {"zeta", mode.damping_ratio},
+                     {"wn_rad_s", mode.natural_frequency},
+                     {"wd_rad_s", mode.damped_frequency},
+                     {"oscillatory", mode.oscillatory},
+                     {"shape",
+                      {{"normalisation", "largest of x [m], yaw [rad], warp [rad] = 1 at 0 deg"},
+                       {"x", component(mode.shape.x)},
+                       {"yaw", component(mode.shape.yaw)},
+                       {"warp", component(mode.shape.warp)}}}});
+  nlohmann::ordered_json j;
+  j["speed_ft_s"] = m.speed / kMetresPerFoot;
+  j["speed_m_s"] = m.speed;
+  j["units"] = unitSystemName(o.unitSystem());
+  j["modes"] = std::move(modes);
+  j["hunting_mode"] = m.hunting_mode >= 0 ? nlohmann::ordered_json(m.hunting_mode) : nullptr;
+  return j;
+}
+
+void printModesText(const ModalAnalysis& m, const CommonOptions& o, const std::string& name) {
+  std::printf("Linear model, %s, V = %.6g %s\n", name.c_str(), o.speedFromSi(m.speed),
+              std::string(unitLabel(Dimension::Speed, o.unitSystem())).c_str());
+  std::printf("  %-4s %12s %12s %9s %11s %11s   %s\n", "mode", "Re [1/s]", "Im [rad/s]", "zeta",
+              "wn [rad/s]", "wd [rad/s]", "|x| |yaw| |warp| (normalised)");
+  for (std::size_t i = 0; i < m.modes.size(); ++i) {
+    const Mode& mode = m.modes[i];
+    std::printf("  %-4zu %12.5f %12.5f %9.5f %11.5f %11.5f   %.3f %.3f %.3f%s\n", i,
+                mode.eigenvalue.real(), mode.eigenvalue.imag(), mode.damping_ratio,
+                mode.natural_frequency, mode.damped_frequency, std::abs(mode.shape.x),
+                std::abs(mode.shape.yaw), std::abs(mode.shape.warp),
+                static_cast<int>(i) == m.hunting_mode ? "   <- hunting mode" : "");
+  }
+}
+
+struct EigOptions {
+  CommonOptions common;
+  double speed = 0;
+};
+
+struct LocusOptions {
+  CommonOptions common;
+  double from = 0, to = 0;
+  int steps = 50;
+};
+
+void runEig(const EigOptions& o) {
+  const ParameterSet set = o.common.resolveParameters();
+  const ModalAnalysis m = analyseModes(set.values, o.common.speedToSi(o.speed, "--speed"));
+  if (o.common.json) printJson(modesJson(m, o.common));
+  else printModesText(m, o.common, set.name);
+}
+
+void runLocus(const LocusOptions& o) {
+  const ParameterSet set = o.common.resolveParameters();
+  if (o.steps < 1 || o.steps > 1000000)
+    throw InputError("--steps must be between 1 and 1000000 (got " + std::to_string(o.steps) + ")");
+  const double from = o.common.speedToSi(o.from, "--from");
+  const double to = o.common.speedToSi(o.to, "--to");
+  const auto locus = rootLocus(set.values, from, to, o.steps);
+  if (!o.common.csv.empty()) {
+    std::ostringstream csv;
+    writeRootLocusCsv(csv, locus, o.common.unitSystem());
+    writeCsvTarget(o.common.csv, csv.str());
+    if (o.common.csv == "-") return;
+  }
+  if (o.common.json) {
+    nlohmann::ordered_json arr = nlohmann::ordered_json::array();
+    for (const auto& m : locus) arr.push_back(modesJson(m, o.common));
+    printJson({{"parameter_set", set.name}, {"locus", arr}});
+    return;
+  }
+  const auto spd = std::string(unitLabel(Dimension::Speed, o.common.unitSystem()));
+  std::printf("Root locus, %s: hunting mode over %d speeds\n", set.name.c_str(), o.steps);
+  std::printf("  %12s %12s %12s %9s %11s\n", ("V [" + spd + "]").c_str(), "Re [1/s]",
+              "Im [rad/s]", "zeta", "wn [rad/s]");
+  for (const auto& m : locus) {
+    if (m.hunting_mode < 0) {
+      std::printf("  %12.5g  (no oscillatory mode)\n", o.common.speedFromSi(m.speed));
+      continue;
+    }
+    const Mode& h = m.modes[static_cast<std::size_t>(m.hunting_mode)];
+    std::printf("  %12.5g %12.5f %12.5f %9.5f %11.5f\n", o.common.speedFromSi(m.speed),
+                h.eigenvalue.real(), h.eigenvalue.imag(), h.damping_ratio, h.natural_frequency);
+  }
+}
+
+}  // namespace
+
+void registerEigCommands(CLI::App& app, int& exitCode) {
+  auto eo = std::make_shared<EigOptions>();
+  auto* eig = app.add_subcommand("eig", "Eigenvalues, damping ratios, frequencies and mode shapes "
+                                        "of the linear model at one speed");
+  addCommonOptions(*eig, eo->common);
+  eig->add_option("--speed", eo->speed, "Forward (roller surface) speed, in --units")->required();
+  eig->callback([eo, &exitCode] { guarded(exitCode, [&] { runEig(*eo); }); });
+
+  auto lo = std::make_shared<LocusOptions>();
+  auto* locus = app.add_subcommand("locus", "Root locus: the linear model's modes over a speed range");
+  addCommonOptions(*locus, lo->common);
+  locus->add_option("--from", lo->from, "Lowest speed, in --units")->required();
+  locus->add_option("--to", lo->to, "Highest speed, in --units")->required();
+  locus->add_option("--steps", lo->steps, "Number of speeds (evenly spaced, ends included)")
+      ->capture_default_str();
+  locus->callback([lo, &exitCode] { guarded(exitCode, [&] { runLocus(*lo); }); });
+}
+
+}  // namespace rrw::cli

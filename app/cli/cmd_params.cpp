@@ -1,0 +1,84 @@
+// rollerrig-cli params: print the resolved parameter set, list presets, validate or save a file.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "rrw/parameter_file.hpp"
+#include "rrw/presets.hpp"
+
+namespace rrw::cli {
+namespace {
+
+struct ParamsOptions {
+  CommonOptions common;
+  bool list_presets = false;
+  std::string validate_file;
+  std::string save_file;
+};
+
+void run(const ParamsOptions& o) {
+  if (o.list_presets) {
+    if (o.common.json) {
+      nlohmann::ordered_json arr = nlohmann::ordered_json::array();
+      for (const auto& p : presets())
+        arr.push_back({{"name", p.name},
+                       {"description", p.description},
+                       {"yaw_stiffness_lbft_rad", p.yaw_stiffness_lbft},
+                       {"warp_stiffness_lbft_rad", p.warp_stiffness_lbft}});
+      printJson(arr);
+    } else {
+      for (const auto& p : presets())
+        std::printf("%-28s %s\n", std::string(p.name).c_str(), std::string(p.description).c_str());
+    }
+    return;
+  }
+  if (!o.validate_file.empty()) {
+    loadParameterFile(o.validate_file);  // throws with the reason
+    if (o.common.json) printJson({{"file", o.validate_file}, {"valid", true}});
+    else std::printf("%s: valid\n", o.validate_file.c_str());
+    return;
+  }
+  const ParameterSet set = o.common.resolveParameters();
+  const UnitSystem units = o.common.unitSystem();
+  if (!o.save_file.empty()) {
+    saveParameterFile(o.save_file, set, units);
+    std::fprintf(stderr, "wrote %s (%s units)\n", o.save_file.c_str(),
+                 std::string(unitSystemName(units)).c_str());
+  }
+  if (o.common.json) {
+    std::cout << toParameterJson(set, units);
+    return;
+  }
+  std::printf("Parameter set: %s (%s units)\n", set.name.c_str(),
+              std::string(unitSystemName(units)).c_str());
+  ParameterGroup group{};
+  bool first = true;
+  for (const auto& info : parameterTable()) {
+    if (first || info.group != group) {
+      std::printf("\n%s\n", std::string(groupTitle(info.group)).c_str());
+      group = info.group;
+      first = false;
+    }
+    std::printf("  %-27s %-9s %14.8g %-13s %s\n", std::string(info.key).c_str(),
+                std::string(info.symbol).c_str(),
+                fromSi(set.values.*info.member, info.dimension, units),
+                std::string(unitLabel(info.dimension, units)).c_str(),
+                std::string(info.meaning).c_str());
+  }
+}
+
+}  // namespace
+
+void registerParamsCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<ParamsOptions>();
+  auto* cmd = app.add_subcommand(
+      "params", "Print the resolved parameter set, list presets, validate or save a file");
+  addCommonOptions(*cmd, o->common);
+  cmd->add_flag("--list-presets", o->list_presets, "List the built-in parameter sets");
+  cmd->add_option("--validate", o->validate_file, "Check a parameter file and report the first problem");
+  cmd->add_option("--save", o->save_file, "Save the resolved set to a parameter file (in --units)");
+  cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
+}
+
+}  // namespace rrw::cli

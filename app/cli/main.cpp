@@ -1,0 +1,24 @@
+// rollerrig-cli: the command-line front end of the Roller Rig Workbench core, for scripted
+// studies and for tests. Every number it prints comes from rrw_core, the same code the GUI runs.
+#include <CLI/CLI.hpp>
+
+#include "cli_common.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Roller Rig Workbench command line: linear and nonlinear lateral dynamics of the 1/5-scale "
+      "three-piece freight truck on the Virginia Tech roller rig (thesis, 1989)."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("rollerrig-cli ") + RRW_VERSION);
+  int exitCode = 0;
+  rrw::cli::registerParamsCommand(app, exitCode);
+  rrw::cli::registerEigCommands(app, exitCode);
+  rrw::cli::registerCriticalCommand(app, exitCode);
+  rrw::cli::registerSimulateCommand(app, exitCode);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return exitCode;
+}

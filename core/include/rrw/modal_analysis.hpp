@@ -1,0 +1,52 @@
+// Eigen-analysis of the linear model: modes, the hunting mode, root loci and the linear critical
+// speed (what LINMOD's EIGEN printed, and what the thesis read Tables 6 and 8 from).
+#pragma once
+
+#include <complex>
+#include <optional>
+#include <vector>
+
+#include "rrw/parameters.hpp"
+
+namespace rrw {
+
+// Displacement part of an eigenvector, normalised so that the component of largest magnitude
+// (in SI: m for x, rad for yaw and warp) is 1 at phase 0.
+struct ModeShape {
+  std::complex<double> x, yaw, warp;
+};
+
+struct Mode {
+  std::complex<double> eigenvalue;  // 1/s
+  double damping_ratio;             // zeta = -Re/|s|
+  double natural_frequency;         // omega_n = |s|, rad/s
+  double damped_frequency;          // |Im s|, rad/s
+  bool oscillatory;                 // Im s != 0
+  ModeShape shape;
+};
+
+struct ModalAnalysis {
+  double speed = 0;         // m/s
+  std::vector<Mode> modes;  // all six, ordered by natural frequency, Im >= 0 first in a pair
+  int hunting_mode = -1;    // least-damped oscillatory mode with Im > 0; -1 if none
+  double spectral_abscissa = 0;  // largest real part
+};
+
+ModalAnalysis analyseModes(const Parameters& p, double speed);
+
+// Modes at `steps` speeds evenly spaced over [from, to] (steps >= 2, or 1 for `from` only).
+std::vector<ModalAnalysis> rootLocus(const Parameters& p, double from, double to, int steps);
+
+struct CriticalSpeed {
+  std::optional<double> speed;      // m/s, where the largest real part crosses zero upwards
+  std::optional<double> frequency;  // rad/s, |Im| of the crossing mode there
+  bool unstable_at_start = false;   // already unstable at `from`: no crossing inside the range
+  int evaluations = 0;              // eigen-analyses spent
+};
+
+// Brackets on a scan of `scan_steps` intervals, then refines by bisection to `tolerance` (m/s).
+// "No crossing in the range" is an answer (speed empty), not an error.
+CriticalSpeed linearCriticalSpeed(const Parameters& p, double from, double to,
+                                  int scan_steps = 100, double tolerance = 1e-6 * 0.3048);
+
+}  // namespace rrw

@@ -1,0 +1,37 @@
+// Parameter files: JSON with a format version, the unit system the values are written in, and
+// every value, in the parameter table's order (stable and diffable, one value per line).
+//
+// {
+//   "format": "rollerrig-parameters", "format_version": 1,
+//   "name": "...", "notes": "...", "units": "imperial" | "si",
+//   "values": { "half_gauge": 0.5, ... }
+// }
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "rrw/parameters.hpp"
+
+namespace rrw {
+
+inline constexpr std::string_view kParameterFormat = "rollerrig-parameters";
+inline constexpr int kParameterFormatVersion = 1;
+
+// Parses a parameter file's text. `origin` (a file name) prefixes every message. Throws
+// InputError on malformed JSON (with line and column), a wrong format or version, an unknown or
+// missing key, a value of the wrong type, a non-finite or physically impossible value.
+ParameterSet parseParameterJson(std::string_view text, std::string_view origin);
+std::string toParameterJson(const ParameterSet& set, UnitSystem units);
+
+ParameterSet loadParameterFile(const std::filesystem::path& path);
+// Writes atomically: a temporary file in the same directory, flushed to disk, then renamed over
+// `path`, so a crash leaves either the old file or the new one. Throws InputError on failure.
+void saveParameterFile(const std::filesystem::path& path, const ParameterSet& set,
+                       UnitSystem units);
+
+// Atomic text write used by every saver in core (parameters, CSV exports, autosaves).
+void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
+
+}  // namespace rrw

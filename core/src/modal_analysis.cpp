@@ -1,0 +1,121 @@
+#include "rrw/modal_analysis.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "rrw/linear_model.hpp"
+
+namespace rrw {
+namespace {
+
+// Relative size below which an imaginary part is taken as zero (eigen-solver round-off).
+constexpr double kImagTolerance = 1e-9;
+
+ModeShape normalisedShape(const Eigen::Matrix<std::complex<double>, 6, 1>& v) {
+  const std::complex<double> c[3] = {v[kX], v[kYaw], v[kWarp]};
+  int big = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(c[i]) > std::abs(c[big])) big = i;
+  const std::complex<double> ref = c[big];
+  if (std::abs(ref) == 0.0) return {0.0, 0.0, 0.0};
+  return {c[0] / ref, c[1] / ref, c[2] / ref};
+}
+
+}  // namespace
+
+ModalAnalysis analyseModes(const Parameters& p, double speed) {
+  const StateMatrix A = stateMatrix(p, speed);
+  Eigen::EigenSolver<StateMatrix> solver(A, /*computeEigenvectors=*/true);
+
+  ModalAnalysis out;
+  out.speed = speed;
+  out.modes.reserve(6);
+  for (int i = 0; i < 6; ++i) {
+    const std::complex<double> s = solver.eigenvalues()[i];
+    Mode m;
+    m.natural_frequency = std::abs(s);
+    m.oscillatory = std::abs(s.imag()) > kImagTolerance * std::max(1.0, m.natural_frequency);
+    m.eigenvalue = m.oscillatory ? s : std::complex<double>(s.real(), 0.0);
+    m.damping_ratio = m.natural_frequency > 0 ? -s.real() / m.natural_frequency : 0.0;
+    m.damped_frequency = m.oscillatory ? std::abs(s.imag()) : 0.0;
+    m.shape = normalisedShape(solver.eigenvectors().col(i));
+    out.modes.push_back(m);
+  }
+  std::sort(out.modes.begin(), out.modes.end(), [](const Mode& l, const Mode& r) {
+    if (l.natural_frequency != r.natural_frequency) return l.natural_frequency < r.natural_frequency;
+    return l.eigenvalue.imag() > r.eigenvalue.imag();
+  });
+
+  out.spectral_abscissa = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 6; ++i) {
+    const Mode& m = out.modes[static_cast<std::size_t>(i)];
+    out.spectral_abscissa = std::max(out.spectral_abscissa, m.eigenvalue.real());
+    if (!m.oscillatory || m.eigenvalue.imag() <= 0) continue;
+    if (out.hunting_mode < 0 ||
+        m.damping_ratio < out.modes[static_cast<std::size_t>(out.hunting_mode)].damping_ratio)
+      out.hunting_mode = i;
+  }
+  return out;
+}
+
+std::vector<ModalAnalysis> rootLocus(const Parameters& p, double from, double to, int steps) {
+  requirePositiveSpeed(from);
+  requirePositiveSpeed(to);
+  if (steps < 1) throw InputError("root locus: steps must be at least 1");
+  std::vector<ModalAnalysis> out;
+  out.reserve(static_cast<std::size_t>(steps));
+  for (int i = 0; i < steps; ++i) {
+    const double v = steps == 1 ? from : from + (to - from) * i / (steps - 1);
+    out.push_back(analyseModes(p, v));
+  }
+  return out;
+}
+
+CriticalSpeed linearCriticalSpeed(const Parameters& p, double from, double to, int scan_steps,
+                                  double tolerance) {
+  requirePositiveSpeed(from);
+  requirePositiveSpeed(to);
+  if (!(to > from)) throw InputError("critical speed: the range's upper speed must exceed the lower");
+  if (scan_steps < 1) throw InputError("critical speed: scan steps must be at least 1");
+  if (!(tolerance > 0)) throw InputError("critical speed: tolerance must be positive");
+
+  CriticalSpeed out;
+  auto abscissa = [&](double v) {
+    ++out.evaluations;
+    return analyseModes(p, v).spectral_abscissa;
+  };
+  double lo = from, gLo = abscissa(from);
+  if (gLo >= 0) {
+    out.unstable_at_start = true;
+    return out;
+  }
+  double hi = lo, gHi = gLo;
+  bool bracketed = false;
+  for (int i = 1; i <= scan_steps && !bracketed; ++i) {
+    hi = from + (to - from) * i / scan_steps;
+    gHi = abscissa(hi);
+    if (gHi >= 0) bracketed = true;
+    else lo = hi, gLo = gHi;
+  }
+  if (!bracketed) return out;
+
+  // Bisection: the spectral abscissa is continuous but only piecewise smooth (the leading mode
+  // can change), so a bracketing method is the one that cannot fail.
+  while (hi - lo > tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    if (abscissa(mid) >= 0) hi = mid;
+    else lo = mid;
+  }
+  const double vc = 0.5 * (lo + hi);
+  const ModalAnalysis at = analyseModes(p, vc);
+  ++out.evaluations;
+  const Mode* lead = &at.modes.front();
+  for (const Mode& m : at.modes)
+    if (m.eigenvalue.real() > lead->eigenvalue.real()) lead = &m;
+  out.speed = vc;
+  out.frequency = lead->damped_frequency;
+  return out;
+}
+
+}  // namespace rrw

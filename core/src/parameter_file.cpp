@@ -1,0 +1,160 @@
+#include "rrw/parameter_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace rrw {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+[[noreturn]] void fail(std::string_view origin, const std::string& what) {
+  throw InputError(std::string(origin) + ": " + what);
+}
+
+const Json& member(const Json& obj, const char* key, std::string_view origin) {
+  auto it = obj.find(key);
+  if (it == obj.end()) fail(origin, std::string("missing key '") + key + "'");
+  return *it;
+}
+
+std::string stringMember(const Json& obj, const char* key, std::string_view origin,
+                         bool required) {
+  auto it = obj.find(key);
+  if (it == obj.end()) {
+    if (required) fail(origin, std::string("missing key '") + key + "'");
+    return {};
+  }
+  if (!it->is_string()) fail(origin, std::string("'") + key + "' must be a string");
+  return it->get<std::string>();
+}
+
+}  // namespace
+
+ParameterSet parseParameterJson(std::string_view text, std::string_view origin) {
+  Json doc;
+  try {
+    doc = Json::parse(text.begin(), text.end());
+  } catch (const Json::exception& e) {
+    // nlohmann's parse errors carry "at line L, column C"; drop its "[json.exception...]" tag.
+    std::string msg = e.what();
+    const auto tag = msg.find("] ");
+    fail(origin, "malformed JSON: " + (tag == std::string::npos ? msg : msg.substr(tag + 2)));
+  }
+  if (!doc.is_object()) fail(origin, "the document must be a JSON object");
+
+  static const std::set<std::string> kTopKeys{"format", "format_version", "name", "notes",
+                                              "units", "values"};
+  for (const auto& [key, _] : doc.items())
+    if (!kTopKeys.count(key)) fail(origin, "unknown key '" + key + "'");
+
+  if (stringMember(doc, "format", origin, true) != kParameterFormat)
+    fail(origin, "'format' must be \"" + std::string(kParameterFormat) + "\"");
+  const Json& version = member(doc, "format_version", origin);
+  if (!version.is_number_integer()) fail(origin, "'format_version' must be an integer");
+  if (version.get<long long>() != kParameterFormatVersion)
+    fail(origin, "unsupported format_version " + version.dump() + " (this program reads " +
+                     std::to_string(kParameterFormatVersion) + ")");
+
+  UnitSystem units{};
+  const std::string unitText = stringMember(doc, "units", origin, true);
+  if (!parseUnitSystem(unitText, units))
+    fail(origin, "'units' must be \"imperial\" or \"si\", not \"" + unitText + "\"");
+
+  ParameterSet set;
+  set.name = stringMember(doc, "name", origin, false);
+  set.notes = stringMember(doc, "notes", origin, false);
+
+  const Json& values = member(doc, "values", origin);
+  if (!values.is_object()) fail(origin, "'values' must be an object");
+  for (const auto& [key, _] : values.items())
+    if (!findParameter(key)) fail(origin, "values: unknown parameter key '" + key + "'");
+
+  for (const auto& info : parameterTable()) {
+    const std::string key(info.key);
+    auto it = values.find(key);
+    if (it == values.end()) fail(origin, "values: missing key '" + key + "'");
+    if (!it->is_number())
+      fail(origin, "values." + key + ": expected a number, got " + std::string(it->type_name()));
+    const double si = toSi(it->get<double>(), info.dimension, units);
+    if (auto why = checkValue(info, si)) fail(origin, "values." + *why);
+    set.values.*info.member = si;
+  }
+  return set;
+}
+
+std::string toParameterJson(const ParameterSet& set, UnitSystem units) {
+  Json doc;
+  doc["format"] = kParameterFormat;
+  doc["format_version"] = kParameterFormatVersion;
+  doc["name"] = set.name;
+  doc["notes"] = set.notes;
+  doc["units"] = unitSystemName(units);
+  Json values = Json::object();
+  for (const auto& info : parameterTable())
+    values[std::string(info.key)] = fromSi(set.values.*info.member, info.dimension, units);
+  doc["values"] = std::move(values);
+  return doc.dump(2) + "\n";
+}
+
+ParameterSet loadParameterFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open (" + std::strerror(errno) + ")");
+  // Parameter files are a few kB; refuse anything absurd instead of reading it into memory.
+  constexpr std::uintmax_t kMaxBytes = 4u << 20;
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxBytes)
+    throw InputError(path.string() + ": " + std::to_string(size) +
+                     " bytes is too large for a parameter file (limit 4 MiB)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseParameterJson(text.str(), path.string());
+}
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  std::string tmpl = (dir / ("." + path.filename().string() + ".XXXXXX")).string();
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0)
+    throw InputError(path.string() + ": cannot create a temporary file in " + dir.string() +
+                     " (" + std::strerror(errno) + ")");
+  const char* data = contents.data();
+  std::size_t left = contents.size();
+  bool ok = true;
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      ok = false;
+      break;
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  const int writeErrno = errno;
+  ok = ok && ::fsync(fd) == 0;
+  ::fchmod(fd, 0644);
+  ::close(fd);
+  if (!ok || ::rename(tmpl.c_str(), path.c_str()) != 0) {
+    const int err = ok ? errno : writeErrno;
+    ::unlink(tmpl.c_str());
+    throw InputError(path.string() + ": cannot write (" + std::strerror(err) + ")");
+  }
+}
+
+void saveParameterFile(const std::filesystem::path& path, const ParameterSet& set,
+                       UnitSystem units) {
+  writeFileAtomically(path, toParameterJson(set, units));
+}
+
+}  // namespace rrw

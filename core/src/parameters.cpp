@@ -1,0 +1,177 @@
+#include "rrw/parameters.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+namespace rrw {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr Range kPositive{0.0, false, kInf, false};
+constexpr Range kNonNegative{0.0, true, kInf, false};
+
+using G = ParameterGroup;
+using D = Dimension;
+
+// Sources: Table 5 and the DATA statements of LINMOD's CALC and NLINMOD's CALCNL/CREEP/BEAR.
+const std::array<ParameterInfo, 29> kTable{{
+    {"half_gauge", "a", G::Geometry, D::Length, kPositive,
+     "Half the rail (roller) gauge: lateral distance from the track centre to a contact point.",
+     "Table 5; LINMOD DATA AGAGE", &Parameters::half_gauge},
+    {"half_sideframe_separation", "d", G::Geometry, D::Length, kPositive,
+     "Half the lateral distance between the two sideframes.", "Table 5; LINMOD DATA D",
+     &Parameters::half_sideframe_separation},
+    {"half_wheelbase", "l1", G::Geometry, D::Length, kPositive,
+     "Half the truck wheelbase: longitudinal distance from the truck centre to an axle.",
+     "Table 5; LINMOD DATA L1", &Parameters::half_wheelbase},
+    {"wheel_radius", "R_o", G::Geometry, D::Length, kPositive,
+     "Nominal rolling radius of a wheel, wheelset centred.", "Table 5; LINMOD DATA RSUBO",
+     &Parameters::wheel_radius},
+    {"roller_radius", "R_r", G::Geometry, D::Length, kPositive,
+     "Nominal rolling radius of a roller (the rig's 'rail').", "Table 5; LINMOD DATA RSUBR",
+     &Parameters::roller_radius},
+    {"rail_crown_radius", "R_c", G::Geometry, D::Length, kPositive,
+     "Crown radius of the roller's rail-head profile (linear model's crowned cylinder).",
+     "Table 5; LINMOD DATA RSUBC", &Parameters::rail_crown_radius},
+    {"conicity", "lambda", G::Geometry, D::Dimensionless, {0.0, true, 1.0, false},
+     "Effective wheel conicity of the linear model's coned wheel.", "LINMOD DATA LAMDA",
+     &Parameters::conicity},
+    {"load_per_wheel", "N", G::MassInertia, D::Force, kPositive,
+     "Vertical load carried by one wheel.", "Table 5; LINMOD DATA NLOAD",
+     &Parameters::load_per_wheel},
+    {"wheelset_mass", "M_w", G::MassInertia, D::Mass, kPositive, "Mass of one wheelset.",
+     "Table 5; LINMOD DATA MSUBW", &Parameters::wheelset_mass},
+    {"bolster_mass", "M_b", G::MassInertia, D::Mass, kPositive, "Mass of the bolster.",
+     "Table 5; LINMOD DATA MSUBB", &Parameters::bolster_mass},
+    {"sideframe_mass", "M_f", G::MassInertia, D::Mass, kPositive, "Mass of one sideframe.",
+     "LINMOD DATA MSUBF (Table 5 prints it as M_r)", &Parameters::sideframe_mass},
+    {"restraining_bar_mass", "M_rr", G::MassInertia, D::Mass, kPositive,
+     "Mass of the restraining bar (a third of it moves with the truck laterally).",
+     "LINMOD DATA MSUBRR (Table 5 prints it as M_r)", &Parameters::restraining_bar_mass},
+    {"wheelset_yaw_inertia", "I_w", G::MassInertia, D::Inertia, kPositive,
+     "Yaw moment of inertia of one wheelset about its own vertical axis.",
+     "Table 5; LINMOD DATA ISUBW", &Parameters::wheelset_yaw_inertia},
+    {"sideframe_yaw_inertia", "I_f", G::MassInertia, D::Inertia, kPositive,
+     "Yaw moment of inertia of one sideframe about its own vertical axis.",
+     "Table 5 (I_r); LINMOD DATA ISUBF", &Parameters::sideframe_yaw_inertia},
+    {"bolster_yaw_inertia", "I_b", G::MassInertia, D::Inertia, kPositive,
+     "Yaw moment of inertia of the bolster.", "Table 5; LINMOD DATA ISUBB",
+     &Parameters::bolster_yaw_inertia},
+    {"warp_stiffness", "K_w", G::Suspension, D::RotationalStiffness, kNonNegative,
+     "Warp stiffness of the torsion bars (113.8 lbf ft/rad per bar).", "Thesis 4.4-4.5",
+     &Parameters::warp_stiffness},
+    {"yaw_stiffness", "K_theta", G::Suspension, D::RotationalStiffness, kNonNegative,
+     "Yaw stiffness of the cantilevered rod between restraining bar and bolster.",
+     "Thesis 4.4-4.5", &Parameters::yaw_stiffness},
+    {"warp_damping", "D_w", G::Suspension, D::RotationalDamping, kNonNegative,
+     "Viscous warp damping (the thesis used none; recommendation 1 suggests it).",
+     "Table 5", &Parameters::warp_damping},
+    {"yaw_damping", "D_theta", G::Suspension, D::RotationalDamping, kNonNegative,
+     "Viscous yaw damping (the thesis used none).", "Table 5", &Parameters::yaw_damping},
+    {"f11", "f11", G::ContactCreep, D::Force, kPositive,
+     "Lateral creep coefficient per wheel, 100% Kalker value.", "Table 5; LINMOD DATA FSUB11",
+     &Parameters::f11},
+    {"f12", "f12", G::ContactCreep, D::ForceLength, kNonNegative,
+     "Spin/lateral creep coefficient per wheel, 100% Kalker value.",
+     "Table 5; LINMOD DATA FSUB12", &Parameters::f12},
+    {"f22", "f22", G::ContactCreep, D::ForceLength2, kNonNegative,
+     "Spin creep coefficient per wheel, 100% Kalker value.", "Table 5; LINMOD DATA FSUB22",
+     &Parameters::f22},
+    {"f33", "f33", G::ContactCreep, D::Force, kPositive,
+     "Longitudinal creep coefficient per wheel, 100% Kalker value.",
+     "Table 5; LINMOD DATA FSUB33", &Parameters::f33},
+    {"creep_factor", "k_creep", G::ContactCreep, D::Dimensionless, {0.0, false, 1.5, true},
+     "Fraction of the 100% Kalker coefficients applied (the thesis matched 0.70).",
+     "Thesis 5.2", &Parameters::creep_factor},
+    {"friction_coefficient", "mu", G::ContactCreep, D::Dimensionless, {0.0, false, 1.0, true},
+     "Wheel/roller coefficient of friction (creep force saturation).",
+     "Table 5; NLINMOD CREEP MU", &Parameters::friction_coefficient},
+    {"youngs_modulus", "E", G::ContactCreep, D::Pressure, kPositive,
+     "Young's modulus of wheel and roller steel (Hertz contact).",
+     "NLINMOD CREEP E1 = E2 (30.0E6 psi)", &Parameters::youngs_modulus},
+    {"poisson_ratio", "nu", G::ContactCreep, D::Dimensionless, {0.0, true, 0.5, false},
+     "Poisson's ratio of wheel and roller steel (Hertz contact, Kalker coefficients).",
+     "NLINMOD CREEP XNU1 = XNU2", &Parameters::poisson_ratio},
+    {"bearing_breakaway_moment", "M_break", G::BearingFriction, D::Moment, kNonNegative,
+     "Coulomb break-away moment per spherical bearing (half the measured 0.36 lbf ft).",
+     "Thesis 4.4; Table 5; NLINMOD BEAR MBREAK", &Parameters::bearing_breakaway_moment},
+    {"bearing_stiffness_factor", "K_bear/K", G::BearingFriction, D::Dimensionless, kPositive,
+     "Slider-spring stiffness as a multiple of the warp equation's stiffness K_w + K_theta.",
+     "Thesis 3.4 (Heller et al. 1977); NLINMOD BEAR", &Parameters::bearing_stiffness_factor},
+}};
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::string_view groupTitle(ParameterGroup g) {
+  switch (g) {
+    case G::Geometry: return "Geometry";
+    case G::MassInertia: return "Masses and inertias";
+    case G::Suspension: return "Suspension stiffness and damping";
+    case G::ContactCreep: return "Contact and creep";
+    case G::BearingFriction: return "Bearing friction";
+  }
+  return "";
+}
+
+std::span<const ParameterInfo> parameterTable() { return kTable; }
+
+const ParameterInfo* findParameter(std::string_view key) {
+  for (const auto& info : kTable)
+    if (info.key == key) return &info;
+  return nullptr;
+}
+
+std::optional<std::string> checkValue(const ParameterInfo& info, double v) {
+  const std::string key(info.key);
+  if (!std::isfinite(v)) return key + ": value is not a finite number";
+  const Range& r = info.range;
+  const bool lowOk = r.min_inclusive ? v >= r.min : v > r.min;
+  const bool highOk = r.max_inclusive ? v <= r.max : v < r.max;
+  if (lowOk && highOk) return std::nullopt;
+  std::string why;
+  if (std::isinf(r.max)) {
+    why = r.min_inclusive ? "must not be negative" : "must be greater than " + formatNumber(r.min);
+    if (!r.min_inclusive && r.min == 0.0) why = "must be positive";
+  } else {
+    why = std::string("must lie in ") + (r.min_inclusive ? "[" : "(") + formatNumber(r.min) +
+          ", " + formatNumber(r.max) + (r.max_inclusive ? "]" : ")");
+  }
+  return key + ": " + why + " (got " + formatNumber(v) + " in SI)";
+}
+
+std::vector<ParameterIssue> validate(const Parameters& p) {
+  std::vector<ParameterIssue> issues;
+  for (const auto& info : kTable)
+    if (auto why = checkValue(info, p.*info.member)) issues.push_back({std::string(info.key), *why});
+  return issues;
+}
+
+void applyAssignment(Parameters& p, std::string_view assignment, UnitSystem system) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos)
+    throw InputError("--set '" + std::string(assignment) + "': expected key=value");
+  const std::string_view key = assignment.substr(0, eq);
+  const std::string text(assignment.substr(eq + 1));
+  const ParameterInfo* info = findParameter(key);
+  if (!info) throw InputError("--set: unknown parameter key '" + std::string(key) + "'");
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size())
+    throw InputError("--set " + std::string(key) + ": '" + text + "' is not a number");
+  const double si = toSi(v, info->dimension, system);
+  if (auto why = checkValue(*info, si)) throw InputError("--set " + *why);
+  p.*info->member = si;
+}
+
+}  // namespace rrw

@@ -1,0 +1,2 @@
+# Install rules and CPack (.deb) configuration.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ DESTINATION share/rollerrig)

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Roller Rig Workbench: install every Debian 12 package the build, the app and the tests need,
+# configure, build, then either start the GUI (`run`, the default) or run every test (`test`).
+#
+#   scripts/setup.sh run    install, build (Release) and start the GUI with the vt-1989 preset
+#   scripts/setup.sh test   install, build (ASan+UBSan, -Werror) and run ctest (GUI tests headless)
+#   scripts/setup.sh deps   install the packages only
+set -euo pipefail
+
+mode="${1:-run}"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+jobs="$(nproc 2>/dev/null || echo 2)"
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  qt6-base-dev qt6-base-dev-tools qt6-qpa-plugins libqt6opengl6-dev libqt6openglwidgets6
+  libqcustomplot-dev libqcustomplot2.1-qt6
+  libopenscenegraph-dev
+  libeigen3-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth libgl1-mesa-dri libglx-mesa0 libgl-dev fonts-dejavu-core
+  dpkg-dev file
+)
+
+install_deps() {
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -q
+  $sudo apt-get install -y -q --no-install-recommends "${packages[@]}"
+}
+
+case "$mode" in
+  deps)
+    install_deps
+    ;;
+  run)
+    install_deps
+    cmake -S "$here" -B "$here/build/release" -G Ninja -DCMAKE_BUILD_TYPE=Release
+    cmake --build "$here/build/release" -j "$jobs"
+    if [ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+      echo "No display: starting the workbench under xvfb-run (a screenshot goes to build/release/rollerrig.png)."
+      xvfb-run -a -s '-screen 0 1280x800x24' "$here/build/release/app/rollerrig" --preset vt-1989 \
+        --screenshot "$here/build/release/rollerrig.png"
+    else
+      exec "$here/build/release/app/rollerrig" --preset vt-1989
+    fi
+    ;;
+  test)
+    install_deps
+    cmake -S "$here" -B "$here/build/test" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+      -DRRW_SANITIZE=ON -DRRW_WERROR=ON
+    cmake --build "$here/build/test" -j "$jobs"
+    # GL tests need a real X server with Mesa; widget tests use the offscreen platform.
+    xvfb-run -a -s '-screen 0 1280x800x24' \
+      ctest --test-dir "$here/build/test" --output-on-failure -j "$jobs"
+    ;;
+  *)
+    echo "usage: $0 [run|test|deps]" >&2
+    exit 2
+    ;;
+esac

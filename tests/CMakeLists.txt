@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(rrw_core_tests
+  core/test_units_parameters.cpp
+  core/test_parameter_file.cpp
+  core/test_linear_model.cpp
+  core/test_thesis_linear_tables.cpp
+)
+target_link_libraries(rrw_core_tests PRIVATE rrw_core GTest::gtest_main rrw_options)
+gtest_discover_tests(rrw_core_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1")
+
+# The CLI as scripts use it: run the real binary, parse its JSON and CSV.
+add_executable(rrw_cli_tests core/test_cli.cpp)
+target_link_libraries(rrw_cli_tests PRIVATE rrw_core GTest::gtest_main nlohmann_json::nlohmann_json
+                      rrw_options)
+target_compile_definitions(rrw_cli_tests PRIVATE RRW_CLI_PATH="$<TARGET_FILE:rollerrig-cli>")
+add_dependencies(rrw_cli_tests rollerrig-cli)
+gtest_discover_tests(rrw_cli_tests DISCOVERY_MODE PRE_TEST)
+
+if(RRW_BUILD_GUI)
+  add_subdirectory(ui)
+endif()

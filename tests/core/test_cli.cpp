@@ -1,0 +1,149 @@
+// rollerrig-cli as scripts use it: the real binary, its exit codes, JSON and CSV.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const char* purpose = "files") {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::temp_directory_path() / (std::string("rrw-cli-") + info->name() + "-" +
+                                              purpose + "-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+Result cli(const std::string& args) {
+  const fs::path dir = scratch("stdio");
+  const std::string cmd = std::string(RRW_CLI_PATH) + " " + args + " >" + (dir / "out").string() +
+                          " 2>" + (dir / "err").string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+  fs::remove_all(dir);
+  return r;
+}
+
+nlohmann::json json(const Result& r) {
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+}  // namespace
+
+TEST(Cli, EigAtTheThesisExampleSpeed) {
+  const auto j = json(cli("eig --speed 19.85 --json"));
+  EXPECT_NEAR(j["speed_ft_s"].get<double>(), 19.85, 1e-12);
+  EXPECT_NEAR(j["speed_m_s"].get<double>(), 19.85 * 0.3048, 1e-12);
+  ASSERT_EQ(j["modes"].size(), 6u);
+  const auto& h = j["modes"][j["hunting_mode"].get<int>()];
+  EXPECT_NEAR(h["zeta"].get<double>(), 0.077, 0.001);
+  EXPECT_NEAR(h["wn_rad_s"].get<double>(), 11.38, 0.01 * 11.38);
+  EXPECT_TRUE(h["shape"].contains("yaw"));
+}
+
+TEST(Cli, SiSpeedGivesTheSameModes) {
+  const auto a = json(cli("eig --speed 19.85 --json"));
+  const auto b = json(cli("eig --speed 6.05028 --units si --json"));
+  EXPECT_NEAR(a["modes"][0]["re"].get<double>(), b["modes"][0]["re"].get<double>(), 1e-6);
+}
+
+TEST(Cli, CriticalSpeedOfTheThesisTruck) {
+  const auto j = json(cli("critical --model linear --json"));
+  EXPECT_NEAR(j["critical_speed_ft_s"].get<double>(), 41.0, 1.0);
+  EXPECT_NEAR(j["critical_speed_m_s"].get<double>(), j["critical_speed_ft_s"].get<double>() * 0.3048,
+              1e-9);
+  EXPECT_GT(j["frequency_rad_s"].get<double>(), 20.0);
+  const auto none = json(cli("critical --from 1 --to 10 --json"));
+  EXPECT_TRUE(none["critical_speed_ft_s"].is_null());
+  EXPECT_TRUE(none["frequency_rad_s"].is_null());
+}
+
+TEST(Cli, SetOverridesAParameter) {
+  const auto soft = json(cli("critical --set yaw_stiffness=0 --set warp_stiffness=227.6 --json"));
+  EXPECT_NEAR(soft["critical_speed_ft_s"].get<double>(), 21.0, 1.0);
+}
+
+TEST(Cli, SimulateWritesTheCsvContract) {
+  const fs::path dir = scratch();
+  const auto csv = (dir / "run.csv").string();
+  const Result r = cli("simulate --model linear --speed 19.85 --duration 1 --step 0.01 --csv " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  EXPECT_EQ(header, "t,x,xdot,yaw,yawdot,warp,warpdot");
+  EXPECT_EQ(first.substr(0, 8), "0,-0.011");
+  int rows = 1;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 101);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, LocusCsvHeader) {
+  const Result r = cli("locus --from 10 --to 40 --steps 4 --csv -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "speed,mode,re,im,zeta,wn");
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1 + 4 * 6);
+}
+
+TEST(Cli, ParamsListsPresetsAndValidatesFiles) {
+  const auto list = json(cli("params --list-presets --json"));
+  EXPECT_EQ(list.size(), 8u);
+  const fs::path dir = scratch();
+  const auto file = (dir / "p.json").string();
+  ASSERT_EQ(cli("params --save " + file).exit_code, 0);
+  EXPECT_EQ(cli("params --validate " + file).exit_code, 0);
+  std::ofstream(file) << "{\"format\": 1";
+  const Result bad = cli("params --validate " + file);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find(file), std::string::npos) << bad.err;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, ErrorsNameTheBadOptionKeyOrValue) {
+  const Result zero = cli("eig --speed 0");
+  EXPECT_NE(zero.exit_code, 0);
+  EXPECT_NE(zero.err.find("--speed"), std::string::npos) << zero.err;
+  const Result key = cli("eig --speed 10 --set springiness=3");
+  EXPECT_NE(key.exit_code, 0);
+  EXPECT_NE(key.err.find("springiness"), std::string::npos) << key.err;
+  const Result value = cli("eig --speed 10 --set wheelset_mass=-1");
+  EXPECT_NE(value.err.find("wheelset_mass"), std::string::npos) << value.err;
+  const Result preset = cli("eig --speed 10 --preset nope");
+  EXPECT_NE(preset.err.find("nope"), std::string::npos) << preset.err;
+  const Result units = cli("eig --speed 10 --units cubits");
+  EXPECT_NE(units.exit_code, 0);
+  EXPECT_NE(units.err.find("--units"), std::string::npos) << units.err;
+  const Result missing = cli("simulate --speed 10");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.err.find("--duration"), std::string::npos) << missing.err;
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+  for (const char* sub : {"params", "eig", "locus", "critical", "simulate"}) {
+    const Result r = cli(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.out.find("--units"), std::string::npos) << sub;
+  }
+}

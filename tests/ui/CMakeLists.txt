@@ -1,0 +1,13 @@
+# Widget tests: QtTest on the offscreen platform. Leak checking is off for them: Qt, fontconfig
+# and Mesa keep process-lifetime allocations that LeakSanitizer reports.
+set(RRW_UI_TEST_ENV "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=detect_leaks=0"
+    "RRW_TEST_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
+
+function(rrw_ui_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rrw_ui Qt6::Test rrw_options)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RRW_UI_TEST_ENV}" TIMEOUT 300)
+endfunction()
+
+rrw_ui_test(test_main_window test_main_window.cpp)
