@@ -9,6 +9,13 @@ add_library(rrw_core STATIC
   src/linear_response.cpp
   src/time_history_csv.cpp
   src/thesis_tables.cpp
+  src/recording_text.cpp
+  src/recording_data.cpp
+  src/recording_profile.cpp
+  src/recording_reader_common.cpp
+  src/recording_processed.cpp
+  src/recording_raw.cpp
+  src/recording_csv.cpp
 )
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json

@@ -1,0 +1,39 @@
+// Pieces every recording reader shares: opening a file, reserving columns, the time check.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "rrw/recording_data.hpp"
+
+namespace rrw::detail {
+
+struct OpenFile {
+  std::ifstream stream;
+  std::uint64_t size = 0;
+};
+
+// Throws InputError naming the path when it is missing, a directory or unreadable.
+OpenFile openRecordingFile(const std::filesystem::path& path);
+
+// Reserves `columns` vectors for about the estimated rows, so a large file grows them once; the
+// cap keeps a wrong estimate (long first lines, short later ones) from over-reserving much.
+inline void reserveColumns(Recording& r, const TextLayout& layout, bool channels[3]) {
+  const auto rows = static_cast<std::size_t>(
+      std::min<std::uint64_t>(layout.estimated_rows + layout.estimated_rows / 16 + 16,
+                              std::uint64_t{1} << 28));
+  r.t.reserve(rows);
+  for (int c = 0; c < 3; ++c)
+    if (channels[c]) r.channels[static_cast<std::size_t>(c)].reserve(rows);
+}
+
+// The problem with time `t` after the last of `times` (none when it increases).
+std::optional<RowProblem> checkTime(double t, const std::vector<double>& times, int column);
+
+std::string formatNumber(double v);
+
+}  // namespace rrw::detail
