@@ -17,6 +17,7 @@ add_library(rrw_core STATIC
   src/recording_raw.cpp
   src/recording_csv.cpp
   src/decay_fit.cpp
+  src/recording_synth.cpp
 )
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json

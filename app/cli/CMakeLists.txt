@@ -6,6 +6,10 @@ add_executable(rollerrig-cli
   cmd_eig.cpp
   cmd_critical.cpp
   cmd_simulate.cpp
+  recording_input.cpp
+  cmd_fit.cpp
+  cmd_convert.cpp
+  cmd_synth_recording.cpp
 )
 target_link_libraries(rollerrig-cli PRIVATE rrw_core CLI11::CLI11 nlohmann_json::nlohmann_json
                       rrw_options)

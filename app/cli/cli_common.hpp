@@ -40,6 +40,9 @@ void registerParamsCommand(CLI::App& app, int& exitCode);
 void registerEigCommands(CLI::App& app, int& exitCode);
 void registerCriticalCommand(CLI::App& app, int& exitCode);
 void registerSimulateCommand(CLI::App& app, int& exitCode);
+void registerFitCommand(CLI::App& app, int& exitCode);
+void registerConvertCommand(CLI::App& app, int& exitCode);
+void registerSynthRecordingCommand(CLI::App& app, int& exitCode);
 
 // Runs `body`, turning InputError (and any std::exception) into a message on stderr and a
 // non-zero exit code.

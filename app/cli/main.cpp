@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   rrw::cli::registerEigCommands(app, exitCode);
   rrw::cli::registerCriticalCommand(app, exitCode);
   rrw::cli::registerSimulateCommand(app, exitCode);
+  rrw::cli::registerFitCommand(app, exitCode);
+  rrw::cli::registerConvertCommand(app, exitCode);
+  rrw::cli::registerSynthRecordingCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -130,6 +131,19 @@ void solveLinearPart(Vec5& p, const Window& w) {
   }
 }
 
+// Centred moving average over `width` samples (odd), shorter at the ends.
+std::vector<double> smoothed(const std::vector<double>& y, std::size_t width) {
+  if (width <= 1) return y;
+  const std::size_t half = width / 2, n = y.size();
+  std::vector<double> prefix(n + 1, 0.0), out(n);
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + y[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = i >= half ? i - half : 0, b = std::min(n, i + half + 1);
+    out[i] = (prefix[b] - prefix[a]) / static_cast<double>(b - a);
+  }
+  return out;
+}
+
 Vec5 initialGuess(const Window& w) {
   const double level = median(w.y);
   // Noise from second differences: for white noise of deviation s they have deviation s sqrt(6),
@@ -139,7 +153,15 @@ Vec5 initialGuess(const Window& w) {
   for (std::size_t i = 1; i + 1 < w.y.size(); ++i)
     d2.push_back(std::abs(w.y[i + 1] - 2 * w.y[i] + w.y[i - 1]));
   const double noise = 1.4826 * median(d2) / std::sqrt(6.0);  // MAD -> deviation (Gaussian)
-  const Swings s = findSwings(w, level, 3.0 * noise);
+  // A hysteresis of 3 noise deviations keeps noise from making crossings; when that band hides
+  // a weak oscillation, average over more samples (noise falls as 1/sqrt(width)) while the
+  // width stays far below the record, and so, for a signal worth fitting, below a period.
+  Swings s;
+  for (std::size_t width = 1; width <= std::max<std::size_t>(1, w.y.size() / 16); width = 2 * width + 1) {
+    Window sw{w.tau, smoothed(w.y, width), w.t0};
+    s = findSwings(sw, level, 3.0 * noise / std::sqrt(static_cast<double>(width)));
+    if (s.crossings.size() >= 3) break;
+  }
   if (s.crossings.size() < 3)
     throw InputError("the signal crosses its median level " + std::to_string(s.crossings.size()) +
                      " time(s) in the window; a fit needs at least 3 (one whole period)");
@@ -296,6 +318,16 @@ DecayFit fitDecayingSinusoid(std::span<const double> t, std::span<const double> 
   fit.samples = w.tau.size();
   fit.iterations = lm.iterations;
   fit.status = lm.status;
+
+  const double periods = p[kWd] * w.tau.back() / (2 * std::numbers::pi);
+  if (!(periods >= 1.0)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "the fitted curve completes %.3g damped periods in the window (zeta %.3g): "
+                  "not an oscillation this model resolves",
+                  periods, fit.value.zeta);
+    fit.warning = buf;
+  }
 
   const Normal n = accumulate(p, w);
   fit.rms_residual = std::sqrt(n.ssr / static_cast<double>(fit.samples));

@@ -58,6 +58,7 @@ TEST(DecayFit, RecoversExactParameters) {
   EXPECT_NEAR(f.value.offset, kTable2.offset, 1e-13);
   EXPECT_LT(f.rms_residual, 1e-12);
   EXPECT_EQ(f.samples, 801u);
+  EXPECT_TRUE(f.warning.empty()) << f.warning;
   EXPECT_NEAR(f(1.234), curve(kTable2, 1.234), 1e-12);
 }
 

@@ -61,6 +61,9 @@ struct DecayFit {
   int iterations = 0;
   FitStatus status = FitStatus::Converged;
   DecayParameters initial_guess;
+  // Set when the optimum is no decaying sinusoid of the window: fewer than one whole damped
+  // period fits in it (a drift, such as a slow real mode, was fitted instead). Empty otherwise.
+  std::string warning;
 
   // The fitted curve at time t (absolute, like the data).
   double operator()(double t) const;

@@ -1,0 +1,44 @@
+// rollerrig-cli convert: a raw four-channel recording to the processed t, x, yaw, warp format.
+#include <memory>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "recording_input.hpp"
+#include "rrw/recording_csv.hpp"
+
+namespace rrw::cli {
+namespace {
+
+struct ConvertOptions {
+  RecordingInput input;
+  std::string units = "imperial";
+  std::string csv;
+};
+
+void run(const ConvertOptions& o) {
+  const Recording r = readRecordingInput(o.input);
+  std::vector<std::string> comments = r.comments;
+  comments.push_back("converted by rollerrig-cli convert from " + o.input.file +
+                     (o.input.profile.empty() ? "" : " with profile " + o.input.profile) +
+                     " (x, yaw, warp by the kinematics of core/include/rrw/recording_kinematics.hpp)");
+  if (r.skipped.count > 0)
+    comments.push_back(std::to_string(r.skipped.count) + " bad line(s) of the source skipped");
+  std::ostringstream out;
+  writeProcessedCsv(out, r, o.units == "si" ? UnitSystem::SI : UnitSystem::Imperial, comments);
+  writeCsvTarget(o.csv, out.str());
+}
+
+}  // namespace
+
+void registerConvertCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<ConvertOptions>();
+  auto* cmd = app.add_subcommand("convert", "Convert a recording to the processed t, x, yaw, warp CSV");
+  addRecordingInputOptions(*cmd, o->input);
+  cmd->add_option("--units", o->units, "Length unit of the output's x (ft or m)")
+      ->check(CLI::IsMember({"imperial", "si"}))
+      ->capture_default_str();
+  cmd->add_option("--csv", o->csv, "Output file (written atomically; '-' for stdout)")->required();
+  cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
+}
+
+}  // namespace rrw::cli
