@@ -217,7 +217,9 @@ Delimiter detectDelimiter(const std::vector<SampleLine>& sample, HeaderMode mode
       }
       // Rows of numbers first, then a header of the same width, then more columns.
       score = rows * 4 + ((!header || headerCells == width) ? 2 : 0) + (width >= 2 ? 1 : 0);
-      if (rows == 0) score = width >= 2 ? 1 : 0;
+      // No clean row: let the widest split of the first line win, so the bad cell is then
+      // reported where it is instead of the whole line being one cell.
+      if (rows == 0) score = std::max(width, headerCells) >= 2 ? 1 : 0;
     }
     if (score > bestScore) {
       bestScore = score;
@@ -348,7 +350,9 @@ TextReadResult readDelimitedText(std::istream& in, std::string_view origin,
     layout.columns = static_cast<int>(cells.size());
   }
   if (size_hint > 0 && sampleBytes > 0)
-    layout.estimated_rows = size_hint / std::max<std::uint64_t>(1, sampleBytes / sample.size());
+    layout.estimated_rows = static_cast<std::uint64_t>(
+        static_cast<double>(size_hint) /
+        (static_cast<double>(sampleBytes) / static_cast<double>(sample.size())));
   on_layout(layout);
 
   std::vector<double> values;
