@@ -12,6 +12,7 @@ option(RRW_BUILD_TESTS "Build the tests" ON)
 option(RRW_BUILD_BENCH "Build the Google Benchmark programs (not run by ctest)" ON)
 option(RRW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RRW_WERROR "Treat compiler warnings as errors" OFF)
+option(RRW_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies ASan and UBSan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -27,6 +28,16 @@ if(RRW_WERROR)
 endif()
 if(RRW_SANITIZE)
   target_compile_options(rrw_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(rrw_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(RRW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RRW_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation for libFuzzer in every project target; the fuzz mains link it.
+  target_compile_options(rrw_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(rrw_options INTERFACE -fsanitize=address,undefined)
 endif()
@@ -50,6 +61,10 @@ endif()
 if(RRW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(RRW_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(RRW_BUILD_BENCH)

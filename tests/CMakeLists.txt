@@ -8,6 +8,7 @@ add_executable(rrw_core_tests
   core/test_thesis_linear_tables.cpp
   core/test_decay_fit.cpp
   core/test_recording_readers.cpp
+  core/test_recording_raw.cpp
 )
 target_link_libraries(rrw_core_tests PRIVATE rrw_core GTest::gtest_main rrw_options)
 gtest_discover_tests(rrw_core_tests DISCOVERY_MODE PRE_TEST
