@@ -1,4 +1,5 @@
 // rollerrig-cli convert: a raw four-channel recording to the processed t, x, yaw, warp format.
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
@@ -18,9 +19,11 @@ struct ConvertOptions {
 void run(const ConvertOptions& o) {
   const Recording r = readRecordingInput(o.input);
   std::vector<std::string> comments = r.comments;
-  comments.push_back("converted by rollerrig-cli convert from " + o.input.file +
-                     (o.input.profile.empty() ? "" : " with profile " + o.input.profile) +
-                     " (x, yaw, warp by the kinematics of core/include/rrw/recording_kinematics.hpp)");
+  // File names only: the output does not depend on where the files were when it was made.
+  const auto name = [](const std::string& f) { return std::filesystem::path(f).filename().string(); };
+  comments.push_back("converted by rollerrig-cli convert from " + name(o.input.file) +
+                     (o.input.profile.empty() ? "" : " with profile " + name(o.input.profile)));
+  comments.push_back("x, yaw, warp from the sensors by core/include/rrw/recording_kinematics.hpp");
   if (r.skipped.count > 0)
     comments.push_back(std::to_string(r.skipped.count) + " bad line(s) of the source skipped");
   std::ostringstream out;

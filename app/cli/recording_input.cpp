@@ -57,7 +57,13 @@ Recording readRecordingInput(const RecordingInput& in) {
   } else {
     if (!in.profile.empty())
       throw InputError("--profile is for raw recordings, not --format " + format);
-    r = format == "thesis" ? readThesisOutput(in.file, o, in.thesis_channel) : readProcessedRecording(in.file, o);
+    const auto named = thesisOutputChannel(in.file);
+    if (format == "thesis" && named && in.thesis_channel && *named != *in.thesis_channel)
+      throw InputError(in.file + ": the file name says it holds " +
+                       std::string(channelName(*named)) + ", not " +
+                       std::string(channelName(*in.thesis_channel)));
+    r = format == "thesis" ? readThesisOutput(in.file, o, in.thesis_channel)
+                           : readProcessedRecording(in.file, o);
   }
   if (!r) throw InputError(in.file + ": reading was cancelled");
   if (r->skipped.count > 0) {

@@ -39,7 +39,9 @@ std::string_view trim(std::string_view s) {
 // stays valid until the next call.
 class LineSource {
  public:
-  LineSource(std::istream& in, std::string_view origin) : in_(in), origin_(origin) {}
+  // `size_hint` (0 if unknown) keeps a small file from paying for a whole chunk's buffer.
+  LineSource(std::istream& in, std::string_view origin, std::uint64_t size_hint)
+      : in_(in), origin_(origin), hint_(size_hint) {}
 
   // The next line without '\n' (and a '\r' before it); false at the end of input.
   bool next(std::string_view& line, bool& terminated) {
@@ -76,11 +78,16 @@ class LineSource {
     scan_ -= pos_;
     pos_ = 0;
     const std::size_t old = buf_.size();
-    buf_.resize(old + kChunk);
-    in_.read(buf_.data() + old, static_cast<std::streamsize>(kChunk));
+    const std::uint64_t left = hint_ > consumed_ + old ? hint_ - consumed_ - old : 0;
+    // One byte beyond the hint sees the end of the input in the same read.
+    const std::size_t want = hint_ > 0 ? static_cast<std::size_t>(std::clamp<std::uint64_t>(
+                                             left + 1, 4096, kChunk))
+                                       : kChunk;
+    buf_.resize(old + want);
+    in_.read(buf_.data() + old, static_cast<std::streamsize>(want));
     const auto got = static_cast<std::size_t>(in_.gcount());
     buf_.resize(old + got);
-    if (got < kChunk) {
+    if (got < want) {
       if (in_.bad()) throw RecordingError(origin_, 0, 0, "", "read error");
       eof_ = true;
     }
@@ -98,7 +105,7 @@ class LineSource {
   std::string origin_;
   std::string buf_;
   std::size_t pos_ = 0, scan_ = 0;
-  std::uint64_t consumed_ = 0, number_ = 0;
+  std::uint64_t hint_ = 0, consumed_ = 0, number_ = 0;
   bool eof_ = false;
 };
 
@@ -305,7 +312,7 @@ TextReadResult readDelimitedText(std::istream& in, std::string_view origin,
                                  const LayoutSink& on_layout, const RowSink& on_row,
                                  const ReadProgressCallback& progress) {
   const std::string file(origin);
-  LineSource source(in, origin);
+  LineSource source(in, origin, size_hint);
   TextReadResult result;
   TextLayout& layout = result.layout;
 

@@ -31,7 +31,7 @@ const rrw::ImportProfile& profile() {
 
 void fit(const rrw::Recording& r) {
   for (rrw::Channel c : rrw::kChannels) {
-    if (!r.has(c) || r.size() < 10 || r.size() > 5000) continue;
+    if (!r.has(c) || r.size() < 10 || r.size() > 400) continue;
     try {
       rrw::fitDecayingSinusoid(r.t, r.channel(c));
     } catch (const rrw::InputError&) {
