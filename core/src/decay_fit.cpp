@@ -302,6 +302,9 @@ DecayFit fitDecayingSinusoid(std::span<const double> t, std::span<const double> 
   const Vec5 guess = initialGuess(w);
   LmResult lm = levenbergMarquardt(guess, w, options.max_iterations);
   Vec5 p = lm.p;
+  if (!p.allFinite() || !std::isfinite(ssrOnly(p, w)))
+    throw InputError("decay fit: no finite decaying sinusoid fits the window (the iteration "
+                     "diverged from the initial guess)");
   // sin(-wd tau) = -sin(wd tau): the same curve with wd > 0 has B negated. The covariance
   // below is then taken at the flipped point itself.
   if (p[kWd] < 0) {

@@ -407,25 +407,28 @@ TextReadResult readDelimitedText(std::istream& in, std::string_view origin,
            progress({source.bytesDone(), std::max(size_hint, source.bytesDone()), result.rows});
   };
 
-  // The sample's last line is the file's last line only if nothing follows it.
-  std::string_view pending;
+  // One line of look-behind, so that only the file's last line can be called truncated: the
+  // sample's last line waits as `pending` until we know whether more follows.
+  std::string pending;
   bool havePending = false;
   bool pendingTerminated = true;
   std::uint64_t pendingNumber = 0;
-  bool more = sample.size() == kSampleLines;
   for (std::size_t i = first; i < sample.size(); ++i) {
-    const bool isLast = !more && i + 1 == sample.size() && !lastTerminated;
-    processRow(sample[i].text, sample[i].number, isLast);
+    if (i + 1 < sample.size()) {
+      processRow(sample[i].text, sample[i].number, false);
+    } else {
+      pending = std::move(sample[i].text);
+      pendingNumber = sample[i].number;
+      pendingTerminated = lastTerminated;
+      havePending = true;
+    }
   }
-  if (more) {
-    std::string keep;
+  if (sample.size() == kSampleLines) {
     while (source.next(line, terminated)) {
       bool comment = false;
       if (isCommentOrBlank(line, comment)) continue;
-      // One line of look-behind: only the last line can be a truncated one.
       if (havePending) processRow(pending, pendingNumber, false);
-      keep.assign(line);
-      pending = keep;
+      pending.assign(line);
       havePending = true;
       pendingTerminated = terminated;
       pendingNumber = source.lineNumber();
@@ -434,8 +437,8 @@ TextReadResult readDelimitedText(std::istream& in, std::string_view origin,
         return result;
       }
     }
-    if (havePending) processRow(pending, pendingNumber, !pendingTerminated);
   }
+  if (havePending) processRow(pending, pendingNumber, !pendingTerminated);
   if (!report()) {
     result.cancelled = true;
     return result;

@@ -161,6 +161,23 @@ TEST(RecordingText, CatalogueOfBadFiles) {
   for (const Case& c : cases) EXPECT_EQ(processedError(c.text), c.message) << c.what;
 }
 
+TEST(RecordingText, TruncationIsSeenAtAnyLengthOfFile) {
+  // Around the 64 lines the reader samples to detect the layout, and well past them.
+  for (int rows : {62, 63, 64, 65, 500}) {
+    std::string text = "t,x\n";
+    for (int i = 0; i < rows; ++i) text += std::to_string(i) + ",1\n";
+    text += "1000,";
+    EXPECT_EQ(processedError(text),
+              "f.csv:" + std::to_string(rows + 2) +
+                  ": column 2 (x): row has 1 cells, expected 2 (the file ends inside this "
+                  "line: truncated?)")
+        << rows;
+    EXPECT_EQ(processed(text.substr(0, text.size() - 5) + "1000,1").size(),
+              static_cast<std::size_t>(rows + 1))
+        << "a last line without a line end is fine when it is whole";
+  }
+}
+
 TEST(RecordingText, ALineOverOneMebibyteIsRefused) {
   std::string text = "t,x\n0," + std::string(1 << 21, '1');
   EXPECT_EQ(processedError(text), "f.csv:2: line is longer than 1 MiB: not a delimited text file?");
