@@ -16,9 +16,10 @@
 // Levenberg-Marquardt (Marquardt 1963, with his scaling by diag(J^T J)) on the analytic
 // Jacobian, accumulating J^T J and J^T r in one pass (constant memory, any window length).
 //
-// Standard errors: covariance s^2 (J^T J)^-1 at the optimum, s^2 = SSR / (n - 5) (the usual
-// asymptotic estimate for independent equal-variance errors; correlated noise makes it
-// optimistic), carried to zeta, wn, A, phi by the delta method.
+// Standard errors: covariance s^2 (J^T J)^-1 at the optimum, s^2 = SSR / (n - 5), the
+// linear-approximation estimate for independent equal-variance errors (Bates & Watts 1988,
+// Nonlinear Regression Analysis, 2.3; correlated noise makes it optimistic), carried to zeta,
+// wn, A, phi by the delta method (first-order propagation through the Jacobian of the map).
 #pragma once
 
 #include <limits>
