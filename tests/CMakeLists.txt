@@ -15,10 +15,18 @@ gtest_discover_tests(rrw_core_tests DISCOVERY_MODE PRE_TEST
 add_executable(rrw_cli_tests core/test_cli.cpp)
 target_link_libraries(rrw_cli_tests PRIVATE rrw_core GTest::gtest_main nlohmann_json::nlohmann_json
                       rrw_options)
-target_compile_definitions(rrw_cli_tests PRIVATE RRW_CLI_PATH="$<TARGET_FILE:rollerrig-cli>")
+target_compile_definitions(rrw_cli_tests PRIVATE RRW_CLI_PATH="$<TARGET_FILE:rollerrig-cli>"
+  RRW_MAN_PAGE="${PROJECT_SOURCE_DIR}/packaging/rollerrig-cli.1")
 add_dependencies(rrw_cli_tests rollerrig-cli)
 gtest_discover_tests(rrw_cli_tests DISCOVERY_MODE PRE_TEST)
 
 if(RRW_BUILD_GUI)
   add_subdirectory(ui)
+endif()
+
+# The Debian package: build it, unpack it, run what it installed.
+if(RRW_BUILD_GUI)
+  add_test(NAME deb_package
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb_package.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(deb_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()

@@ -81,7 +81,8 @@ void runLocus(const LocusOptions& o) {
     throw InputError("--steps must be between 1 and 1000000 (got " + std::to_string(o.steps) + ")");
   const double from = o.common.speedToSi(o.from, "--from");
   const double to = o.common.speedToSi(o.to, "--to");
-  const auto locus = rootLocus(set.values, from, to, o.steps);
+  const auto locus = rootLocus(set.values, from, to, o.steps,
+                               o.common.json ? ShapeOutput::Compute : ShapeOutput::Skip);
   if (!o.common.csv.empty()) {
     std::ostringstream csv;
     writeRootLocusCsv(csv, locus, o.common.unitSystem());

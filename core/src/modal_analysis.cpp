@@ -24,9 +24,10 @@ ModeShape normalisedShape(const Eigen::Matrix<std::complex<double>, 6, 1>& v) {
 
 }  // namespace
 
-ModalAnalysis analyseModes(const Parameters& p, double speed) {
+ModalAnalysis analyseModes(const Parameters& p, double speed, ShapeOutput shapes) {
   const StateMatrix A = stateMatrix(p, speed);
-  Eigen::EigenSolver<StateMatrix> solver(A, /*computeEigenvectors=*/true);
+  const bool withShapes = shapes == ShapeOutput::Compute;
+  Eigen::EigenSolver<StateMatrix> solver(A, withShapes);
 
   ModalAnalysis out;
   out.speed = speed;
@@ -39,7 +40,7 @@ ModalAnalysis analyseModes(const Parameters& p, double speed) {
     m.eigenvalue = m.oscillatory ? s : std::complex<double>(s.real(), 0.0);
     m.damping_ratio = m.natural_frequency > 0 ? -s.real() / m.natural_frequency : 0.0;
     m.damped_frequency = m.oscillatory ? std::abs(s.imag()) : 0.0;
-    m.shape = normalisedShape(solver.eigenvectors().col(i));
+    m.shape = withShapes ? normalisedShape(solver.eigenvectors().col(i)) : ModeShape{};
     out.modes.push_back(m);
   }
   std::sort(out.modes.begin(), out.modes.end(), [](const Mode& l, const Mode& r) {
@@ -59,7 +60,8 @@ ModalAnalysis analyseModes(const Parameters& p, double speed) {
   return out;
 }
 
-std::vector<ModalAnalysis> rootLocus(const Parameters& p, double from, double to, int steps) {
+std::vector<ModalAnalysis> rootLocus(const Parameters& p, double from, double to, int steps,
+                                     ShapeOutput shapes) {
   requirePositiveSpeed(from);
   requirePositiveSpeed(to);
   if (steps < 1) throw InputError("root locus: steps must be at least 1");
@@ -67,7 +69,7 @@ std::vector<ModalAnalysis> rootLocus(const Parameters& p, double from, double to
   out.reserve(static_cast<std::size_t>(steps));
   for (int i = 0; i < steps; ++i) {
     const double v = steps == 1 ? from : from + (to - from) * i / (steps - 1);
-    out.push_back(analyseModes(p, v));
+    out.push_back(analyseModes(p, v, shapes));
   }
   return out;
 }
@@ -83,7 +85,7 @@ CriticalSpeed linearCriticalSpeed(const Parameters& p, double from, double to, i
   CriticalSpeed out;
   auto abscissa = [&](double v) {
     ++out.evaluations;
-    return analyseModes(p, v).spectral_abscissa;
+    return analyseModes(p, v, ShapeOutput::Skip).spectral_abscissa;
   };
   double lo = from, gLo = abscissa(from);
   if (gLo >= 0) {

@@ -147,3 +147,23 @@ TEST(Cli, EverySubcommandHasHelp) {
     EXPECT_NE(r.out.find("--units"), std::string::npos) << sub;
   }
 }
+
+TEST(Cli, ManPageDocumentsEverySubcommand) {
+  // The man page is written by hand: this keeps it from drifting behind the CLI.
+  const Result r = cli("--help");
+  ASSERT_EQ(r.exit_code, 0);
+  const std::string man = slurp(RRW_MAN_PAGE);
+  ASSERT_FALSE(man.empty());
+  std::istringstream help(r.out.substr(r.out.find("Subcommands:")));
+  std::string line;
+  std::getline(help, line);
+  int documented = 0;
+  while (std::getline(help, line)) {
+    std::istringstream words(line);
+    std::string name;
+    if (!(words >> name)) continue;
+    EXPECT_NE(man.find(".SS " + name + "\n"), std::string::npos) << "man page lacks " << name;
+    ++documented;
+  }
+  EXPECT_GE(documented, 5);
+}

@@ -32,10 +32,15 @@ struct ModalAnalysis {
   double spectral_abscissa = 0;  // largest real part
 };
 
-ModalAnalysis analyseModes(const Parameters& p, double speed);
+enum class ShapeOutput { Compute, Skip };
+
+// Skip leaves every Mode::shape zero and halves the cost (no eigenvectors): what root loci need.
+ModalAnalysis analyseModes(const Parameters& p, double speed,
+                           ShapeOutput shapes = ShapeOutput::Compute);
 
 // Modes at `steps` speeds evenly spaced over [from, to] (steps >= 2, or 1 for `from` only).
-std::vector<ModalAnalysis> rootLocus(const Parameters& p, double from, double to, int steps);
+std::vector<ModalAnalysis> rootLocus(const Parameters& p, double from, double to, int steps,
+                                     ShapeOutput shapes = ShapeOutput::Skip);
 
 struct CriticalSpeed {
   std::optional<double> speed;      // m/s, where the largest real part crosses zero upwards
