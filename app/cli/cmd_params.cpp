@@ -13,6 +13,7 @@ namespace {
 struct ParamsOptions {
   CommonOptions common;
   bool list_presets = false;
+  bool markdown = false;
   std::string validate_file;
   std::string save_file;
 };
@@ -31,6 +32,20 @@ void run(const ParamsOptions& o) {
       for (const auto& p : presets())
         std::printf("%-28s %s\n", std::string(p.name).c_str(), std::string(p.description).c_str());
     }
+    return;
+  }
+  if (o.markdown) {
+    // The parameter reference of the user guide, generated from the one table core keeps.
+    const ParameterSet set = o.common.resolveParameters();
+    const UnitSystem units = o.common.unitSystem();
+    std::printf("| key | symbol | unit | %s value | meaning | source |\n|---|---|---|---|---|---|\n",
+                set.name.c_str());
+    for (const auto& info : parameterTable())
+      std::printf("| `%s` | %s | %s | %.8g | %s | %s |\n", std::string(info.key).c_str(),
+                  std::string(info.symbol).c_str(),
+                  std::string(unitLabel(info.dimension, units)).c_str(),
+                  fromSi(set.values.*info.member, info.dimension, units),
+                  std::string(info.meaning).c_str(), std::string(info.source).c_str());
     return;
   }
   if (!o.validate_file.empty()) {
@@ -76,6 +91,7 @@ void registerParamsCommand(CLI::App& app, int& exitCode) {
       "params", "Print the resolved parameter set, list presets, validate or save a file");
   addCommonOptions(*cmd, o->common);
   cmd->add_flag("--list-presets", o->list_presets, "List the built-in parameter sets");
+  cmd->add_flag("--markdown", o->markdown, "Print the parameter reference as a Markdown table");
   cmd->add_option("--validate", o->validate_file, "Check a parameter file and report the first problem");
   cmd->add_option("--save", o->save_file, "Save the resolved set to a parameter file (in --units)");
   cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
