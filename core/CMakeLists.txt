@@ -9,7 +9,16 @@ add_library(rrw_core STATIC
   src/linear_response.cpp
   src/time_history_csv.cpp
   src/thesis_tables.cpp
+  src/resources.cpp
+  src/table_interpolation.cpp
+  src/contact_table.cpp
+  src/table_geometry.cpp
 )
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json
                       PUBLIC $<BUILD_INTERFACE:rrw_options>)
+
+# Where resources.cpp looks for data files after RRW_RESOURCE_DIR: the source tree, then the
+# install location (packaging/ installs resources/ to share/rollerrig).
+set_source_files_properties(src/resources.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RRW_SOURCE_RESOURCE_DIR=\"${PROJECT_SOURCE_DIR}/resources\";RRW_INSTALL_RESOURCE_DIR=\"${CMAKE_INSTALL_PREFIX}/share/rollerrig\"")

@@ -1,0 +1,45 @@
+// Interpolation of a function tabulated on a uniform grid: the monotone piecewise-cubic Hermite
+// interpolant the contact geometry uses by default, and the quadratic of the thesis's printed
+// NLINMOD INTERP, kept so that the listing's numbers can be reproduced.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace rrw {
+
+// Monotone piecewise-cubic Hermite interpolant (Fritsch & Carlson, SIAM J. Numer. Anal. 17, 1980,
+// with the node derivatives of Fritsch & Butland, SIAM J. Sci. Stat. Comput. 5, 1984: the
+// harmonic mean of the neighbouring slopes, zero at a local extremum; the shape-preserving
+// three-point end derivative as in Moler, "Numerical Computing with MATLAB", 2004, pchip).
+//
+// Why this one: it is C1, so an adaptive integrator sees no derivative jump at every table
+// node, and it never overshoots the data, so across the table's flange-contact jump (a contact
+// angle step 0.05 -> 0.70 rad within one 0.01 in interval) it ramps monotonically between the two
+// levels instead of ringing as a C2 spline would (which would invent contact angles and radii the
+// table does not contain, and negative slopes beside the jump).
+class MonotoneCubic {
+ public:
+  // Values y[i] at x = x0 + i * step; at least 2 values, step > 0.
+  MonotoneCubic(double x0, double step, std::vector<double> y);
+  // Requires x0 <= x <= x0 + (size()-1) * step (the caller checks the range).
+  double operator()(double x) const;
+  double derivative(double x) const;
+  std::size_t size() const { return y_.size(); }
+
+ private:
+  // Segment index and local coordinate t in [0, 1] of x.
+  std::size_t segment(double x, double& t) const;
+  double x0_, step_;
+  std::vector<double> y_, d_;  // values and node derivatives (per unit x)
+};
+
+// The printed INTERP subroutine of NLINMOD (thesis Appendix B), term for term: the Newton form
+// through (z0, f0), (z1, f1), (z2, f2) expanded into monomials, with the divided differences
+// divided by -step and -2 step as printed. The first divided difference therefore has the wrong
+// sign (the second's two signs cancel, so it is right): the result is f0 - (f1 - f0)(z - z0)/step
+// + f[z0,z1,z2](z - z0)(z - z1), which equals f0 at z0 but 2 f0 - f1 at z1 instead of f1.
+double listingInterp(double z, double z0, double z1, double z2, double f0, double f1, double f2,
+                     double step);
+
+}  // namespace rrw
