@@ -276,8 +276,8 @@ TEST(TableGeometry, ListingModeReproducesThePrintedInterp) {
 
 TEST(TableGeometry, ListingInterpJumpsAtNodesWhereTheCorrectedOneIsContinuous) {
   // Just below XW = 0.66 the printed quadratic on rows 0.65..0.67 gives about 2 F0 - F1 for RL,
-  // 16.51647, while just above it (rows 0.66..0.68) it gives F0 = 16.51749: a jump of 2 (F1 - F0) = 0.00102 in full
-  // size, 0.0002 in at model scale.
+  // 16.51647, while just above it (rows 0.66..0.68) it gives F0 = 16.51749: a jump of
+  // 2 (F1 - F0) = 0.00102 in full size, 0.0002 in at model scale.
   const TableGeometry l = listing(), c = corrected();
   const double below = l.at(modelY(0.66) * (1 - 1e-9)).contact.left.wheel_radius;
   const double at = l.at(modelY(0.66) * (1 + 1e-9)).contact.left.wheel_radius;
