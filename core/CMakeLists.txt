@@ -13,6 +13,9 @@ add_library(rrw_core STATIC
   src/table_interpolation.cpp
   src/contact_table.cpp
   src/table_geometry.cpp
+  src/hertz_contact.cpp
+  src/kalker_coefficients.cpp
+  src/hertz_kalker_creep.cpp
 )
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json
