@@ -28,7 +28,11 @@ CreepCoefficients HertzKalkerCreep::at(const WheelContact& contact, double norma
       wheelRollerCurvatures(contact, wheel_profile_curvature_, crown_radius_);
   const ContactEllipse e = hertzEllipse(k, normal_load, youngs_modulus_, poisson_ratio_);
   const KalkerCoefficients c = kalkerCoefficients(e.a / e.b, poisson_ratio_);
-  // FAST1: G = 2/(1/G1 + 1/G2) = E/(2 (1 + nu)) for one material.
+  // FAST1: G = 2/(1/G1 + 1/G2) = E/(2 (1 + nu)) for one material. The listing's inputs are
+  // damaged: "E1 = 30.06" is 30.E6 psi read by the OCR (30.06 psi would make the ellipse 100
+  // times too large), and "PERCENT = 0.30" scales f11..f33 by 30% where NLINMOD's results use
+  // the 100% values times the creep factor (Table 5 lists 100%; the thesis used 70%). This
+  // class returns 100%; the caller applies Parameters::creep_factor.
   const double shear_modulus = youngs_modulus_ / (2.0 * (1.0 + poisson_ratio_));
   return creepCoefficients(e, shear_modulus, c);
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <unistd.h>
 
 #include "rrw/contact_table.hpp"
 #include "rrw/presets.hpp"
@@ -71,7 +72,9 @@ TEST(ContactTable, BundledTableHas241RowsAsPrinted) {
 }
 
 TEST(ContactTable, ResourceDirectoryFollowsTheEnvironment) {
-  const auto dir = std::filesystem::temp_directory_path() / "rrw_resource_test";
+  // Per process: other builds on this machine may run the same test at the same time.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("rrw_resource_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir / "contact");
   std::ofstream(dir / "contact" / "mine.txt") << kGoodRows;
   ASSERT_EQ(setenv("RRW_RESOURCE_DIR", dir.c_str(), 1), 0);
