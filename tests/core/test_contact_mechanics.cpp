@@ -66,9 +66,9 @@ TEST(ContactMechanics, Table5CreepCoefficientsAtTheCentredPosition) {
   // Result: +0.02%, -0.09%, -0.64%, +0.54%. The residual is in Table 5 itself: f33/f11 = C11/C22
   // depends on a/b and nu only, and Table 5's 1.1030 needs a/b = 1.154 at nu = 0.25, while its
   // f12/f11 and f22/f11 (c C23/C22 and c^2 C33/C22) put a/b at 1.10; no single ellipse fits all
-  // four better than 0.6% with the printed CONST table. The other radii one might suspect are
-  // further off: R_r = 0.5413 ft (the listing's LOOKUP at the centre), R_c = 1/6 ft (FAST1's
-  // RPINV = 6), delta = 0 all move f22 to -0.9% and f33 to +0.5%.
+  // four better than 0.6% with the printed CONST table. The other inputs one might suspect do
+  // not close the gap: R_r = 0.5413 ft (the listing's LOOKUP at the centre) gives f22 -0.64%,
+  // f33 +0.53%; R_c = 1/6 ft (FAST1's RPINV = 6) -0.88%, +0.50%; delta = 0 -0.65%, +0.51%.
   const Parameters p = thesis();
   const TableGeometry g(bundledContactTable(), p);
   const WheelContact centred = g.at(0.0).contact.left;
