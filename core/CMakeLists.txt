@@ -18,7 +18,19 @@ add_library(rrw_core STATIC
   src/recording_csv.cpp
   src/decay_fit.cpp
   src/recording_synth.cpp
+  src/resources.cpp
+  src/table_interpolation.cpp
+  src/contact_table.cpp
+  src/table_geometry.cpp
+  src/hertz_contact.cpp
+  src/kalker_coefficients.cpp
+  src/hertz_kalker_creep.cpp
 )
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json
                       PUBLIC $<BUILD_INTERFACE:rrw_options>)
+
+# Where resources.cpp looks for data files after RRW_RESOURCE_DIR: the source tree, then the
+# install location (packaging/ installs resources/ to share/rollerrig).
+set_source_files_properties(src/resources.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RRW_SOURCE_RESOURCE_DIR=\"${PROJECT_SOURCE_DIR}/resources\";RRW_INSTALL_RESOURCE_DIR=\"${CMAKE_INSTALL_PREFIX}/share/rollerrig\"")

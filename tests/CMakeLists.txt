@@ -9,6 +9,8 @@ add_executable(rrw_core_tests
   core/test_decay_fit.cpp
   core/test_recording_readers.cpp
   core/test_recording_raw.cpp
+  core/test_contact_table.cpp
+  core/test_contact_mechanics.cpp
 )
 target_link_libraries(rrw_core_tests PRIVATE rrw_core GTest::gtest_main rrw_options)
 gtest_discover_tests(rrw_core_tests DISCOVERY_MODE PRE_TEST
@@ -19,10 +21,18 @@ add_executable(rrw_cli_tests core/test_cli.cpp core/test_cli_recordings.cpp)
 target_link_libraries(rrw_cli_tests PRIVATE rrw_core GTest::gtest_main nlohmann_json::nlohmann_json
                       rrw_options)
 target_compile_definitions(rrw_cli_tests PRIVATE RRW_CLI_PATH="$<TARGET_FILE:rollerrig-cli>"
-                           RRW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                           RRW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           RRW_MAN_PAGE="${PROJECT_SOURCE_DIR}/packaging/rollerrig-cli.1")
 add_dependencies(rrw_cli_tests rollerrig-cli)
 gtest_discover_tests(rrw_cli_tests DISCOVERY_MODE PRE_TEST)
 
 if(RRW_BUILD_GUI)
   add_subdirectory(ui)
+endif()
+
+# The Debian package: build it, unpack it, run what it installed.
+if(RRW_BUILD_GUI)
+  add_test(NAME deb_package
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb_package.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(deb_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
