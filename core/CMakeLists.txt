@@ -10,6 +10,7 @@ add_library(rrw_core STATIC
   src/time_history_csv.cpp
   src/thesis_tables.cpp
   src/truck_kinematics.cpp
+  src/history_interpolation.cpp
 )
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json
