@@ -45,6 +45,7 @@ if(RRW_BUILD_GUI)
   set(CMAKE_AUTOMOC ON)
   add_subdirectory(ui)
   add_subdirectory(app/gui)
+  add_subdirectory(app/view3d)
 endif()
 
 if(RRW_BUILD_TESTS)

@@ -1,0 +1,159 @@
+// rollerrig-view3d: the truck on the rollers in 3D, playing a linear run, on its own window.
+//
+//   rollerrig-view3d                                  play the thesis truck at 19.85 ft/s
+//   rollerrig-view3d --speed 41 --duration 10         near the linear critical speed
+//   rollerrig-view3d --screenshot view.png --time 0.4 --camera top
+//   rollerrig-view3d --measure-fps 10                 frames per second at 1280x800, printed
+//   rollerrig-view3d --live                           follow a run as it is "computed"
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <cstdio>
+#include <memory>
+
+#include "rrw/linear_response.hpp"
+#include "rrw/presets.hpp"
+#include "rrw/units.hpp"
+#include "view3d/osg_widget.hpp"
+#include "view3d/truck_view.hpp"
+
+namespace {
+
+std::optional<rrw::ui::CameraPreset> cameraByName(const QString& n) {
+  if (n == "iso") return rrw::ui::CameraPreset::Isometric;
+  if (n == "top") return rrw::ui::CameraPreset::Top;
+  if (n == "front") return rrw::ui::CameraPreset::Front;
+  if (n == "side") return rrw::ui::CameraPreset::Side;
+  return std::nullopt;
+}
+
+// Counts frames the view draws over `seconds` of wall time, first while playing (one frame per
+// playback tick, as a user sees it), then with a new frame requested as soon as one is done (what
+// the renderer can do), and prints both.
+void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
+  auto* gl = view.osgWidget();
+  struct Phase {
+    const char* name;
+    bool uncapped;
+  };
+  static const Phase phases[] = {{"playing (16 ms playback tick)", false},
+                                 {"uncapped (next frame requested on each swap)", true}};
+  auto run = std::make_shared<std::function<void(int)>>();
+  *run = [&view, gl, seconds, run](int phase) {
+    if (phase == 2) {
+      QApplication::exit(0);
+      return;
+    }
+    view.setLooping(true);
+    view.play();
+    auto conn = std::make_shared<QMetaObject::Connection>();
+    if (phases[phase].uncapped)
+      *conn = QObject::connect(gl, &QOpenGLWidget::frameSwapped, gl, [gl] { gl->update(); });
+    const long long f0 = gl->framesDrawn();
+    auto clock = std::make_shared<QElapsedTimer>();
+    clock->start();
+    QTimer::singleShot(static_cast<int>(seconds * 1000), gl, [=, &view] {
+      const double elapsed = clock->elapsed() / 1000.0;
+      const double fps = static_cast<double>(gl->framesDrawn() - f0) / elapsed;
+      QObject::disconnect(*conn);
+      std::printf("3D view %dx%d px (device), Mesa/llvmpipe or whatever GL is current: %s: %.1f "
+                  "frames/s over %.1f s\n",
+                  qRound(gl->width() * gl->devicePixelRatioF()),
+                  qRound(gl->height() * gl->devicePixelRatioF()), phases[phase].name, fps, elapsed);
+      std::fflush(stdout);
+      view.pause();
+      (*run)(phase + 1);
+    });
+  };
+  (*run)(0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("rollerrig-view3d");
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription("The 1/5-scale truck on the roller rig in 3D, playing a linear run.");
+  cli.addHelpOption();
+  QCommandLineOption presetOpt("preset", "Built-in parameter set.", "NAME", "vt-1989");
+  QCommandLineOption speedOpt("speed", "Speed, ft/s.", "FT_S", "19.85");
+  QCommandLineOption durationOpt("duration", "Run length, s.", "S", "5");
+  QCommandLineOption exaggerationOpt("exaggeration", "Displacement exaggeration.", "K", "10");
+  QCommandLineOption cameraOpt("camera", "iso, top, front or side.", "NAME", "iso");
+  QCommandLineOption timeOpt("time", "Time to show, s.", "S", "0");
+  QCommandLineOption shotOpt("screenshot", "Save the 3D view as PNG and exit.", "FILE");
+  QCommandLineOption fpsOpt("measure-fps", "Measure and print frames per second.", "S");
+  QCommandLineOption liveOpt("live", "Feed the run in as if it were being computed.");
+  QCommandLineOption sizeOpt("size", "Size of the 3D area, WxH pixels.", "WxH", "1280x800");
+  cli.addOptions({presetOpt, speedOpt, durationOpt, exaggerationOpt, cameraOpt, timeOpt, shotOpt,
+                  fpsOpt, liveOpt, sizeOpt});
+  cli.process(app);
+
+  const auto set = rrw::findPreset(cli.value(presetOpt).toStdString());
+  if (!set) {
+    std::fprintf(stderr, "rollerrig-view3d: unknown preset '%s'\n", qPrintable(cli.value(presetOpt)));
+    return 2;
+  }
+  const auto camera = cameraByName(cli.value(cameraOpt));
+  const QStringList size = cli.value(sizeOpt).split('x');
+  if (!camera || size.size() != 2) {
+    std::fprintf(stderr, "rollerrig-view3d: bad --camera or --size\n");
+    return 2;
+  }
+
+  rrw::LinearRunSettings settings;
+  settings.speed = cli.value(speedOpt).toDouble() * rrw::kMetresPerFoot;
+  settings.duration = cli.value(durationOpt).toDouble();
+  settings.step = 1e-3;
+  settings.initial = rrw::thesisInitialState();
+  std::shared_ptr<const rrw::TimeHistory> run;
+  try {
+    run = std::make_shared<const rrw::TimeHistory>(rrw::linearResponse(set->values, settings));
+  } catch (const rrw::InputError& e) {
+    std::fprintf(stderr, "rollerrig-view3d: %s\n", e.what());
+    return 2;
+  }
+
+  rrw::ui::TruckView view;
+  view.setWindowTitle("Roller rig: truck on the rollers");
+  view.setParameters(set->values);
+  view.setExaggeration(cli.value(exaggerationOpt).toDouble());
+  view.osgWidget()->setFixedSize(size[0].toInt(), size[1].toInt());
+  view.show();
+  view.setCameraPreset(*camera);
+
+  if (cli.isSet(liveOpt)) {
+    // One batch of samples per 40 ms of wall time, one simulated second per wall second.
+    auto* feed = new QTimer(&view);
+    auto next = std::make_shared<std::size_t>(0);
+    QObject::connect(feed, &QTimer::timeout, &view, [&view, run, next, feed, settings] {
+      const std::size_t n = std::min<std::size_t>(40, run->size() - *next);
+      view.appendLive(std::span(run->data() + *next, n), settings.speed);
+      *next += n;
+      if (*next >= run->size()) feed->stop();
+    });
+    feed->start(40);
+  } else {
+    view.setRun(run, settings.speed);
+    view.setTime(cli.value(timeOpt).toDouble());
+  }
+
+  if (cli.isSet(shotOpt)) {
+    const QString file = cli.value(shotOpt);
+    QTimer::singleShot(300, &view, [&view, file] {
+      const bool ok = view.exportImage(file);
+      std::printf("%s %s\n", ok ? "wrote" : "could not write", qPrintable(file));
+      QApplication::exit(ok ? 0 : 1);
+    });
+  } else if (cli.isSet(fpsOpt)) {
+    const double seconds = cli.value(fpsOpt).toDouble();
+    QTimer::singleShot(300, &view, [&view, seconds] { measureFrameRate(view, seconds); });
+  } else if (!cli.isSet(liveOpt)) {
+    view.play();
+  }
+  return QApplication::exec();
+}

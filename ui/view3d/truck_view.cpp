@@ -1,0 +1,417 @@
+#include "view3d/truck_view.hpp"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSlider>
+#include <QStyle>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "rrw/history_interpolation.hpp"
+#include "rrw/presets.hpp"
+#include "rrw/truck_kinematics.hpp"
+#include "view3d/osg_widget.hpp"
+
+namespace rrw::ui {
+namespace {
+
+constexpr double kMinRate = 0.1, kMaxRate = 10.0;
+constexpr double kRates[] = {0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0};
+constexpr int kTickMs = 16;  // playback timer: one frame per display refresh
+
+bool sameRunGrown(const TimeHistory& before, const TimeHistory& after) {
+  if (before.empty() || after.size() < before.size()) return false;
+  return before.front().t == after.front().t && before.front().q == after.front().q;
+}
+
+}  // namespace
+
+struct TruckView::Impl {
+  Parameters params = thesisParameterSet().values;
+  std::unique_ptr<TruckScene> scene = std::make_unique<TruckScene>(params);
+  OsgWidget* osg = nullptr;
+
+  std::shared_ptr<const TimeHistory> run;
+  std::shared_ptr<TimeHistory> live;  // owned, when following with appendLive
+  double speed = 0;
+  double time = 0;
+  double exaggeration = 10;
+  double rate = 1;
+  bool loop = true;
+  WheelIndicatorSource indicators;
+  double metresPerNewton = 1e-3;
+
+  QTimer* timer = nullptr;
+  QElapsedTimer wall;
+
+  QToolButton* play = nullptr;
+  QSlider* slider = nullptr;
+  QLabel* timeLabel = nullptr;
+  QComboBox* rateBox = nullptr;
+  QCheckBox* loopBox = nullptr;
+  QDoubleSpinBox* exaggerationBox = nullptr;
+
+  double start() const { return run ? startTime(*run) : 0.0; }
+  double end() const { return run ? endTime(*run) : 0.0; }
+};
+
+TruckView::TruckView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
+  d_->osg = new OsgWidget(this);
+  d_->osg->setHeadlight(false);  // the scene has its own lights, fixed to the rig
+  d_->osg->setSceneData(d_->scene->root());
+  connect(d_->osg, &OsgWidget::viewportResized, this,
+          [this](int w, int h) { d_->scene->resizeHud(w, h, d_->osg->devicePixelRatioF()); });
+
+  d_->timer = new QTimer(this);
+  d_->timer->setTimerType(Qt::PreciseTimer);
+  d_->timer->setInterval(kTickMs);
+  connect(d_->timer, &QTimer::timeout, this, &TruckView::advance);
+
+  buildControls();
+  resetCamera();
+  refresh();
+  updateControls();
+}
+
+TruckView::~TruckView() = default;
+
+void TruckView::buildControls() {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  layout->addWidget(d_->osg, 1);
+
+  auto* transport = new QHBoxLayout;
+  transport->setContentsMargins(4, 0, 4, 0);
+  d_->play = new QToolButton;
+  d_->play->setCheckable(true);
+  d_->play->setToolTip(tr("Play or pause the run (Space in the 3D view resets the camera)"));
+  connect(d_->play, &QToolButton::toggled, this, &TruckView::setPlaying);
+  d_->slider = new QSlider(Qt::Horizontal);
+  d_->slider->setToolTip(tr("Time in the run"));
+  connect(d_->slider, &QSlider::valueChanged, this,
+          [this](int ms) { applyTime(d_->start() + ms / 1000.0, true); });
+  d_->timeLabel = new QLabel;
+  d_->timeLabel->setMinimumWidth(fontMetrics().horizontalAdvance("00.000 / 00.000 s"));
+  transport->addWidget(d_->play);
+  transport->addWidget(d_->slider, 1);
+  transport->addWidget(d_->timeLabel);
+  layout->addLayout(transport);
+
+  auto* options = new QHBoxLayout;
+  options->setContentsMargins(4, 0, 4, 2);
+  d_->rateBox = new QComboBox;
+  for (double r : kRates) d_->rateBox->addItem(QStringLiteral("%1\u00d7").arg(r), r);
+  d_->rateBox->setCurrentIndex(3);
+  d_->rateBox->setToolTip(tr("Playback rate (run time per wall-clock time)"));
+  connect(d_->rateBox, &QComboBox::activated, this,
+          [this](int i) { setPlaybackRate(d_->rateBox->itemData(i).toDouble()); });
+  d_->loopBox = new QCheckBox(tr("Loop"));
+  d_->loopBox->setChecked(d_->loop);
+  connect(d_->loopBox, &QCheckBox::toggled, this, &TruckView::setLooping);
+  d_->exaggerationBox = new QDoubleSpinBox;
+  d_->exaggerationBox->setRange(1, 500);
+  d_->exaggerationBox->setDecimals(0);
+  d_->exaggerationBox->setPrefix(QStringLiteral("\u00d7"));
+  d_->exaggerationBox->setValue(d_->exaggeration);
+  d_->exaggerationBox->setToolTip(tr("Displacement exaggeration: motions are drawn this many times "
+                                     "larger (they are millimetres)"));
+  connect(d_->exaggerationBox, &QDoubleSpinBox::valueChanged, this, &TruckView::setExaggeration);
+  options->addWidget(new QLabel(tr("Rate")));
+  options->addWidget(d_->rateBox);
+  options->addWidget(d_->loopBox);
+  options->addSpacing(8);
+  options->addWidget(new QLabel(tr("Exaggeration")));
+  options->addWidget(d_->exaggerationBox);
+  options->addSpacing(8);
+  auto addButton = [&](const QString& text, const QString& tip, auto slot) {
+    auto* b = new QToolButton;
+    b->setText(text);
+    b->setToolTip(tip);
+    b->setAutoRaise(true);
+    connect(b, &QToolButton::clicked, this, slot);
+    options->addWidget(b);
+    return b;
+  };
+  addButton(tr("Iso"), tr("Isometric view"), [this] { setCameraPreset(CameraPreset::Isometric); });
+  addButton(tr("Top"), tr("View from above"), [this] { setCameraPreset(CameraPreset::Top); });
+  addButton(tr("Front"), tr("View from ahead of the truck"),
+            [this] { setCameraPreset(CameraPreset::Front); });
+  addButton(tr("Side"), tr("View from the side"), [this] { setCameraPreset(CameraPreset::Side); });
+  addButton(tr("Reset"), tr("Back to the starting view (or double-click the view)"),
+            [this] { resetCamera(); });
+  options->addStretch(1);
+  addButton(tr("PNG\u2026"), tr("Save the view as a PNG image"),
+            [this] { exportImageInteractively(); });
+  addButton(tr("Sequence\u2026"), tr("Save the whole run as numbered PNG frames"),
+            [this] { exportSequenceInteractively(); });
+  layout->addLayout(options);
+}
+
+void TruckView::setParameters(const Parameters& p) {
+  if (p == d_->params) return;
+  d_->params = p;
+  d_->scene->rebuild(p);
+  refresh();
+}
+
+const Parameters& TruckView::parameters() const { return d_->params; }
+
+void TruckView::setRun(std::shared_ptr<const TimeHistory> run, double speed) {
+  const bool grown = d_->run && run && sameRunGrown(*d_->run, *run);
+  const bool wasAtEnd = d_->run && d_->time >= d_->end() - 1e-12;
+  d_->run = std::move(run);
+  d_->live.reset();
+  d_->speed = speed;
+  if (!grown) pause();
+  double t = grown ? d_->time : d_->start();
+  if (grown && wasAtEnd && !isPlaying()) t = d_->end();
+  updateControls();
+  applyTime(t, false);
+  refresh();
+}
+
+void TruckView::appendLive(std::span<const Sample> samples, double speed) {
+  if (!d_->live || d_->run != d_->live) {
+    d_->live = std::make_shared<TimeHistory>();
+    d_->run = d_->live;
+    d_->time = 0;
+  }
+  const bool wasAtEnd = d_->live->empty() || d_->time >= d_->end() - 1e-12;
+  d_->live->insert(d_->live->end(), samples.begin(), samples.end());
+  d_->speed = speed;
+  updateControls();
+  if (wasAtEnd && !isPlaying()) applyTime(d_->end(), false);
+  refresh();
+}
+
+std::shared_ptr<const TimeHistory> TruckView::run() const { return d_->run; }
+double TruckView::time() const { return d_->time; }
+double TruckView::duration() const { return d_->end(); }
+bool TruckView::isPlaying() const { return d_->timer->isActive(); }
+
+void TruckView::setExaggeration(double factor) {
+  factor = std::clamp(factor, 1.0, 500.0);
+  if (factor == d_->exaggeration) return;
+  d_->exaggeration = factor;
+  const QSignalBlocker block(d_->exaggerationBox);
+  d_->exaggerationBox->setValue(factor);
+  refresh();
+}
+
+double TruckView::exaggeration() const { return d_->exaggeration; }
+
+void TruckView::setPlaybackRate(double rate) {
+  d_->rate = std::clamp(rate, kMinRate, kMaxRate);
+  const int i = d_->rateBox->findData(d_->rate);
+  if (i >= 0) d_->rateBox->setCurrentIndex(i);
+  refresh();
+}
+
+double TruckView::playbackRate() const { return d_->rate; }
+
+void TruckView::setLooping(bool loop) {
+  d_->loop = loop;
+  const QSignalBlocker block(d_->loopBox);
+  d_->loopBox->setChecked(loop);
+}
+
+bool TruckView::isLooping() const { return d_->loop; }
+
+void TruckView::setWheelIndicatorSource(WheelIndicatorSource source, double metresPerNewton) {
+  d_->indicators = std::move(source);
+  d_->metresPerNewton = metresPerNewton;
+  if (!d_->indicators) {
+    d_->scene->setFlangeContact({});
+    d_->scene->setLateralForces(std::nullopt, metresPerNewton);
+  }
+  refresh();
+}
+
+void TruckView::setCameraPreset(CameraPreset preset) {
+  const auto b = d_->scene->bounds();
+  // Aim a little behind the truck centre so the restraining bar's stand is in the picture too.
+  const QVector3D centre(-0.12f, 0, static_cast<float>(0.5 * (b.floor_z + b.top_z)));
+  const auto dist = static_cast<float>(4.0 * b.half_length + 0.9);
+  CameraPose pose;
+  switch (preset) {
+    case CameraPreset::Isometric:
+      pose = {centre + dist * QVector3D(0.62f, -0.78f, 0.55f).normalized(), centre, {0, 0, 1}};
+      break;
+    case CameraPreset::Top:
+      pose = {centre + QVector3D(0, 0, dist), centre, {0, 1, 0}};
+      break;
+    case CameraPreset::Front:
+      pose = {centre + QVector3D(dist, 0, 0.08f * dist), centre, {0, 0, 1}};
+      break;
+    case CameraPreset::Side:
+      pose = {centre + QVector3D(0, -dist, 0.08f * dist), centre, {0, 0, 1}};
+      break;
+  }
+  d_->osg->setCameraPose(pose);
+}
+
+void TruckView::resetCamera() {
+  setCameraPreset(CameraPreset::Isometric);
+  d_->osg->setHomePose(d_->osg->cameraPose());
+}
+
+QImage TruckView::renderImage() { return d_->osg->grabFramebuffer(); }
+
+bool TruckView::exportImage(const QString& file) { return renderImage().save(file, "PNG"); }
+
+int TruckView::exportSequence(const QString& directory, double framesPerSecond) {
+  if (!d_->run || d_->run->empty() || framesPerSecond <= 0) return 0;
+  if (!QDir().mkpath(directory)) return 0;
+  pause();
+  const double keep = d_->time;
+  const double t0 = d_->start(), t1 = d_->end();
+  const auto frames = static_cast<int>(std::floor((t1 - t0) * framesPerSecond + 1e-9)) + 1;
+  int written = 0;
+  for (int i = 0; i < frames; ++i) {
+    d_->time = t0 + i / framesPerSecond;
+    refresh();
+    const QString name = QDir(directory).filePath(QStringLiteral("frame_%1.png").arg(i, 5, 10, QChar('0')));
+    if (!renderImage().save(name, "PNG")) break;
+    ++written;
+  }
+  d_->time = keep;
+  refresh();
+  return written;
+}
+
+OsgWidget* TruckView::osgWidget() const { return d_->osg; }
+
+void TruckView::setTime(double t) { applyTime(t, false); }
+
+void TruckView::applyTime(double t, bool fromSlider) {
+  t = std::clamp(t, d_->start(), d_->end());
+  const bool changed = t != d_->time;
+  d_->time = t;
+  if (!fromSlider) {
+    const QSignalBlocker block(d_->slider);
+    d_->slider->setValue(static_cast<int>(std::lround((t - d_->start()) * 1000)));
+  }
+  d_->timeLabel->setText(QStringLiteral("%1 / %2 s").arg(t, 0, 'f', 3).arg(d_->end(), 0, 'f', 3));
+  refresh();
+  if (changed) emit timeChanged(t);
+}
+
+void TruckView::play() { setPlaying(true); }
+void TruckView::pause() { setPlaying(false); }
+
+void TruckView::setPlaying(bool playing) {
+  if (playing && (!d_->run || d_->run->size() < 2)) playing = false;
+  if (playing == isPlaying()) {
+    updateControls();
+    return;
+  }
+  if (playing) {
+    if (d_->time >= d_->end() && !d_->live) applyTime(d_->start(), false);  // replay from the start
+    d_->wall.start();
+    d_->timer->start();
+  } else {
+    d_->timer->stop();
+  }
+  updateControls();
+  refresh();
+  emit playingChanged(playing);
+}
+
+void TruckView::advance() {
+  const double dt = d_->wall.restart() / 1000.0 * d_->rate;
+  double t = d_->time + dt;
+  const double t0 = d_->start(), t1 = d_->end();
+  if (t > t1) {
+    if (d_->live) {
+      t = t1;  // wait at the newest sample for more
+    } else if (d_->loop && t1 > t0) {
+      t = t0 + std::fmod(t - t0, t1 - t0);
+    } else {
+      applyTime(t1, false);
+      pause();
+      return;
+    }
+  }
+  applyTime(t, false);
+}
+
+void TruckView::refresh() {
+  const TimeHistory empty;
+  const TimeHistory& h = d_->run ? *d_->run : empty;
+  const State q = stateAt(h, d_->time);
+  const Parameters& p = d_->params;
+  d_->scene->setPoses(exaggeratedTruckPoses(p, q, d_->exaggeration));
+  d_->scene->setSpin(wheelSpinAngle(p, d_->speed, d_->time), rollerSpinAngle(p, d_->speed, d_->time));
+  if (d_->indicators && d_->run) {
+    const WheelIndicators w = d_->indicators(d_->time, q);
+    d_->scene->setFlangeContact(w.flange_contact);
+    d_->scene->setLateralForces(w.lateral_force, d_->metresPerNewton);
+  }
+  HudStatus s;
+  s.time = d_->time;
+  s.speed = d_->speed;
+  s.exaggeration = d_->exaggeration;
+  s.lateral = q[kX];
+  s.yaw = q[kYaw];
+  s.warp = q[kWarp];
+  s.playback_rate = d_->rate;
+  s.playing = isPlaying();
+  if (!d_->run || d_->run->empty())
+    s.note = "No run loaded: the truck is shown centred.";
+  else if (d_->live)
+    s.note = "Following a run as it is computed.";
+  d_->scene->setHudStatus(s);
+  d_->osg->update();
+}
+
+void TruckView::updateControls() {
+  const bool playing = isPlaying();
+  {
+    const QSignalBlocker block(d_->play);
+    d_->play->setChecked(playing);
+  }
+  d_->play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  d_->play->setEnabled(d_->run && d_->run->size() >= 2);
+  const QSignalBlocker block(d_->slider);
+  d_->slider->setEnabled(d_->run && !d_->run->empty());
+  d_->slider->setRange(0, static_cast<int>(std::lround((d_->end() - d_->start()) * 1000)));
+  d_->slider->setValue(static_cast<int>(std::lround((d_->time - d_->start()) * 1000)));
+  d_->timeLabel->setText(
+      QStringLiteral("%1 / %2 s").arg(d_->time, 0, 'f', 3).arg(d_->end(), 0, 'f', 3));
+}
+
+void TruckView::exportImageInteractively() {
+  const QString file = QFileDialog::getSaveFileName(this, tr("Save the 3D view"), "truck.png",
+                                                    tr("PNG images (*.png)"));
+  if (file.isEmpty()) return;
+  if (!exportImage(file))
+    QMessageBox::warning(this, tr("Save the 3D view"), tr("Could not write %1.").arg(file));
+}
+
+void TruckView::exportSequenceInteractively() {
+  if (!d_->run || d_->run->empty()) {
+    QMessageBox::information(this, tr("Save the run as frames"), tr("There is no run to save."));
+    return;
+  }
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Folder for the PNG frames"));
+  if (dir.isEmpty()) return;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const int n = exportSequence(dir, 25.0);
+  QApplication::restoreOverrideCursor();
+  if (n == 0)
+    QMessageBox::warning(this, tr("Save the run as frames"), tr("Could not write into %1.").arg(dir));
+}
+
+}  // namespace rrw::ui

@@ -1,0 +1,113 @@
+// The 3D view of the truck on the rollers with its playback controls, for a dock or a window.
+//
+// Give it a parameter set and a run (a time history and the speed it was computed at); it plays
+// the run, lets the user scrub, and keeps its time in step with the rest of the workbench through
+// setTime()/timeChanged(). A run that is still being computed can be followed: either call
+// setRun() again with each larger snapshot, or appendLive() with the new samples. Nonlinear runs
+// can colour the wheels in flange contact and draw lateral wheel forces through a
+// WheelIndicatorSource.
+#pragma once
+
+#include <QImage>
+#include <QWidget>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+
+#include "rrw/parameters.hpp"
+#include "rrw/state.hpp"
+#include "view3d/truck_scene.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSlider;
+class QTimer;
+class QToolButton;
+
+namespace rrw::ui {
+
+class OsgWidget;
+
+// What to show on the wheels at a time of the run (wheels 1..4 at index 0..3).
+struct WheelIndicators {
+  PerWheelFlag flange_contact{};
+  std::optional<PerWheel> lateral_force;  // N, +y positive
+};
+using WheelIndicatorSource = std::function<WheelIndicators(double t, const State& q)>;
+
+enum class CameraPreset { Isometric, Top, Front, Side };
+
+class TruckView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit TruckView(QWidget* parent = nullptr);
+  ~TruckView() override;
+
+  // Rebuilds the geometry for new dimensions; the run and the time are kept.
+  void setParameters(const Parameters& p);
+  const Parameters& parameters() const;
+
+  // Shows `run`, computed at `speed` (m/s; it sets how fast wheels and rollers turn). A larger
+  // snapshot of the run being shown keeps the time, or follows the newest sample when the view
+  // was at the end. A null run clears the view.
+  void setRun(std::shared_ptr<const TimeHistory> run, double speed);
+  // Adds samples to the run being followed live (starting one if there is none).
+  void appendLive(std::span<const Sample> samples, double speed);
+  std::shared_ptr<const TimeHistory> run() const;
+
+  double time() const;
+  double duration() const;  // time of the last sample
+  bool isPlaying() const;
+
+  // Displacement exaggeration: x_T, theta_T, theta_w are drawn this many times larger.
+  void setExaggeration(double factor);
+  double exaggeration() const;
+  // Playback rate, clamped to 0.1x-10x.
+  void setPlaybackRate(double rate);
+  double playbackRate() const;
+  void setLooping(bool loop);
+  bool isLooping() const;
+
+  void setWheelIndicatorSource(WheelIndicatorSource source, double metresPerNewton = 1e-3);
+
+  void setCameraPreset(CameraPreset preset);
+  void resetCamera();
+
+  // The view as drawn now, at the widget's device-pixel size.
+  QImage renderImage();
+  bool exportImage(const QString& file);
+  // Writes frame_00000.png, frame_00001.png, ... into `directory`, stepping the run's time by
+  // 1/framesPerSecond from start to end. Returns the number of frames written (0 on failure).
+  int exportSequence(const QString& directory, double framesPerSecond);
+
+  OsgWidget* osgWidget() const;
+
+ public slots:
+  // Moves to time t (clamped to the run); emits timeChanged only if the time changed.
+  void setTime(double t);
+  void play();
+  void pause();
+  void setPlaying(bool playing);
+
+ signals:
+  void timeChanged(double t);
+  void playingChanged(bool playing);
+
+ private:
+  void buildControls();
+  void advance();
+  void refresh();
+  void updateControls();
+  void exportImageInteractively();
+  void exportSequenceInteractively();
+  void applyTime(double t, bool fromSlider);
+
+  struct Impl;
+  std::unique_ptr<Impl> d_;
+};
+
+}  // namespace rrw::ui
