@@ -11,3 +11,19 @@ function(rrw_ui_test name)
 endfunction()
 
 rrw_ui_test(test_main_window test_main_window.cpp)
+
+# GL tests: a QOpenGLWidget cannot run on the offscreen platform (Qt crashes inside), so these
+# leave QT_QPA_PLATFORM alone and need an X server: CI runs ctest under xvfb-run (scripts/setup.sh),
+# where Mesa's llvmpipe renders.
+set(RRW_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0"
+    "RRW_TEST_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
+
+function(rrw_gl_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rrw_ui Qt6::Test rrw_options)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RRW_GL_TEST_ENV}" TIMEOUT 300
+                       LABELS gl)
+endfunction()
+
+rrw_gl_test(test_truck_view test_truck_view.cpp)

@@ -74,7 +74,11 @@ OsgWidget::~OsgWidget() {
 
 void OsgWidget::setSceneData(osg::Node* scene) {
   d_->scene = scene;
-  if (d_->viewer) d_->viewer->setSceneData(scene);
+  if (d_->viewer) {
+    const CameraPose keep = cameraPose();
+    d_->viewer->setSceneData(scene);
+    setCameraPose(keep);
+  }
   update();
 }
 
@@ -149,9 +153,13 @@ void OsgWidget::initializeGL() {
       kFieldOfViewDeg, static_cast<double>(d_->pixelWidth) / d_->pixelHeight, kNear, kFar);
   camera->setClearColor(d_->clear);
   d_->viewer->setLightingMode(d_->headlight ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
+  // Handing the viewer its scene sends the manipulator home; a re-created context must keep the
+  // view the user had.
+  const CameraPose keep = cameraPose();
   d_->viewer->setCameraManipulator(d_->manipulator.get(), false);
   d_->viewer->setSceneData(d_->scene.get());
   d_->viewer->realize();
+  setCameraPose(keep);
   emit viewportResized(d_->pixelWidth, d_->pixelHeight);
 }
 

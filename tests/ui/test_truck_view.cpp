@@ -1,0 +1,346 @@
+// The 3D view rendered for real (Mesa under Xvfb): bodies where the kinematics puts them, in
+// their own colours, moving when the state moves; playback and time synchronisation.
+#include <QDir>
+#include <QSignalSpy>
+#include <QtTest>
+#include <cmath>
+
+#include "rrw/presets.hpp"
+#include "rrw/truck_kinematics.hpp"
+#include "view3d/osg_widget.hpp"
+#include "view3d/truck_view.hpp"
+
+namespace {
+
+using rrw::ui::CameraPreset;
+using rrw::ui::TruckView;
+
+enum class Hue { Yellow, Orange, Blue, LightGrey, Green, Magenta };
+
+const char* hueName(Hue h) {
+  switch (h) {
+    case Hue::Yellow: return "yellow (bolster)";
+    case Hue::Orange: return "orange-red (sideframe)";
+    case Hue::Blue: return "blue (wheel)";
+    case Hue::LightGrey: return "light grey (roller)";
+    case Hue::Green: return "green (restraining bar)";
+    case Hue::Magenta: return "magenta (flange contact)";
+  }
+  return "?";
+}
+
+// Coarse colour classes, loose enough for any lighting angle the top view gives.
+bool is(Hue h, QColor c) {
+  const double r = c.redF(), g = c.greenF(), b = c.blueF();
+  switch (h) {
+    case Hue::Yellow: return r > 0.55 && g > 0.42 && b < 0.30 && r - b > 0.35;
+    case Hue::Orange: return r > 0.45 && r - g > 0.25 && g > b - 0.02 && b < 0.25;
+    case Hue::Blue: return b > 0.25 && b - r > 0.15 && b - g > 0.08;
+    case Hue::LightGrey:
+      return r > 0.40 && std::abs(r - g) < 0.05 && std::abs(b - r) < 0.06;
+    case Hue::Green: return g > 0.3 && g - r > 0.15 && g - b > 0.05;
+    case Hue::Magenta: return r > 0.5 && b > 0.4 && r - g > 0.35 && b - g > 0.3;
+  }
+  return false;
+}
+
+// Share of the pixels of a (2k+1)^2 window around p that have the hue.
+double share(const QImage& img, QPointF p, Hue h, int k = 2) {
+  int hits = 0, total = 0;
+  for (int dy = -k; dy <= k; ++dy)
+    for (int dx = -k; dx <= k; ++dx) {
+      const int x = qRound(p.x()) + dx, y = qRound(p.y()) + dy;
+      if (x < 0 || y < 0 || x >= img.width() || y >= img.height()) continue;
+      ++total;
+      hits += is(h, img.pixelColor(x, y)) ? 1 : 0;
+    }
+  return total ? static_cast<double>(hits) / total : 0.0;
+}
+
+rrw::State state(double x, double yaw, double warp) {
+  rrw::State q = rrw::State::Zero();
+  q[rrw::kX] = x;
+  q[rrw::kYaw] = yaw;
+  q[rrw::kWarp] = warp;
+  return q;
+}
+
+std::shared_ptr<const rrw::TimeHistory> still(const rrw::State& q) {
+  return std::make_shared<const rrw::TimeHistory>(rrw::TimeHistory{{0.0, q}});
+}
+
+std::shared_ptr<const rrw::TimeHistory> ramp(double duration, int n) {
+  auto h = std::make_shared<rrw::TimeHistory>();
+  for (int i = 0; i <= n; ++i) h->push_back({duration * i / n, state(0.001 * i / n, 0, 0)});
+  return h;
+}
+
+QString artifactPath(const QString& name) {
+  const QString dir = qEnvironmentVariable("RRW_TEST_ARTIFACTS", QDir::tempPath());
+  QDir().mkpath(dir);
+  return QDir(dir).filePath(name);
+}
+
+// A world point of a body, given in the body's frame, under a pose.
+QVector3D onBody(const rrw::BodyPose& b, double s, double n, double dz) {
+  const double c = std::cos(b.yaw), sn = std::sin(b.yaw);
+  return QVector3D(static_cast<float>(b.x + s * c - n * sn), static_cast<float>(b.y + s * sn + n * c),
+                   static_cast<float>(b.z + dz));
+}
+
+}  // namespace
+
+class TestTruckView : public QObject {
+  Q_OBJECT
+
+  std::unique_ptr<TruckView> view_;
+  rrw::Parameters p_ = rrw::thesisParameterSet().values;
+  static constexpr double kSpeed = 6.05;
+  static constexpr double kExaggeration = 10;
+
+  QImage render() {
+    QImage img = view_->renderImage().convertToFormat(QImage::Format_RGB32);
+    const qreal dpr = view_->osgWidget()->devicePixelRatioF();
+    // project() speaks logical pixels; compare in those.
+    return dpr == 1.0 ? img : img.scaled(view_->osgWidget()->size());
+  }
+
+  QPointF at(const QVector3D& world) {
+    const auto p = view_->osgWidget()->project(world);
+    if (!p) qFatal("point behind the camera");
+    return *p;
+  }
+
+  // Where each body's colour must be seen from above, for the truck in pose `t`.
+  struct Probe {
+    const char* what;
+    QVector3D point;
+    Hue hue;
+  };
+  std::vector<Probe> probes(const rrw::TruckPoses& t) const {
+    const double a = p_.half_gauge, Ro = p_.wheel_radius;
+    std::vector<Probe> out;
+    out.push_back({"bolster, +y end", onBody(t.bolster, 0, 0.5 * p_.half_sideframe_separation, 0.02), Hue::Yellow});
+    out.push_back({"bolster, -y end", onBody(t.bolster, 0, -0.5 * p_.half_sideframe_separation, 0.02), Hue::Yellow});
+    for (std::size_t i = 0; i < 2; ++i) {
+      out.push_back({"sideframe top chord", onBody(t.sideframes[i], 0.11, 0, 0.053), Hue::Orange});
+      for (double side : {1.0, -1.0})
+        out.push_back({"wheel tread, top", onBody(t.wheelsets[i], 0, side * (a + 0.004), Ro), Hue::Blue});
+    }
+    const auto& bar = t.restraining_bar;
+    out.push_back({"restraining bar", onBody(bar.pose, -0.15, 0, 0.050 + 0.006), Hue::Green});
+    return out;
+  }
+
+  void checkProbes(const QImage& img, const rrw::TruckPoses& t, const char* label) {
+    for (const Probe& pr : probes(t)) {
+      const QPointF px = at(pr.point);
+      const double s = share(img, px, pr.hue);
+      QVERIFY2(s >= 0.5, qPrintable(QStringLiteral("%1: %2 at (%3, %4) should be %5, is %6 (share %7)")
+                                        .arg(label, pr.what)
+                                        .arg(px.x())
+                                        .arg(px.y())
+                                        .arg(hueName(pr.hue))
+                                        .arg(img.pixelColor(px.toPoint()).name())
+                                        .arg(s)));
+    }
+  }
+
+ private slots:
+  void initTestCase() {
+    view_ = std::make_unique<TruckView>();
+    view_->setParameters(p_);
+    view_->setExaggeration(kExaggeration);
+    view_->osgWidget()->setFixedSize(900, 600);
+    view_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+  }
+
+  void centredAndDisplacedStatesShowTheBodiesWhereTheyAre() {
+    view_->setCameraPreset(CameraPreset::Top);
+    view_->setRun(still(rrw::State::Zero()), kSpeed);
+    const QImage centred = render();
+    QVERIFY(centred.save(artifactPath("truck_view_top_centred.png")));
+    const auto poses0 = rrw::truckPoses(p_, rrw::State::Zero());
+    checkProbes(centred, poses0, "centred");
+
+    const rrw::State q = state(0.003, 0.004, 0.006);
+    view_->setRun(still(q), kSpeed);
+    const QImage moved = render();
+    QVERIFY(moved.save(artifactPath("truck_view_top_displaced.png")));
+    const auto poses1 = rrw::exaggeratedTruckPoses(p_, q, kExaggeration);
+    checkProbes(moved, poses1, "displaced");
+
+    // The displaced truck is elsewhere: the leading wheel tread's centred spot shows something
+    // else now, and a good share of the truck's picture changed.
+    const QPointF wheelWas = at(onBody(poses0.wheelsets[0], 0, -(p_.half_gauge + 0.004), p_.wheel_radius));
+    QVERIFY(share(centred, wheelWas, Hue::Blue) >= 0.5);
+    QVERIFY2(share(moved, wheelWas, Hue::Blue) < 0.5, "the leading -y wheel did not move");
+    const QPointF tl = at(QVector3D(static_cast<float>(p_.half_wheelbase + 0.1), static_cast<float>(p_.half_gauge + 0.04), 0.3f));
+    const QPointF br = at(QVector3D(static_cast<float>(-p_.half_wheelbase - 0.1), static_cast<float>(-p_.half_gauge - 0.04), 0.3f));
+    const QRect truck = QRectF(tl, br).normalized().toRect();
+    int changed = 0, total = 0;
+    for (int y = truck.top(); y <= truck.bottom(); ++y)
+      for (int x = truck.left(); x <= truck.right(); ++x, ++total)
+        if (centred.pixel(x, y) != moved.pixel(x, y)) ++changed;
+    QVERIFY2(changed > total / 20, qPrintable(QStringLiteral("%1 of %2 pixels changed").arg(changed).arg(total)));
+    // Fixed parts of the rig stay put: the foot of the restraining bar's stand.
+    const float tableZ = static_cast<float>(-p_.roller_radius - 0.05 + 0.012);
+    const QPointF post = at(QVector3D(static_cast<float>(-rrw::kRestrainingBarLength) + 0.05f, 0.05f, tableZ));
+    QCOMPARE(centred.pixel(post.toPoint()), moved.pixel(post.toPoint()));
+
+    // The rollers, seen from the side: their outer faces below the shafts, beside the bearings.
+    view_->setCameraPreset(CameraPreset::Side);
+    const QImage side = render();
+    QVERIFY(side.save(artifactPath("truck_view_side_displaced.png")));
+    for (double x : {p_.half_wheelbase + 0.07, -p_.half_wheelbase - 0.07}) {
+      const QPointF px = at(QVector3D(static_cast<float>(x), static_cast<float>(-p_.half_gauge - 0.019), -0.09f));
+      QVERIFY2(share(side, px, Hue::LightGrey) >= 0.5,
+               qPrintable(QStringLiteral("roller face at (%1, %2) is %3").arg(px.x()).arg(px.y())
+                              .arg(side.pixelColor(px.toPoint()).name())));
+    }
+
+    // Pictures for people: the same two states in the isometric view.
+    view_->setCameraPreset(CameraPreset::Isometric);
+    view_->setRun(still(rrw::State::Zero()), kSpeed);
+    QVERIFY(render().save(artifactPath("truck_view_iso_centred.png")));
+    view_->setRun(still(q), kSpeed);
+    QVERIFY(render().save(artifactPath("truck_view_iso_displaced.png")));
+  }
+
+  void flangeContactColoursTheWheel() {
+    view_->setCameraPreset(CameraPreset::Top);
+    view_->setRun(still(rrw::State::Zero()), kSpeed);
+    view_->setWheelIndicatorSource([](double, const rrw::State&) {
+      rrw::ui::WheelIndicators w;
+      w.flange_contact = {true, false, false, false};  // wheel 1: leading, +y
+      w.lateral_force = rrw::ui::PerWheel{-120, 0, 0, 60};
+      return w;
+    });
+    const QImage img = render();
+    QVERIFY(img.save(artifactPath("truck_view_top_flange_contact.png")));
+    const auto t = rrw::truckPoses(p_, rrw::State::Zero());
+    const double a = p_.half_gauge, Ro = p_.wheel_radius;
+    QVERIFY(share(img, at(onBody(t.wheelsets[0], 0, a + 0.004, Ro)), Hue::Magenta) >= 0.5);
+    QVERIFY(share(img, at(onBody(t.wheelsets[0], 0, -a - 0.004, Ro)), Hue::Blue) >= 0.5);
+    view_->setCameraPreset(CameraPreset::Isometric);
+    QVERIFY(render().save(artifactPath("truck_view_iso_flange_contact.png")));
+    view_->setWheelIndicatorSource({});
+    view_->setCameraPreset(CameraPreset::Top);
+    QVERIFY(share(render(), at(onBody(t.wheelsets[0], 0, a + 0.004, Ro)), Hue::Blue) >= 0.5);
+  }
+
+  void parameterChangeRebuildsTheGeometry() {
+    view_->setCameraPreset(CameraPreset::Top);
+    view_->setRun(still(rrw::State::Zero()), kSpeed);
+    rrw::Parameters wide = p_;
+    wide.half_gauge = p_.half_gauge + 0.04;
+    view_->setParameters(wide);
+    const QImage img = render();
+    const QVector3D newWheel(static_cast<float>(p_.half_wheelbase), static_cast<float>(wide.half_gauge + 0.004),
+                             static_cast<float>(wide.roller_radius + wide.wheel_radius));
+    QVERIFY(share(img, at(newWheel), Hue::Blue) >= 0.5);
+    view_->setParameters(p_);
+  }
+
+  void timeSyncsBothWaysWithoutEchoes() {
+    view_->setRun(ramp(2.0, 200), kSpeed);
+    QSignalSpy spy(view_.get(), &TruckView::timeChanged);
+    view_->setTime(0.5);
+    QCOMPARE(spy.count(), 1);
+    QCOMPARE(spy.at(0).at(0).toDouble(), 0.5);
+    view_->setTime(0.5);  // the cursor echoing our own signal back: no new signal
+    QCOMPARE(spy.count(), 1);
+    view_->setTime(5.0);  // clamped to the run
+    QCOMPARE(view_->time(), 2.0);
+    view_->setPlaybackRate(50);
+    QCOMPARE(view_->playbackRate(), 10.0);
+    view_->setPlaybackRate(0.01);
+    QCOMPARE(view_->playbackRate(), 0.1);
+  }
+
+  void playsAtTheRequestedRateAndLoops() {
+    view_->setRun(ramp(2.0, 200), kSpeed);
+    view_->setTime(0.0);
+    view_->setPlaybackRate(2.0);
+    view_->setLooping(false);
+    QSignalSpy spy(view_.get(), &TruckView::timeChanged);
+    QElapsedTimer clock;
+    clock.start();
+    view_->play();
+    QVERIFY(view_->isPlaying());
+    QTest::qWait(300);
+    const double t = view_->time();
+    const double wall = clock.elapsed() / 1000.0;
+    view_->pause();
+    QVERIFY(spy.count() >= 1);  // how many ticks fit depends on how long frames take here
+    // Two seconds of run per second of wall time, give or take the timer's slack.
+    QVERIFY2(t > 0.25 * 2 && t <= 2.0 * wall + 1e-6, qPrintable(QString::number(t)));
+    // Without looping, playback stops at the end.
+    view_->setPlaybackRate(10.0);
+    view_->play();
+    QTRY_VERIFY_WITH_TIMEOUT(!view_->isPlaying(), 2000);
+    QCOMPARE(view_->time(), 2.0);
+    view_->setLooping(true);
+    view_->setPlaybackRate(1.0);
+  }
+
+  void followsAGrowingRun() {
+    auto full = ramp(1.0, 100);
+    auto part = std::make_shared<const rrw::TimeHistory>(full->begin(), full->begin() + 40);
+    view_->setRun(part, kSpeed);
+    view_->setTime(1.0);  // at the end (0.39)
+    QCOMPARE(view_->time(), 0.39);
+    view_->setRun(full, kSpeed);  // the same run, grown: the view follows its end
+    QCOMPARE(view_->time(), 1.0);
+    view_->setTime(0.2);
+    auto more = ramp(1.0, 100);
+    view_->setRun(more, kSpeed);  // equal-start run again but scrubbed back: the time stays
+    QCOMPARE(view_->time(), 0.2);
+
+    view_->setRun(nullptr, kSpeed);
+    const auto samples = ramp(1.0, 100);
+    view_->appendLive(std::span(samples->data(), 10), kSpeed);
+    QCOMPARE(view_->time(), 0.09);
+    view_->appendLive(std::span(samples->data() + 10, 20), kSpeed);
+    QCOMPARE(view_->time(), 0.29);
+    QCOMPARE(view_->run()->size(), std::size_t{30});
+  }
+
+  void exportsAnImageAndASequence() {
+    view_->setRun(ramp(0.2, 20), kSpeed);
+    const QString png = artifactPath("truck_view_export.png");
+    QVERIFY(view_->exportImage(png));
+    QCOMPARE(QImage(png).size(), view_->osgWidget()->size() * view_->osgWidget()->devicePixelRatioF());
+    const QString dir = artifactPath("truck_view_sequence");
+    QDir(dir).removeRecursively();
+    QCOMPARE(view_->exportSequence(dir, 25.0), 6);  // 0, 0.04, ..., 0.2 s
+    QVERIFY(QFile::exists(QDir(dir).filePath("frame_00005.png")));
+    QVERIFY(QImage(QDir(dir).filePath("frame_00000.png")) != QImage(QDir(dir).filePath("frame_00005.png")));
+  }
+
+  void survivesANewGlContext() {
+    // Floating a dock moves the GL widget to another top-level window: Qt destroys the context
+    // and initialises a new one. The scene must come back whole.
+    view_->setCameraPreset(CameraPreset::Top);
+    view_->setRun(still(rrw::State::Zero()), kSpeed);
+    QWidget other;
+    other.resize(1000, 700);
+    view_->setParent(&other);
+    other.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&other));
+    view_->show();
+    const QImage img = render();
+    QVERIFY(img.save(artifactPath("truck_view_after_new_context.png")));
+    checkProbes(img, rrw::truckPoses(p_, rrw::State::Zero()), "after a new context");
+    view_->setParent(nullptr);
+    view_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+    checkProbes(render(), rrw::truckPoses(p_, rrw::State::Zero()), "back in its own window");
+  }
+
+  void cleanupTestCase() { view_.reset(); }
+};
+
+QTEST_MAIN(TestTruckView)
+#include "test_truck_view.moc"
