@@ -11,6 +11,7 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include "rrw/linear_response.hpp"
@@ -52,16 +53,21 @@ void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
     if (phases[phase].uncapped)
       *conn = QObject::connect(gl, &QOpenGLWidget::frameSwapped, gl, [gl] { gl->update(); });
     const long long f0 = gl->framesDrawn();
+    const std::clock_t cpu0 = std::clock();
     auto clock = std::make_shared<QElapsedTimer>();
     clock->start();
     QTimer::singleShot(static_cast<int>(seconds * 1000), gl, [=, &view] {
       const double elapsed = clock->elapsed() / 1000.0;
-      const double fps = static_cast<double>(gl->framesDrawn() - f0) / elapsed;
+      const auto frames = static_cast<double>(gl->framesDrawn() - f0);
+      // CPU time of all threads (llvmpipe rasterises on its own threads): what a frame costs,
+      // whatever else the machine is doing.
+      const double cpuMs = 1e3 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / frames;
       QObject::disconnect(*conn);
-      std::printf("3D view %dx%d px (device), Mesa/llvmpipe or whatever GL is current: %s: %.1f "
-                  "frames/s over %.1f s\n",
+      std::printf("3D view %dx%d px: %s: %.1f frames/s over %.1f s, %.1f ms CPU per frame "
+                  "(all threads)\n",
                   qRound(gl->width() * gl->devicePixelRatioF()),
-                  qRound(gl->height() * gl->devicePixelRatioF()), phases[phase].name, fps, elapsed);
+                  qRound(gl->height() * gl->devicePixelRatioF()), phases[phase].name,
+                  frames / elapsed, elapsed, cpuMs);
       std::fflush(stdout);
       view.pause();
       (*run)(phase + 1);

@@ -30,7 +30,9 @@ constexpr float kRollerDiscHalf = 0.018f;
 constexpr float kShaftRadius = 0.020f;
 constexpr float kSideframeWidth = 0.022f;
 constexpr float kBarHeight = 0.050f;
-constexpr int kSegments = 72;
+// Facets around the axis: enough that a 330-mm roller's outline reads round at full screen,
+// few enough that Mesa's software renderer keeps up (vertices are lit per vertex).
+constexpr int kSegments = 56;
 
 float f(double v) { return static_cast<float>(v); }
 
@@ -138,8 +140,8 @@ osg::ref_ptr<osg::Geode> roller(const Parameters& p, int side) {
       {-kHeadHalfWidth, R - kHeadDepth},
       {-kHeadHalfWidth, crown(crownHalf) - 0.0016f},
   };
-  for (int k = 0; k <= 12; ++k) {
-    const float u = -crownHalf + 2 * crownHalf * static_cast<float>(k) / 12;
+  for (int k = 0; k <= 6; ++k) {
+    const float u = -crownHalf + 2 * crownHalf * static_cast<float>(k) / 6;
     u_r.push_back({u, crown(u)});
   }
   for (const Vec2& v : std::vector<Vec2>{{kHeadHalfWidth, crown(crownHalf) - 0.0016f},
@@ -151,7 +153,7 @@ osg::ref_ptr<osg::Geode> roller(const Parameters& p, int side) {
     u_r.push_back(v);
   std::vector<Vec2> profile;
   for (const Vec2& v : u_r) profile.push_back({a + v.x(), v.y()});
-  return geodeOf(shapes::lathe(sided(profile, side), 2 * kSegments),
+  return geodeOf(shapes::lathe(sided(profile, side), 80),
                  materialState(palette().roller, 90, 0.8f));
 }
 

@@ -104,6 +104,7 @@ void TruckHud::resize(int width, int height, double scale) {
   height_ = std::max(1, height);
   scale_ = scale > 0 ? scale : 1.0;
   camera_->setProjectionMatrixAsOrtho2D(0, width_, 0, height_);
+  statusRight_ = 0;
   layout();
 }
 
@@ -120,6 +121,7 @@ void TruckHud::setStatus(const HudStatus& s) {
                           s.lateral * 1e3, s.yaw * 1e3, s.warp * 1e3),
                    osgText::String::ENCODING_UTF8);
   note_->setText(s.note, osgText::String::ENCODING_UTF8);
+  showContact_ = s.wheel_indicators;
   layout();
 }
 
@@ -133,7 +135,9 @@ void TruckHud::setForceScale(std::optional<double> metresPerNewton) {
 
 void TruckHud::layout() {
   const auto px = [this](double v) { return static_cast<float>(v * scale_); };
-  for (const auto& [t, base] : sized_) t->setCharacterSize(px(base));
+  // Resizing a text re-lays out its glyphs: only on a change of scale, not every frame.
+  for (const auto& [t, base] : sized_)
+    if (t->getCharacterHeight() != px(base)) t->setCharacterSize(px(base));
 
   // Status block, top left.
   const float left = px(14), pad = px(9);
@@ -155,8 +159,8 @@ void TruckHud::layout() {
   const float statusBottom = y - pad + px(4);
   const float statusTop = static_cast<float>(height_) - px(14);
 
-  // Legend, bottom left: a swatch per body.
-  const std::size_t n = legend_.size() - (forceScale_ ? 0 : 1);
+  // Legend, bottom left: a swatch per body, then the indicator entries when they are in use.
+  const std::size_t n = legend_.size() - (forceScale_ ? 0 : 1) - (showContact_ ? 0 : 1);
   const float line = px(19), sw = px(13);
   float ly = px(14) + pad + static_cast<float>(n - 1) * line;
   float legendRight = left;
@@ -164,7 +168,8 @@ void TruckHud::layout() {
   entries.push_back({"", bodies::palette().force});
   std::vector<std::pair<float, osg::Vec4>> swatches;
   for (std::size_t i = 0; i < legend_.size(); ++i) {
-    const bool shown = i < n;
+    const bool isContact = i + 2 == legend_.size(), isForce = i + 1 == legend_.size();
+    const bool shown = (!isContact || showContact_) && (!isForce || forceScale_);
     legend_[i]->setNodeMask(shown ? ~0u : 0u);
     if (!shown) continue;
     legend_[i]->setPosition({left + pad + sw + px(8), ly + px(1), 0});
@@ -173,6 +178,14 @@ void TruckHud::layout() {
     ly -= line;
   }
 
+  // The status panel only grows (until the next resize), so changing digits do not make it
+  // twitch; the geometry is rebuilt only when a panel changed size.
+  statusRight_ = std::max(statusRight_, right + pad);
+  const std::vector<float> key = {statusBottom, statusTop, statusRight_, legendRight,
+                                  static_cast<float>(n)};
+  if (key == panelKey_) return;
+  panelKey_ = key;
+  right = statusRight_ - pad;
   panels_->removeDrawables(0, panels_->getNumDrawables());
   osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
   g->setVertexArray(new osg::Vec3Array);

@@ -37,7 +37,10 @@ class TruckHud {
   // Every text with its size in logical pixels.
   std::vector<std::pair<osg::ref_ptr<osgText::Text>, float>> sized_;
   std::optional<double> forceScale_;
+  bool showContact_ = false;
   int width_ = 640, height_ = 480;
+  float statusRight_ = 0;
+  std::vector<float> panelKey_;
   double scale_ = 1;
 };
 

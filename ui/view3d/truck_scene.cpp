@@ -74,23 +74,22 @@ struct TruckScene::Impl {
   }
 
   void setUpLighting() {
-    // Fixed to the rig: a key light from above and in front of the +y side, a softer fill from
-    // the other side, a faint light from below so undersides are not black.
+    // Fixed to the rig: a key light from above, in front and on the -y side (where the default
+    // camera is), and a softer fill from the other side; ambient light keeps undersides readable.
     world->addChild(directionalLight(0, {0.45f, -0.55f, 1.0f}, 0.72f, 0.30f, 0.6f));
-    world->addChild(directionalLight(1, {-0.6f, 0.8f, 0.35f}, 0.32f, 0.0f, 0.1f));
-    world->addChild(directionalLight(2, {0.1f, 0.2f, -1.0f}, 0.15f, 0.0f, 0.0f));
+    world->addChild(directionalLight(1, {-0.6f, 0.8f, 0.35f}, 0.34f, 0.0f, 0.1f));
     osg::StateSet* s = world->getOrCreateStateSet();
     // The viewer runs without its headlight, and then leaves GL_LIGHTING to the scene.
     s->setMode(GL_LIGHTING, osg::StateAttribute::ON);
-    for (int i = 0; i < 3; ++i) s->setMode(GL_LIGHT0 + static_cast<unsigned>(i), osg::StateAttribute::ON);
+    for (int i = 0; i < 2; ++i) s->setMode(GL_LIGHT0 + static_cast<unsigned>(i), osg::StateAttribute::ON);
     ref_ptr<osg::LightModel> model = new osg::LightModel;
-    model->setAmbientIntensity({0.18f, 0.18f, 0.20f, 1});
-    model->setLocalViewer(true);
+    model->setAmbientIntensity({0.24f, 0.24f, 0.26f, 1});
+    model->setLocalViewer(false);
     s->setAttributeAndModes(model);
   }
 
   void build() {
-    world->removeChildren(3, world->getNumChildren() - 3);  // keep the three lights
+    world->removeChildren(2, world->getNumChildren() - 2);  // keep the two lights
     const Parameters& p = params;
     const auto& pal = bodies::palette();
     wheelNormal = bodies::materialState(pal.wheel, 40, 0.5f);
@@ -192,9 +191,13 @@ struct TruckScene::Impl {
           continue;
         }
         arrow->setNodeMask(~0u);
-        // From the contact patch, along the force; a pushing-inwards force points to the centre.
+        // Drawn pushing on the wheel: the tip just beside the tread at the contact, the tail
+        // out on the side the force comes from, so the arrow is not hidden inside the wheel.
+        const double dir = force < 0 ? -1.0 : 1.0;
+        const double tipY = side * a - dir * 0.018;
+        const double tailY = tipY - dir * length;
         const double turn = force < 0 ? std::numbers::pi : 0.0;
-        arrow->setMatrix(Matrix::rotate(turn, osg::Z_AXIS) * Matrix::translate(0, side * a, -R + 0.004));
+        arrow->setMatrix(Matrix::rotate(turn, osg::Z_AXIS) * Matrix::translate(0, tailY, -R + 0.012));
         const double head = std::min(kArrowHead, 0.5 * length);
         wheelsets[i].arrowShaft[s]->setMatrix(Matrix::scale(1, std::max(length - head, 1e-4), 1));
         wheelsets[i].arrowHead[s]->setMatrix(Matrix::scale(head / kArrowHead, head / kArrowHead,

@@ -36,6 +36,7 @@ struct HudStatus {
   double playback_rate = 1;
   bool playing = false;
   std::string note;  // e.g. "live" or "no run loaded"
+  bool wheel_indicators = false;  // the legend explains the flange-contact colour
 };
 
 class TruckScene {
@@ -59,7 +60,7 @@ class TruckScene {
   // Colours the wheels marked true (flange contact).
   void setFlangeContact(const PerWheelFlag& contact);
   // Lateral force on each wheel from its roller, N (+y positive), drawn as an arrow of
-  // `metresPerNewton` length per newton at the contact point; nothing hides the arrows.
+  // `metresPerNewton` length per newton pushing on the wheel at its contact; nothing hides them.
   void setLateralForces(const std::optional<PerWheel>& forces, double metresPerNewton);
 
   void setHudStatus(const HudStatus& status);

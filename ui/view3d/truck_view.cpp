@@ -242,12 +242,12 @@ void TruckView::setWheelIndicatorSource(WheelIndicatorSource source, double metr
 void TruckView::setCameraPreset(CameraPreset preset) {
   const auto b = d_->scene->bounds();
   // Aim a little behind the truck centre so the restraining bar's stand is in the picture too.
-  const QVector3D centre(-0.12f, 0, static_cast<float>(0.5 * (b.floor_z + b.top_z)));
-  const auto dist = static_cast<float>(4.0 * b.half_length + 0.9);
+  const QVector3D centre(-0.10f, 0, static_cast<float>(0.5 * (b.floor_z + b.top_z)));
+  const auto dist = static_cast<float>(3.6 * b.half_length + 0.8);
   CameraPose pose;
   switch (preset) {
     case CameraPreset::Isometric:
-      pose = {centre + dist * QVector3D(0.62f, -0.78f, 0.55f).normalized(), centre, {0, 0, 1}};
+      pose = {centre + dist * QVector3D(0.62f, -0.80f, 0.72f).normalized(), centre, {0, 0, 1}};
       break;
     case CameraPreset::Top:
       pose = {centre + QVector3D(0, 0, dist), centre, {0, 1, 0}};
@@ -368,6 +368,7 @@ void TruckView::refresh() {
   s.warp = q[kWarp];
   s.playback_rate = d_->rate;
   s.playing = isPlaying();
+  s.wheel_indicators = static_cast<bool>(d_->indicators);
   if (!d_->run || d_->run->empty())
     s.note = "No run loaded: the truck is shown centred.";
   else if (d_->live)
