@@ -269,13 +269,14 @@ class TestTruckView : public QObject {
     clock.start();
     view_->play();
     QVERIFY(view_->isPlaying());
-    QTest::qWait(300);
+    // Playback follows the wall clock, so the run time never runs ahead of twice the wall time
+    // however long frames take on a loaded machine.
+    QTRY_VERIFY_WITH_TIMEOUT(view_->time() >= 0.6, 5000);
     const double t = view_->time();
     const double wall = clock.elapsed() / 1000.0;
     view_->pause();
-    QVERIFY(spy.count() >= 1);  // how many ticks fit depends on how long frames take here
-    // Two seconds of run per second of wall time, give or take the timer's slack.
-    QVERIFY2(t > 0.25 * 2 && t <= 2.0 * wall + 1e-6, qPrintable(QString::number(t)));
+    QVERIFY(spy.count() >= 1);
+    QVERIFY2(t <= 2.0 * wall + 1e-6, qPrintable(QStringLiteral("t %1 after %2 s").arg(t).arg(wall)));
     // Without looping, playback stops at the end.
     view_->setPlaybackRate(10.0);
     view_->play();

@@ -273,12 +273,13 @@ osg::ref_ptr<osg::Group> rig(const Parameters& p) {
 
   // Direction of travel: the truck runs towards +x while the roller tops move towards -x.
   osg::ref_ptr<osg::Geometry> arrow = new osg::Geometry;
-  const float y0 = -(a + 0.23f), z = table + 0.0012f;
+  // On the table ahead of the leading rollerset, along the centreline.
+  const float x0 = f(p.half_wheelbase + p.roller_radius) + 0.07f, z = table + 0.0012f;
+  const float x1 = x0 + 0.17f, x2 = x1 + 0.06f, w = 0.009f;
   osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
-  for (const Vec3& q : {Vec3(-0.12f, y0 - 0.008f, z), Vec3(0.10f, y0 - 0.008f, z),
-                        Vec3(0.10f, y0 + 0.008f, z), Vec3(-0.12f, y0 - 0.008f, z),
-                        Vec3(0.10f, y0 + 0.008f, z), Vec3(-0.12f, y0 + 0.008f, z),
-                        Vec3(0.10f, y0 - 0.025f, z), Vec3(0.16f, y0, z), Vec3(0.10f, y0 + 0.025f, z)})
+  for (const Vec3& q : {Vec3(x0, -w, z), Vec3(x1, -w, z), Vec3(x1, w, z), Vec3(x0, -w, z),
+                        Vec3(x1, w, z), Vec3(x0, w, z), Vec3(x1, -2.8f * w, z), Vec3(x2, 0, z),
+                        Vec3(x1, 2.8f * w, z)})
     v->push_back(q);
   arrow->setVertexArray(v);
   osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array;
@@ -291,7 +292,7 @@ osg::ref_ptr<osg::Group> rig(const Parameters& p) {
   label->setCharacterSize(0.028f);
   label->setAxisAlignment(osgText::Text::XY_PLANE);
   label->setAlignment(osgText::Text::CENTER_TOP);
-  label->setPosition({0.02f, y0 - 0.035f, z});
+  label->setPosition({(x0 + x2) / 2, -0.04f, z});
   label->setColor(palette().stand);
   label->setText("direction of travel");
   osg::ref_ptr<osg::Geode> marking = new osg::Geode;

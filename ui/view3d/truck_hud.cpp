@@ -139,7 +139,7 @@ void TruckHud::layout() {
   for (const auto& [t, base] : sized_)
     if (t->getCharacterHeight() != px(base)) t->setCharacterSize(px(base));
 
-  // Status block, top left.
+  // Status block, measured from the left edge first.
   const float left = px(14), pad = px(9);
   float y = static_cast<float>(height_) - px(14) - pad;
   float right = left;
@@ -181,16 +181,22 @@ void TruckHud::layout() {
   // The status panel only grows (until the next resize), so changing digits do not make it
   // twitch; the geometry is rebuilt only when a panel changed size.
   statusRight_ = std::max(statusRight_, right + pad);
-  const std::vector<float> key = {statusBottom, statusTop, statusRight_, legendRight,
-                                  static_cast<float>(n)};
+  // The status block sits top right, clear of the rig's stand at the back left of the default
+  // view: shift the texts laid out from `left` so the panel ends a margin from the right edge.
+  const float shift = static_cast<float>(width_) - px(14) - statusRight_;
+  for (auto* t : {title_.get(), status_.get(), exaggeration_.get(), values_.get(), note_.get()}) {
+    const osg::Vec3 at = t->getPosition();
+    t->setPosition({left + pad + shift, at.y(), 0});
+  }
+  const std::vector<float> key = {static_cast<float>(width_), statusBottom, statusTop,
+                                  statusRight_, legendRight, static_cast<float>(n)};
   if (key == panelKey_) return;
   panelKey_ = key;
-  right = statusRight_ - pad;
   panels_->removeDrawables(0, panels_->getNumDrawables());
   osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
   g->setVertexArray(new osg::Vec3Array);
   g->setColorArray(new osg::Vec4Array, osg::Array::BIND_PER_VERTEX);
-  addQuad(g.get(), left, statusBottom, right + pad, statusTop, kPanel);
+  addQuad(g.get(), left + shift, statusBottom, statusRight_ + shift, statusTop, kPanel);
   addQuad(g.get(), left, px(14), legendRight + pad,
           px(14) + 2 * pad + static_cast<float>(n) * line - px(6), kPanel);
   for (const auto& [sy, colour] : swatches) {

@@ -242,8 +242,8 @@ void TruckView::setWheelIndicatorSource(WheelIndicatorSource source, double metr
 void TruckView::setCameraPreset(CameraPreset preset) {
   const auto b = d_->scene->bounds();
   // Aim a little behind the truck centre so the restraining bar's stand is in the picture too.
-  const QVector3D centre(-0.10f, 0, static_cast<float>(0.5 * (b.floor_z + b.top_z)));
-  const auto dist = static_cast<float>(3.6 * b.half_length + 0.8);
+  const QVector3D centre(-0.03f, 0, static_cast<float>(0.5 * (b.floor_z + b.top_z)));
+  const auto dist = static_cast<float>(3.8 * b.half_length + 0.85);
   CameraPose pose;
   switch (preset) {
     case CameraPreset::Isometric:
