@@ -63,11 +63,12 @@ void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
       // whatever else the machine is doing.
       const double cpuMs = 1e3 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / frames;
       QObject::disconnect(*conn);
-      std::printf("3D view %dx%d px: %s: %.1f frames/s over %.1f s, %.1f ms CPU per frame "
-                  "(all threads)\n",
-                  qRound(gl->width() * gl->devicePixelRatioF()),
-                  qRound(gl->height() * gl->devicePixelRatioF()), phases[phase].name,
-                  frames / elapsed, elapsed, cpuMs);
+      std::printf(
+          "3D view %dx%d px: %s: %.1f frames/s over %.1f s, %.1f ms CPU per frame "
+          "(all threads)\n",
+          qRound(gl->width() * gl->devicePixelRatioF()),
+          qRound(gl->height() * gl->devicePixelRatioF()), phases[phase].name, frames / elapsed,
+          elapsed, cpuMs);
       std::fflush(stdout);
       view.pause();
       (*run)(phase + 1);
@@ -83,7 +84,8 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("rollerrig-view3d");
 
   QCommandLineParser cli;
-  cli.setApplicationDescription("The 1/5-scale truck on the roller rig in 3D, playing a linear run.");
+  cli.setApplicationDescription(
+      "The 1/5-scale truck on the roller rig in 3D, playing a linear run.");
   cli.addHelpOption();
   QCommandLineOption presetOpt("preset", "Built-in parameter set.", "NAME", "vt-1989");
   QCommandLineOption speedOpt("speed", "Speed, ft/s.", "FT_S", "19.85");
@@ -101,7 +103,8 @@ int main(int argc, char** argv) {
 
   const auto set = rrw::findPreset(cli.value(presetOpt).toStdString());
   if (!set) {
-    std::fprintf(stderr, "rollerrig-view3d: unknown preset '%s'\n", qPrintable(cli.value(presetOpt)));
+    std::fprintf(stderr, "rollerrig-view3d: unknown preset '%s'\n",
+                 qPrintable(cli.value(presetOpt)));
     return 2;
   }
   const auto camera = cameraByName(cli.value(cameraOpt));

@@ -60,8 +60,8 @@ State displaced(double x, double yaw, double warp) {
 
 TEST(TruckKinematics, KineticEnergyOfTheBodiesIsTheModelsMassMatrix) {
   // Each generalised rate alone gives a diagonal entry of M; pairs give the couplings.
-  const State cases[] = {rates(0.1, 0, 0),  rates(0, 0.3, 0),     rates(0, 0, 0.3),
-                         rates(0, 0.2, 0.5), rates(0, 0.4, -0.4),  rates(0.05, -0.2, 0.7),
+  const State cases[] = {rates(0.1, 0, 0),      rates(0, 0.3, 0),    rates(0, 0, 0.3),
+                         rates(0, 0.2, 0.5),    rates(0, 0.4, -0.4), rates(0.05, -0.2, 0.7),
                          rates(-0.3, 1.1, -0.2)};
   for (const State& q : cases) {
     const double expected = modelKineticEnergy(params(), q);
@@ -157,8 +157,8 @@ TEST(TruckKinematics, TruckYawTurnsEverythingRigidlyAboutTheCentre) {
                     x + b.x * std::sin(yaw) + b.y * std::cos(yaw), b.z, b.yaw + yaw};
   };
   for (std::size_t i = 0; i < 2; ++i) {
-    for (const auto& [moved, centred] : {std::pair{t.wheelsets[i], c.wheelsets[i]},
-                                         std::pair{t.sideframes[i], c.sideframes[i]}}) {
+    for (const auto& [moved, centred] :
+         {std::pair{t.wheelsets[i], c.wheelsets[i]}, std::pair{t.sideframes[i], c.sideframes[i]}}) {
       const BodyPose r = rotated(centred);
       EXPECT_NEAR(moved.x, r.x, 1e-15);
       EXPECT_NEAR(moved.y, r.y, 1e-15);

@@ -19,12 +19,18 @@ enum class Hue { Yellow, Orange, Blue, LightGrey, Green, Magenta };
 
 const char* hueName(Hue h) {
   switch (h) {
-    case Hue::Yellow: return "yellow (bolster)";
-    case Hue::Orange: return "orange-red (sideframe)";
-    case Hue::Blue: return "blue (wheel)";
-    case Hue::LightGrey: return "light grey (roller)";
-    case Hue::Green: return "green (restraining bar)";
-    case Hue::Magenta: return "magenta (flange contact)";
+    case Hue::Yellow:
+      return "yellow (bolster)";
+    case Hue::Orange:
+      return "orange-red (sideframe)";
+    case Hue::Blue:
+      return "blue (wheel)";
+    case Hue::LightGrey:
+      return "light grey (roller)";
+    case Hue::Green:
+      return "green (restraining bar)";
+    case Hue::Magenta:
+      return "magenta (flange contact)";
   }
   return "?";
 }
@@ -33,13 +39,18 @@ const char* hueName(Hue h) {
 bool is(Hue h, QColor c) {
   const double r = c.redF(), g = c.greenF(), b = c.blueF();
   switch (h) {
-    case Hue::Yellow: return r > 0.55 && g > 0.42 && b < 0.30 && r - b > 0.35;
-    case Hue::Orange: return r > 0.45 && r - g > 0.25 && g > b - 0.02 && b < 0.25;
-    case Hue::Blue: return b > 0.25 && b - r > 0.15 && b - g > 0.08;
+    case Hue::Yellow:
+      return r > 0.55 && g > 0.42 && b < 0.30 && r - b > 0.35;
+    case Hue::Orange:
+      return r > 0.45 && r - g > 0.25 && g > b - 0.02 && b < 0.25;
+    case Hue::Blue:
+      return b > 0.25 && b - r > 0.15 && b - g > 0.08;
     case Hue::LightGrey:
       return r > 0.40 && std::abs(r - g) < 0.05 && std::abs(b - r) < 0.06;
-    case Hue::Green: return g > 0.3 && g - r > 0.15 && g - b > 0.05;
-    case Hue::Magenta: return r > 0.5 && b > 0.4 && r - g > 0.35 && b - g > 0.3;
+    case Hue::Green:
+      return g > 0.3 && g - r > 0.15 && g - b > 0.05;
+    case Hue::Magenta:
+      return r > 0.5 && b > 0.4 && r - g > 0.35 && b - g > 0.3;
   }
   return false;
 }
@@ -84,8 +95,8 @@ QString artifactPath(const QString& name) {
 // A world point of a body, given in the body's frame, under a pose.
 QVector3D onBody(const rrw::BodyPose& b, double s, double n, double dz) {
   const double c = std::cos(b.yaw), sn = std::sin(b.yaw);
-  return QVector3D(static_cast<float>(b.x + s * c - n * sn), static_cast<float>(b.y + s * sn + n * c),
-                   static_cast<float>(b.z + dz));
+  return QVector3D(static_cast<float>(b.x + s * c - n * sn),
+                   static_cast<float>(b.y + s * sn + n * c), static_cast<float>(b.z + dz));
 }
 
 }  // namespace
@@ -120,12 +131,15 @@ class TestTruckView : public QObject {
   std::vector<Probe> probes(const rrw::TruckPoses& t) const {
     const double a = p_.half_gauge, Ro = p_.wheel_radius;
     std::vector<Probe> out;
-    out.push_back({"bolster, +y end", onBody(t.bolster, 0, 0.5 * p_.half_sideframe_separation, 0.02), Hue::Yellow});
-    out.push_back({"bolster, -y end", onBody(t.bolster, 0, -0.5 * p_.half_sideframe_separation, 0.02), Hue::Yellow});
+    out.push_back({"bolster, +y end",
+                   onBody(t.bolster, 0, 0.5 * p_.half_sideframe_separation, 0.02), Hue::Yellow});
+    out.push_back({"bolster, -y end",
+                   onBody(t.bolster, 0, -0.5 * p_.half_sideframe_separation, 0.02), Hue::Yellow});
     for (std::size_t i = 0; i < 2; ++i) {
       out.push_back({"sideframe top chord", onBody(t.sideframes[i], 0.11, 0, 0.053), Hue::Orange});
       for (double side : {1.0, -1.0})
-        out.push_back({"wheel tread, top", onBody(t.wheelsets[i], 0, side * (a + 0.004), Ro), Hue::Blue});
+        out.push_back(
+            {"wheel tread, top", onBody(t.wheelsets[i], 0, side * (a + 0.004), Ro), Hue::Blue});
     }
     const auto& bar = t.restraining_bar;
     out.push_back({"restraining bar", onBody(bar.pose, -0.15, 0, 0.050 + 0.006), Hue::Green});
@@ -136,13 +150,14 @@ class TestTruckView : public QObject {
     for (const Probe& pr : probes(t)) {
       const QPointF px = at(pr.point);
       const double s = share(img, px, pr.hue);
-      QVERIFY2(s >= 0.5, qPrintable(QStringLiteral("%1: %2 at (%3, %4) should be %5, is %6 (share %7)")
-                                        .arg(label, pr.what)
-                                        .arg(px.x())
-                                        .arg(px.y())
-                                        .arg(hueName(pr.hue))
-                                        .arg(img.pixelColor(px.toPoint()).name())
-                                        .arg(s)));
+      QVERIFY2(s >= 0.5,
+               qPrintable(QStringLiteral("%1: %2 at (%3, %4) should be %5, is %6 (share %7)")
+                              .arg(label, pr.what)
+                              .arg(px.x())
+                              .arg(px.y())
+                              .arg(hueName(pr.hue))
+                              .arg(img.pixelColor(px.toPoint()).name())
+                              .arg(s)));
     }
   }
 
@@ -173,20 +188,25 @@ class TestTruckView : public QObject {
 
     // The displaced truck is elsewhere: the leading wheel tread's centred spot shows something
     // else now, and a good share of the truck's picture changed.
-    const QPointF wheelWas = at(onBody(poses0.wheelsets[0], 0, -(p_.half_gauge + 0.004), p_.wheel_radius));
+    const QPointF wheelWas =
+        at(onBody(poses0.wheelsets[0], 0, -(p_.half_gauge + 0.004), p_.wheel_radius));
     QVERIFY(share(centred, wheelWas, Hue::Blue) >= 0.5);
     QVERIFY2(share(moved, wheelWas, Hue::Blue) < 0.5, "the leading -y wheel did not move");
-    const QPointF tl = at(QVector3D(static_cast<float>(p_.half_wheelbase + 0.1), static_cast<float>(p_.half_gauge + 0.04), 0.3f));
-    const QPointF br = at(QVector3D(static_cast<float>(-p_.half_wheelbase - 0.1), static_cast<float>(-p_.half_gauge - 0.04), 0.3f));
+    const QPointF tl = at(QVector3D(static_cast<float>(p_.half_wheelbase + 0.1),
+                                    static_cast<float>(p_.half_gauge + 0.04), 0.3f));
+    const QPointF br = at(QVector3D(static_cast<float>(-p_.half_wheelbase - 0.1),
+                                    static_cast<float>(-p_.half_gauge - 0.04), 0.3f));
     const QRect truck = QRectF(tl, br).normalized().toRect();
     int changed = 0, total = 0;
     for (int y = truck.top(); y <= truck.bottom(); ++y)
       for (int x = truck.left(); x <= truck.right(); ++x, ++total)
         if (centred.pixel(x, y) != moved.pixel(x, y)) ++changed;
-    QVERIFY2(changed > total / 20, qPrintable(QStringLiteral("%1 of %2 pixels changed").arg(changed).arg(total)));
+    QVERIFY2(changed > total / 20,
+             qPrintable(QStringLiteral("%1 of %2 pixels changed").arg(changed).arg(total)));
     // Fixed parts of the rig stay put: the foot of the restraining bar's stand.
     const float tableZ = static_cast<float>(-p_.roller_radius - 0.05 + 0.012);
-    const QPointF post = at(QVector3D(static_cast<float>(-rrw::kRestrainingBarLength) + 0.05f, 0.05f, tableZ));
+    const QPointF post =
+        at(QVector3D(static_cast<float>(-rrw::kRestrainingBarLength) + 0.05f, 0.05f, tableZ));
     QCOMPARE(centred.pixel(post.toPoint()), moved.pixel(post.toPoint()));
 
     // The rollers, seen from the side: their outer faces below the shafts, beside the bearings.
@@ -194,9 +214,12 @@ class TestTruckView : public QObject {
     const QImage side = render();
     QVERIFY(side.save(artifactPath("truck_view_side_displaced.png")));
     for (double x : {p_.half_wheelbase + 0.07, -p_.half_wheelbase - 0.07}) {
-      const QPointF px = at(QVector3D(static_cast<float>(x), static_cast<float>(-p_.half_gauge - 0.019), -0.09f));
+      const QPointF px =
+          at(QVector3D(static_cast<float>(x), static_cast<float>(-p_.half_gauge - 0.019), -0.09f));
       QVERIFY2(share(side, px, Hue::LightGrey) >= 0.5,
-               qPrintable(QStringLiteral("roller face at (%1, %2) is %3").arg(px.x()).arg(px.y())
+               qPrintable(QStringLiteral("roller face at (%1, %2) is %3")
+                              .arg(px.x())
+                              .arg(px.y())
                               .arg(side.pixelColor(px.toPoint()).name())));
     }
 
@@ -237,7 +260,8 @@ class TestTruckView : public QObject {
     wide.half_gauge = p_.half_gauge + 0.04;
     view_->setParameters(wide);
     const QImage img = render();
-    const QVector3D newWheel(static_cast<float>(p_.half_wheelbase), static_cast<float>(wide.half_gauge + 0.004),
+    const QVector3D newWheel(static_cast<float>(p_.half_wheelbase),
+                             static_cast<float>(wide.half_gauge + 0.004),
                              static_cast<float>(wide.roller_radius + wide.wheel_radius));
     QVERIFY(share(img, at(newWheel), Hue::Blue) >= 0.5);
     view_->setParameters(p_);
@@ -276,7 +300,8 @@ class TestTruckView : public QObject {
     const double wall = clock.elapsed() / 1000.0;
     view_->pause();
     QVERIFY(spy.count() >= 1);
-    QVERIFY2(t <= 2.0 * wall + 1e-6, qPrintable(QStringLiteral("t %1 after %2 s").arg(t).arg(wall)));
+    QVERIFY2(t <= 2.0 * wall + 1e-6,
+             qPrintable(QStringLiteral("t %1 after %2 s").arg(t).arg(wall)));
     // Without looping, playback stops at the end.
     view_->setPlaybackRate(10.0);
     view_->play();
@@ -312,12 +337,14 @@ class TestTruckView : public QObject {
     view_->setRun(ramp(0.2, 20), kSpeed);
     const QString png = artifactPath("truck_view_export.png");
     QVERIFY(view_->exportImage(png));
-    QCOMPARE(QImage(png).size(), view_->osgWidget()->size() * view_->osgWidget()->devicePixelRatioF());
+    QCOMPARE(QImage(png).size(),
+             view_->osgWidget()->size() * view_->osgWidget()->devicePixelRatioF());
     const QString dir = artifactPath("truck_view_sequence");
     QDir(dir).removeRecursively();
     QCOMPARE(view_->exportSequence(dir, 25.0), 6);  // 0, 0.04, ..., 0.2 s
     QVERIFY(QFile::exists(QDir(dir).filePath("frame_00005.png")));
-    QVERIFY(QImage(QDir(dir).filePath("frame_00000.png")) != QImage(QDir(dir).filePath("frame_00005.png")));
+    QVERIFY(QImage(QDir(dir).filePath("frame_00000.png")) !=
+            QImage(QDir(dir).filePath("frame_00005.png")));
   }
 
   void survivesANewGlContext() {

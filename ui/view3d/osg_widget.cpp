@@ -27,10 +27,14 @@ QVector3D toQt(const osg::Vec3d& v) {
 
 int osgButton(Qt::MouseButton b) {
   switch (b) {
-    case Qt::LeftButton: return 1;
-    case Qt::MiddleButton: return 2;
-    case Qt::RightButton: return 3;
-    default: return 0;
+    case Qt::LeftButton:
+      return 1;
+    case Qt::MiddleButton:
+      return 2;
+    case Qt::RightButton:
+      return 3;
+    default:
+      return 0;
   }
 }
 

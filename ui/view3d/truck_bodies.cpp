@@ -5,6 +5,7 @@
 #include <osg/Geometry>
 #include <osg/StateSet>
 #include <osgText/Text>
+#include <span>
 #include <vector>
 
 #include "rrw/truck_kinematics.hpp"
@@ -18,10 +19,10 @@ using osg::Vec3;
 
 // 1/5 of the AAR wheel: 5 11/16-in rim, tape line 2 3/4 in from the back of the flange, 1-in
 // flange; axle 1/5 of a 6 1/2-in wheel seat, enlarged a little so it reads at a distance.
-constexpr float kRimBack = -0.0140f;   // back of the rim (flange side), from the tape line
-constexpr float kRimFront = 0.0144f;   // front face of the rim
+constexpr float kRimBack = -0.0140f;  // back of the rim (flange side), from the tape line
+constexpr float kRimFront = 0.0144f;  // front face of the rim
 constexpr float kFlangeHeight = 0.0058f;
-constexpr float kRimInner = 0.068f;    // radius where the rim meets the web
+constexpr float kRimInner = 0.068f;  // radius where the rim meets the web
 constexpr float kAxleRadius = 0.012f;
 // 1/5 of a 132 RE head (3 in wide, 1.7 in deep) on a roller disc.
 constexpr float kHeadHalfWidth = 0.0078f;
@@ -44,12 +45,22 @@ std::vector<Vec2> sided(std::vector<Vec2> profile, int side) {
   return out;
 }
 
-osg::ref_ptr<osg::Geode> geodeOf(const osg::ref_ptr<osg::Drawable>& d,
-                                 const osg::ref_ptr<osg::StateSet>& s) {
-  osg::ref_ptr<osg::Geode> g = new osg::Geode;
-  g->addDrawable(d);
+osg::ref_ptr<osg::Geode> geodeOf(const shapes::Mesh& mesh, const osg::ref_ptr<osg::StateSet>& s) {
+  osg::ref_ptr<osg::Geode> g = shapes::geode(mesh);
   g->setStateSet(s);
   return g;
+}
+
+shapes::Mesh latheMesh(std::span<const Vec2> profile, int segments) {
+  shapes::Mesh m;
+  m.lathe(profile, segments);
+  return m;
+}
+
+shapes::Mesh rodMesh(const Vec3& from, const Vec3& to, float r) {
+  shapes::Mesh m;
+  m.rod(from, to, r);
+  return m;
 }
 
 }  // namespace
@@ -106,26 +117,23 @@ osg::ref_ptr<osg::Geode> wheel(const Parameters& p, int side) {
   std::vector<Vec2> profile;
   for (const Vec2& v : u_r) profile.push_back({a + v.x(), v.y()});
   const auto& pal = palette();
-  return geodeOf(shapes::lathe(sided(profile, side), kSegments),
-                 materialState(pal.wheel, 40, 0.5f));
+  return geodeOf(latheMesh(sided(profile, side), kSegments), materialState(pal.wheel, 40, 0.5f));
 }
 
 osg::ref_ptr<osg::Geode> axle(const Parameters& p) {
   const float a = f(p.half_gauge);
-  return geodeOf(shapes::rod({0, -a - 0.022f, 0}, {0, a + 0.022f, 0}, kAxleRadius),
+  return geodeOf(rodMesh({0, -a - 0.022f, 0}, {0, a + 0.022f, 0}, kAxleRadius),
                  materialState(palette().axle, 60, 0.6f));
 }
 
 osg::ref_ptr<osg::Geode> wheelMarks(const Parameters& p) {
   const float a = f(p.half_gauge), R = f(p.wheel_radius);
-  osg::ref_ptr<osg::Geode> g = new osg::Geode;
+  shapes::Mesh gMesh;
   for (int side : {1, -1}) {
     const float y = side * (a + kRimFront + 0.0008f);
-    g->addDrawable(shapes::box({0, y, (0.030f + R - 0.004f) / 2},
-                               {0.0032f, 0.0008f, (R - 0.004f - 0.030f) / 2}));
+    gMesh.box({0, y, (0.030f + R - 0.004f) / 2}, {0.0032f, 0.0008f, (R - 0.004f - 0.030f) / 2});
   }
-  g->setStateSet(materialState(palette().marks, 10, 0.1f));
-  return g;
+  return geodeOf(gMesh, materialState(palette().marks, 10, 0.1f));
 }
 
 osg::ref_ptr<osg::Geode> roller(const Parameters& p, int side) {
@@ -133,12 +141,9 @@ osg::ref_ptr<osg::Geode> roller(const Parameters& p, int side) {
   const float crownHalf = kHeadHalfWidth - 0.0016f;  // the rest is the rounded gauge corner
   auto crown = [&](float u) { return R - (Rc - std::sqrt(Rc * Rc - u * u)); };
   std::vector<Vec2> u_r = {
-      {-0.030f, kShaftRadius},
-      {-0.030f, 0.046f},
-      {-kRollerDiscHalf, 0.052f},
-      {-kRollerDiscHalf, R - kHeadDepth},
-      {-kHeadHalfWidth, R - kHeadDepth},
-      {-kHeadHalfWidth, crown(crownHalf) - 0.0016f},
+      {-0.030f, kShaftRadius},           {-0.030f, 0.046f},
+      {-kRollerDiscHalf, 0.052f},        {-kRollerDiscHalf, R - kHeadDepth},
+      {-kHeadHalfWidth, R - kHeadDepth}, {-kHeadHalfWidth, crown(crownHalf) - 0.0016f},
   };
   for (int k = 0; k <= 6; ++k) {
     const float u = -crownHalf + 2 * crownHalf * static_cast<float>(k) / 6;
@@ -153,52 +158,51 @@ osg::ref_ptr<osg::Geode> roller(const Parameters& p, int side) {
     u_r.push_back(v);
   std::vector<Vec2> profile;
   for (const Vec2& v : u_r) profile.push_back({a + v.x(), v.y()});
-  return geodeOf(shapes::lathe(sided(profile, side), 80),
-                 materialState(palette().roller, 90, 0.8f));
+  return geodeOf(latheMesh(sided(profile, side), 80), materialState(palette().roller, 90, 0.8f));
 }
 
 osg::ref_ptr<osg::Geode> rollerShaft(const Parameters& p) {
   const float a = f(p.half_gauge);
-  return geodeOf(shapes::rod({0, -a - 0.13f, 0}, {0, a + 0.13f, 0}, kShaftRadius),
+  return geodeOf(rodMesh({0, -a - 0.13f, 0}, {0, a + 0.13f, 0}, kShaftRadius),
                  materialState(palette().shaft, 60, 0.6f));
 }
 
 osg::ref_ptr<osg::Geode> rollerMarks(const Parameters& p) {
   const float a = f(p.half_gauge), R = f(p.roller_radius);
-  osg::ref_ptr<osg::Geode> g = new osg::Geode;
+  shapes::Mesh gMesh;
   const float r0 = 0.055f, r1 = R - kHeadDepth - 0.004f;
   for (int side : {1, -1}) {
     const float y = side * (a + kRollerDiscHalf + 0.0008f);
-    g->addDrawable(shapes::box({0, y, (r0 + r1) / 2}, {0.005f, 0.0008f, (r1 - r0) / 2}));
+    gMesh.box({0, y, (r0 + r1) / 2}, {0.005f, 0.0008f, (r1 - r0) / 2});
   }
-  g->setStateSet(materialState(palette().marks, 10, 0.1f));
-  return g;
+  return geodeOf(gMesh, materialState(palette().marks, 10, 0.1f));
 }
 
 osg::ref_ptr<osg::Group> sideframe(const Parameters& p) {
   const float L = f(p.half_wheelbase), w = kSideframeWidth;
   const Vec3 across(0, 1, 0);
-  osg::ref_ptr<osg::Geode> frame = new osg::Geode;
+  shapes::Mesh frameMesh;
   for (float s : {1.0f, -1.0f}) {
-    frame->addDrawable(shapes::box({s * L, 0, 0.006f}, {0.028f, w / 2, 0.030f}));  // pedestal
-    frame->addDrawable(shapes::rod({s * L, -0.017f, 0}, {s * L, 0.017f, 0}, 0.021f));
-    frame->addDrawable(  // tension member, from the pedestal down to under the bolster opening
-        shapes::beam({s * (L - 0.022f), 0, -0.016f}, {s * 0.056f, 0, -0.080f}, w, 0.018f, across));
-    frame->addDrawable(  // column of the bolster opening
-        shapes::beam({s * 0.050f, 0, -0.090f}, {s * 0.050f, 0, 0.052f}, w, 0.014f, across));
-    frame->addDrawable(  // diagonal strut between pedestal top and column foot
-        shapes::beam({s * (L - 0.030f), 0, 0.034f}, {s * 0.058f, 0, -0.050f}, w * 0.8f, 0.010f,
-                     across));
+    frameMesh.box({s * L, 0, 0.006f}, {0.028f, w / 2, 0.030f});  // pedestal
+    frameMesh.rod({s * L, -0.017f, 0}, {s * L, 0.017f, 0}, 0.021f);
+    // tension member, from the pedestal down to under the bolster opening
+    frameMesh.beam({s * (L - 0.022f), 0, -0.016f}, {s * 0.056f, 0, -0.080f}, w, 0.018f, across);
+    // column of the bolster opening
+    frameMesh.beam({s * 0.050f, 0, -0.090f}, {s * 0.050f, 0, 0.052f}, w, 0.014f, across);
+    // diagonal strut between pedestal top and column foot
+    frameMesh.beam({s * (L - 0.030f), 0, 0.034f}, {s * 0.058f, 0, -0.050f}, w * 0.8f, 0.010f,
+                   across);
   }
   // Compression member along the top, and the bottom of the spring seat.
-  frame->addDrawable(shapes::beam({-L - 0.028f, 0, 0.044f}, {L + 0.028f, 0, 0.044f}, w, 0.018f,
-                                  across));
-  frame->addDrawable(shapes::beam({-0.058f, 0, -0.080f}, {0.058f, 0, -0.080f}, w, 0.020f, across));
+  frameMesh.beam({-L - 0.028f, 0, 0.044f}, {L + 0.028f, 0, 0.044f}, w, 0.018f, across);
+  frameMesh.beam({-0.058f, 0, -0.080f}, {0.058f, 0, -0.080f}, w, 0.020f, across);
+  osg::ref_ptr<osg::Geode> frame = shapes::geode(frameMesh);
   frame->setStateSet(materialState(palette().sideframe, 25, 0.25f));
 
-  osg::ref_ptr<osg::Geode> springs = new osg::Geode;
+  shapes::Mesh springsMesh;
   for (float x : {-0.020f, 0.0f, 0.020f})
-    springs->addDrawable(shapes::rod({x, 0, -0.070f}, {x, 0, -0.032f}, 0.0085f));
+    springsMesh.rod({x, 0, -0.070f}, {x, 0, -0.032f}, 0.0085f);
+  osg::ref_ptr<osg::Geode> springs = shapes::geode(springsMesh);
   springs->setStateSet(materialState(palette().spring, 30, 0.3f));
 
   osg::ref_ptr<osg::Group> g = new osg::Group;
@@ -209,19 +213,19 @@ osg::ref_ptr<osg::Group> sideframe(const Parameters& p) {
 
 osg::ref_ptr<osg::Group> bolster(const Parameters& p) {
   const float d = f(p.half_sideframe_separation);
-  osg::ref_ptr<osg::Geode> beam = new osg::Geode;
-  beam->addDrawable(shapes::box({0, 0, -0.005f}, {0.030f, d + 0.030f, 0.027f}));
+  shapes::Mesh beamMesh;
+  beamMesh.box({0, 0, -0.005f}, {0.030f, d + 0.030f, 0.027f});
   // The bolster deepens in the middle, like the fish-belly of a full-size one.
-  beam->addDrawable(shapes::beam({0, -d + 0.02f, -0.032f}, {0, 0, -0.048f}, 0.060f, 0.014f,
-                                 Vec3(1, 0, 0)));
-  beam->addDrawable(shapes::beam({0, 0, -0.048f}, {0, d - 0.02f, -0.032f}, 0.060f, 0.014f,
-                                 Vec3(1, 0, 0)));
-  beam->addDrawable(shapes::rod({0, 0, 0.022f}, {0, 0, 0.030f}, 0.024f));  // centre plate
+  beamMesh.beam({0, -d + 0.02f, -0.032f}, {0, 0, -0.048f}, 0.060f, 0.014f, Vec3(1, 0, 0));
+  beamMesh.beam({0, 0, -0.048f}, {0, d - 0.02f, -0.032f}, 0.060f, 0.014f, Vec3(1, 0, 0));
+  beamMesh.rod({0, 0, 0.022f}, {0, 0, 0.030f}, 0.024f);  // centre plate
+  osg::ref_ptr<osg::Geode> beam = shapes::geode(beamMesh);
   beam->setStateSet(materialState(palette().bolster, 25, 0.25f));
 
-  osg::ref_ptr<osg::Geode> lug = new osg::Geode;
-  lug->addDrawable(shapes::box({0, 0, (0.030f + kBarHeight) / 2}, {0.010f, 0.012f,
-                                                                   (kBarHeight - 0.030f) / 2 + 0.008f}));
+  shapes::Mesh lugMesh;
+  lugMesh.box({0, 0, (0.030f + kBarHeight) / 2},
+              {0.010f, 0.012f, (kBarHeight - 0.030f) / 2 + 0.008f});
+  osg::ref_ptr<osg::Geode> lug = shapes::geode(lugMesh);
   lug->setStateSet(materialState(palette().stand, 30, 0.3f));
 
   osg::ref_ptr<osg::Group> g = new osg::Group;
@@ -234,12 +238,11 @@ double barHeightAboveAxle() { return static_cast<double>(kBarHeight); }
 
 osg::ref_ptr<osg::Geode> restrainingBar() {
   const float half = f(kRestrainingBarLength / 2);
-  osg::ref_ptr<osg::Geode> g = new osg::Geode;
-  g->addDrawable(shapes::rod({-half + 0.012f, 0, 0}, {half - 0.012f, 0, 0}, 0.0065f));
+  shapes::Mesh gMesh;
+  gMesh.rod({-half + 0.012f, 0, 0}, {half - 0.012f, 0, 0}, 0.0065f);
   for (float s : {-1.0f, 1.0f})  // rod ends (clevises) at the stand pin and the bolster lug
-    g->addDrawable(shapes::box({s * (half - 0.012f), 0, 0}, {0.014f, 0.011f, 0.011f}));
-  g->setStateSet(materialState(palette().bar, 30, 0.3f));
-  return g;
+    gMesh.box({s * (half - 0.012f), 0, 0}, {0.014f, 0.011f, 0.011f});
+  return geodeOf(gMesh, materialState(palette().bar, 30, 0.3f));
 }
 
 double tableHeight(const Parameters& p) { return -p.roller_radius - 0.050; }
@@ -251,23 +254,24 @@ osg::ref_ptr<osg::Group> rig(const Parameters& p) {
   const float halfX = 1.1f, halfY = 0.55f;
   osg::ref_ptr<osg::Group> g = new osg::Group;
 
-  osg::ref_ptr<osg::Geode> top = new osg::Geode;
-  top->addDrawable(shapes::box({0, 0, table - 0.015f}, {halfX, halfY, 0.015f}));
+  shapes::Mesh topMesh;
+  topMesh.box({0, 0, table - 0.015f}, {halfX, halfY, 0.015f});
+  osg::ref_ptr<osg::Geode> top = shapes::geode(topMesh);
   top->setStateSet(materialState(palette().table, 5, 0.05f));
   g->addChild(top);
   g->addChild(shapes::floorGrid(halfX, halfY, table + 0.0006f, 0.05f, 10));
 
-  osg::ref_ptr<osg::Geode> steel = new osg::Geode;
+  shapes::Mesh steelMesh;
   for (double x : rollerShaftPositions(p)) {
     for (float s : {1.0f, -1.0f}) {
       const float y = s * (a + 0.090f);
-      steel->addDrawable(shapes::box({f(x), y, (table + 0.032f) / 2},
-                                     {0.032f, 0.020f, (0.032f - table) / 2}));
+      steelMesh.box({f(x), y, (table + 0.032f) / 2}, {0.032f, 0.020f, (0.032f - table) / 2});
     }
   }
   // The stand post the restraining bar is pinned to, beyond the trailing rollerset.
-  steel->addDrawable(shapes::box({barX, 0, (table + barZ) / 2}, {0.020f, 0.020f, (barZ - table) / 2}));
-  steel->addDrawable(shapes::box({barX, 0, table + 0.006f}, {0.070f, 0.070f, 0.006f}));
+  steelMesh.box({barX, 0, (table + barZ) / 2}, {0.020f, 0.020f, (barZ - table) / 2});
+  steelMesh.box({barX, 0, table + 0.006f}, {0.070f, 0.070f, 0.006f});
+  osg::ref_ptr<osg::Geode> steel = shapes::geode(steelMesh);
   steel->setStateSet(materialState(palette().stand, 30, 0.3f));
   g->addChild(steel);
 
@@ -277,9 +281,9 @@ osg::ref_ptr<osg::Group> rig(const Parameters& p) {
   const float x0 = f(p.half_wheelbase + p.roller_radius) + 0.07f, z = table + 0.0012f;
   const float x1 = x0 + 0.17f, x2 = x1 + 0.06f, w = 0.009f;
   osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
-  for (const Vec3& q : {Vec3(x0, -w, z), Vec3(x1, -w, z), Vec3(x1, w, z), Vec3(x0, -w, z),
-                        Vec3(x1, w, z), Vec3(x0, w, z), Vec3(x1, -2.8f * w, z), Vec3(x2, 0, z),
-                        Vec3(x1, 2.8f * w, z)})
+  for (const Vec3& q :
+       {Vec3(x0, -w, z), Vec3(x1, -w, z), Vec3(x1, w, z), Vec3(x0, -w, z), Vec3(x1, w, z),
+        Vec3(x0, w, z), Vec3(x1, -2.8f * w, z), Vec3(x2, 0, z), Vec3(x1, 2.8f * w, z)})
     v->push_back(q);
   arrow->setVertexArray(v);
   osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array;

@@ -24,8 +24,7 @@ struct Palette {
 };
 const Palette& palette();
 
-osg::ref_ptr<osg::StateSet> materialState(const osg::Vec4& colour, float shininess,
-                                          float specular);
+osg::ref_ptr<osg::StateSet> materialState(const osg::Vec4& colour, float shininess, float specular);
 
 // Wheelset frame: origin at the axle centre. One wheel (side +1 or -1), coned tread with the
 // flange inboard; the axle; white marks on the outer faces that make the rotation visible.

@@ -26,9 +26,9 @@ struct LegendEntry {
 
 std::vector<LegendEntry> legendEntries() {
   const auto& p = bodies::palette();
-  return {{"Rollers (the rails)", p.roller},   {"Wheelsets", p.wheel},
-          {"Sideframes", p.sideframe},         {"Bolster", p.bolster},
-          {"Restraining bar", p.bar},          {"Wheel in flange contact", p.contact}};
+  return {{"Rollers (the rails)", p.roller}, {"Wheelsets", p.wheel},
+          {"Sideframes", p.sideframe},       {"Bolster", p.bolster},
+          {"Restraining bar", p.bar},        {"Wheel in flange contact", p.contact}};
 }
 
 [[gnu::format(printf, 1, 2)]] std::string format(const char* fmt, ...) {
@@ -44,8 +44,8 @@ void addQuad(osg::Geometry* g, float x0, float y0, float x1, float y1, const osg
   auto* v = static_cast<osg::Vec3Array*>(g->getVertexArray());
   auto* col = static_cast<osg::Vec4Array*>(g->getColorArray());
   const auto first = static_cast<GLint>(v->size());
-  for (const osg::Vec3& p : {osg::Vec3(x0, y0, 0), osg::Vec3(x1, y0, 0), osg::Vec3(x1, y1, 0),
-                             osg::Vec3(x0, y1, 0)}) {
+  for (const osg::Vec3& p :
+       {osg::Vec3(x0, y0, 0), osg::Vec3(x1, y0, 0), osg::Vec3(x1, y1, 0), osg::Vec3(x0, y1, 0)}) {
     v->push_back(p);
     col->push_back(c);
   }
@@ -110,8 +110,8 @@ void TruckHud::resize(int width, int height, double scale) {
 
 void TruckHud::setStatus(const HudStatus& s) {
   const double fps = s.speed / kMetresPerFoot;
-  status_->setText(format("t = %.3f s     V = %.2f ft/s (%.2f m/s)     %s %.1f\xc3\x97", s.time, fps,
-                          s.speed, s.playing ? "playing" : "paused", s.playback_rate),
+  status_->setText(format("t = %.3f s     V = %.2f ft/s (%.2f m/s)     %s %.1f\xc3\x97", s.time,
+                          fps, s.speed, s.playing ? "playing" : "paused", s.playback_rate),
                    osgText::String::ENCODING_UTF8);
   exaggeration_->setText(
       format("Displacements drawn \xc3\x97%g (true values below)", s.exaggeration),
@@ -188,8 +188,9 @@ void TruckHud::layout() {
     const osg::Vec3 at = t->getPosition();
     t->setPosition({left + pad + shift, at.y(), 0});
   }
-  const std::vector<float> key = {static_cast<float>(width_), statusBottom, statusTop,
-                                  statusRight_, legendRight, static_cast<float>(n)};
+  const std::vector<float> key = {
+      static_cast<float>(width_), statusBottom, statusTop, statusRight_, legendRight,
+      static_cast<float>(n)};
   if (key == panelKey_) return;
   panelKey_ = key;
   panels_->removeDrawables(0, panels_->getNumDrawables());

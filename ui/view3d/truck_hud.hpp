@@ -3,11 +3,11 @@
 // camera in window pixels, drawn after the scene.
 #pragma once
 
+#include <optional>
 #include <osg/Camera>
 #include <osg/Geode>
 #include <osg/ref_ptr>
 #include <osgText/Text>
-#include <optional>
 #include <utility>
 #include <vector>
 

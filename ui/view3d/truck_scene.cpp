@@ -81,7 +81,8 @@ struct TruckScene::Impl {
     osg::StateSet* s = world->getOrCreateStateSet();
     // The viewer runs without its headlight, and then leaves GL_LIGHTING to the scene.
     s->setMode(GL_LIGHTING, osg::StateAttribute::ON);
-    for (int i = 0; i < 2; ++i) s->setMode(GL_LIGHT0 + static_cast<unsigned>(i), osg::StateAttribute::ON);
+    for (int i = 0; i < 2; ++i)
+      s->setMode(GL_LIGHT0 + static_cast<unsigned>(i), osg::StateAttribute::ON);
     ref_ptr<osg::LightModel> model = new osg::LightModel;
     model->setAmbientIntensity({0.24f, 0.24f, 0.26f, 1});
     model->setLocalViewer(false);
@@ -108,6 +109,10 @@ struct TruckScene::Impl {
       world->addChild(set);
     }
 
+    shapes::Mesh shaftMesh, headMesh;
+    shaftMesh.rod({0, 0, 0}, {0, 1, 0}, kArrowRadius, 12);
+    headMesh.cone({0, 0, 0}, {0, static_cast<float>(kArrowHead), 0}, 2.4f * kArrowRadius, 16);
+    const ref_ptr<osg::Geode> shaft = shapes::geode(shaftMesh), head = shapes::geode(headMesh);
     for (std::size_t i = 0; i < 2; ++i) {
       Wheelset& w = wheelsets[i];
       w = Wheelset{};
@@ -120,8 +125,8 @@ struct TruckScene::Impl {
         w.arrow[s] = new MatrixTransform;
         w.arrowShaft[s] = new MatrixTransform;
         w.arrowHead[s] = new MatrixTransform;
-        w.arrowShaft[s]->addChild(shapes::unitArrowShaft(kArrowRadius));
-        w.arrowHead[s]->addChild(shapes::arrowHead(2.4f * kArrowRadius, static_cast<float>(kArrowHead)));
+        w.arrowShaft[s]->addChild(shaft);
+        w.arrowHead[s]->addChild(head);
         w.arrow[s]->addChild(w.arrowShaft[s]);
         w.arrow[s]->addChild(w.arrowHead[s]);
         w.arrow[s]->setStateSet(bodies::materialState(pal.force, 20, 0.2f));
@@ -197,12 +202,13 @@ struct TruckScene::Impl {
         const double tipY = side * a - dir * 0.018;
         const double tailY = tipY - dir * length;
         const double turn = force < 0 ? std::numbers::pi : 0.0;
-        arrow->setMatrix(Matrix::rotate(turn, osg::Z_AXIS) * Matrix::translate(0, tailY, -R + 0.012));
+        arrow->setMatrix(Matrix::rotate(turn, osg::Z_AXIS) *
+                         Matrix::translate(0, tailY, -R + 0.012));
         const double head = std::min(kArrowHead, 0.5 * length);
         wheelsets[i].arrowShaft[s]->setMatrix(Matrix::scale(1, std::max(length - head, 1e-4), 1));
-        wheelsets[i].arrowHead[s]->setMatrix(Matrix::scale(head / kArrowHead, head / kArrowHead,
-                                                           head / kArrowHead) *
-                                             Matrix::translate(0, length - head, 0));
+        wheelsets[i].arrowHead[s]->setMatrix(
+            Matrix::scale(head / kArrowHead, head / kArrowHead, head / kArrowHead) *
+            Matrix::translate(0, length - head, 0));
       }
     }
   }

@@ -35,7 +35,7 @@ struct HudStatus {
   double warp = 0;          // theta_w, rad
   double playback_rate = 1;
   bool playing = false;
-  std::string note;  // e.g. "live" or "no run loaded"
+  std::string note;               // e.g. "live" or "no run loaded"
   bool wheel_indicators = false;  // the legend explains the flange-contact colour
 };
 

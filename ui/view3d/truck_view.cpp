@@ -125,8 +125,9 @@ void TruckView::buildControls() {
   d_->exaggerationBox->setDecimals(0);
   d_->exaggerationBox->setPrefix(QStringLiteral("\u00d7"));
   d_->exaggerationBox->setValue(d_->exaggeration);
-  d_->exaggerationBox->setToolTip(tr("Displacement exaggeration: motions are drawn this many times "
-                                     "larger (they are millimetres)"));
+  d_->exaggerationBox->setToolTip(
+      tr("Displacement exaggeration: motions are drawn this many times "
+         "larger (they are millimetres)"));
   connect(d_->exaggerationBox, &QDoubleSpinBox::valueChanged, this, &TruckView::setExaggeration);
   options->addWidget(new QLabel(tr("Rate")));
   options->addWidget(d_->rateBox);
@@ -282,7 +283,8 @@ int TruckView::exportSequence(const QString& directory, double framesPerSecond) 
   for (int i = 0; i < frames; ++i) {
     d_->time = t0 + i / framesPerSecond;
     refresh();
-    const QString name = QDir(directory).filePath(QStringLiteral("frame_%1.png").arg(i, 5, 10, QChar('0')));
+    const QString name =
+        QDir(directory).filePath(QStringLiteral("frame_%1.png").arg(i, 5, 10, QChar('0')));
     if (!renderImage().save(name, "PNG")) break;
     ++written;
   }
@@ -353,7 +355,8 @@ void TruckView::refresh() {
   const State q = stateAt(h, d_->time);
   const Parameters& p = d_->params;
   d_->scene->setPoses(exaggeratedTruckPoses(p, q, d_->exaggeration));
-  d_->scene->setSpin(wheelSpinAngle(p, d_->speed, d_->time), rollerSpinAngle(p, d_->speed, d_->time));
+  d_->scene->setSpin(wheelSpinAngle(p, d_->speed, d_->time),
+                     rollerSpinAngle(p, d_->speed, d_->time));
   if (d_->indicators && d_->run) {
     const WheelIndicators w = d_->indicators(d_->time, q);
     d_->scene->setFlangeContact(w.flange_contact);
@@ -412,7 +415,8 @@ void TruckView::exportSequenceInteractively() {
   const int n = exportSequence(dir, 25.0);
   QApplication::restoreOverrideCursor();
   if (n == 0)
-    QMessageBox::warning(this, tr("Save the run as frames"), tr("Could not write into %1.").arg(dir));
+    QMessageBox::warning(this, tr("Save the run as frames"),
+                         tr("Could not write into %1.").arg(dir));
 }
 
 }  // namespace rrw::ui
