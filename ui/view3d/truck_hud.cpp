@@ -57,7 +57,9 @@ void addQuad(osg::Geometry* g, float x0, float y0, float x1, float y1, const osg
 TruckHud::TruckHud() : camera_(new osg::Camera), panels_(new osg::Geode), texts_(new osg::Geode) {
   camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
   camera_->setRenderOrder(osg::Camera::POST_RENDER);
-  camera_->setClearMask(GL_DEPTH_BUFFER_BIT);
+  // Nothing to clear: the overlay draws without depth testing. (A mid-frame depth clear makes
+  // Mesa's software renderer flush the scene and go over every tile again.)
+  camera_->setClearMask(0);
   camera_->setAllowEventFocus(false);
   camera_->setViewMatrix(osg::Matrix::identity());
   osg::StateSet* s = camera_->getOrCreateStateSet();
@@ -109,20 +111,27 @@ void TruckHud::resize(int width, int height, double scale) {
 }
 
 void TruckHud::setStatus(const HudStatus& s) {
+  // Laying out a text is the expensive part of the overlay: skip texts that did not change.
+  bool changed = false;
+  auto set = [&changed](osgText::Text* t, const std::string& text) {
+    if (t->getText().createUTF8EncodedString() == text) return;
+    t->setText(text, osgText::String::ENCODING_UTF8);
+    changed = true;
+  };
   const double fps = s.speed / kMetresPerFoot;
-  status_->setText(format("t = %.3f s     V = %.2f ft/s (%.2f m/s)     %s %.1f\xc3\x97", s.time,
-                          fps, s.speed, s.playing ? "playing" : "paused", s.playback_rate),
-                   osgText::String::ENCODING_UTF8);
-  exaggeration_->setText(
-      format("Displacements drawn \xc3\x97%g (true values below)", s.exaggeration),
-      osgText::String::ENCODING_UTF8);
-  values_->setText(format("x_T = %+.2f mm     yaw \xce\xb8_T = %+.2f mrad     warp \xce\xb8_w = "
-                          "%+.2f mrad",
-                          s.lateral * 1e3, s.yaw * 1e3, s.warp * 1e3),
-                   osgText::String::ENCODING_UTF8);
-  note_->setText(s.note, osgText::String::ENCODING_UTF8);
-  showContact_ = s.wheel_indicators;
-  layout();
+  set(status_.get(), format("t = %.3f s     V = %.2f ft/s (%.2f m/s)     %s %.1f\xc3\x97", s.time,
+                            fps, s.speed, s.playing ? "playing" : "paused", s.playback_rate));
+  set(exaggeration_.get(),
+      format("Displacements drawn \xc3\x97%g (true values below)", s.exaggeration));
+  set(values_.get(), format("x_T = %+.2f mm     yaw \xce\xb8_T = %+.2f mrad     warp \xce\xb8_w = "
+                            "%+.2f mrad",
+                            s.lateral * 1e3, s.yaw * 1e3, s.warp * 1e3));
+  set(note_.get(), s.note);
+  if (s.wheel_indicators != showContact_) {
+    showContact_ = s.wheel_indicators;
+    changed = true;
+  }
+  if (changed) layout();
 }
 
 void TruckHud::setForceScale(std::optional<double> metresPerNewton) {

@@ -245,9 +245,11 @@ void TruckScene::setFlangeContact(const PerWheelFlag& contact) {
 }
 
 void TruckScene::setLateralForces(const std::optional<PerWheel>& forces, double metresPerNewton) {
+  const double scale = metresPerNewton > 0 ? metresPerNewton : 1e-3;
+  if (forces.has_value() != d_->forces.has_value() || scale != d_->metresPerNewton)
+    d_->hud.setForceScale(forces ? std::optional<double>(scale) : std::nullopt);
   d_->forces = forces;
-  d_->metresPerNewton = metresPerNewton > 0 ? metresPerNewton : 1e-3;
-  d_->hud.setForceScale(forces ? std::optional<double>(d_->metresPerNewton) : std::nullopt);
+  d_->metresPerNewton = scale;
   d_->applyForces();
 }
 

@@ -54,6 +54,7 @@ struct TruckView::Impl {
 
   QTimer* timer = nullptr;
   QElapsedTimer wall;
+  QElapsedTimer sinceHud;  // last overlay text update
 
   QToolButton* play = nullptr;
   QSlider* slider = nullptr;
@@ -362,21 +363,28 @@ void TruckView::refresh() {
     d_->scene->setFlangeContact(w.flange_contact);
     d_->scene->setLateralForces(w.lateral_force, d_->metresPerNewton);
   }
-  HudStatus s;
-  s.time = d_->time;
-  s.speed = d_->speed;
-  s.exaggeration = d_->exaggeration;
-  s.lateral = q[kX];
-  s.yaw = q[kYaw];
-  s.warp = q[kWarp];
-  s.playback_rate = d_->rate;
-  s.playing = isPlaying();
-  s.wheel_indicators = static_cast<bool>(d_->indicators);
-  if (!d_->run || d_->run->empty())
-    s.note = "No run loaded: the truck is shown centred.";
-  else if (d_->live)
-    s.note = "Following a run as it is computed.";
-  d_->scene->setHudStatus(s);
+  // Re-laying out the overlay's text costs the software renderer several milliseconds a frame;
+  // while playing, figures that change every frame are unreadable anyway, so ten updates a
+  // second are enough. Paused, scrubbed or exported frames are always exact.
+  const bool hudDue = !isPlaying() || !d_->sinceHud.isValid() || d_->sinceHud.elapsed() >= 100;
+  if (hudDue) {
+    HudStatus s;
+    s.time = d_->time;
+    s.speed = d_->speed;
+    s.exaggeration = d_->exaggeration;
+    s.lateral = q[kX];
+    s.yaw = q[kYaw];
+    s.warp = q[kWarp];
+    s.playback_rate = d_->rate;
+    s.playing = isPlaying();
+    s.wheel_indicators = static_cast<bool>(d_->indicators);
+    if (!d_->run || d_->run->empty())
+      s.note = "No run loaded: the truck is shown centred.";
+    else if (d_->live)
+      s.note = "Following a run as it is computed.";
+    d_->scene->setHudStatus(s);
+    d_->sinceHud.start();
+  }
   d_->osg->update();
 }
 
