@@ -25,6 +25,8 @@ add_library(rrw_core STATIC
   src/hertz_contact.cpp
   src/kalker_coefficients.cpp
   src/hertz_kalker_creep.cpp
+  src/truck_kinematics.cpp
+  src/history_interpolation.cpp
 )
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json
