@@ -10,6 +10,7 @@
 #include "rrw/presets.hpp"
 #include "rrw/recording_readers.hpp"
 #include "rrw/recording_synth.hpp"
+#include "rrw/truck_kinematics.hpp"
 
 using namespace rrw;
 
@@ -87,6 +88,35 @@ TEST(SensorKinematics, ForwardAndInverseAgree) {
   EXPECT_NEAR(out.x, in.x, 1e-18);
   EXPECT_NEAR(out.yaw, in.yaw, 1e-16);
   EXPECT_NEAR(out.warp, in.warp, 1e-16);
+}
+
+TEST(SensorKinematics, AgreesWithThe3DViewsBodyPoses) {
+  // truck_kinematics.hpp places the bodies for the 3D view from the same inertia terms; the
+  // measured points, taken on its sideframe poses, must read what sensorsFromTruck says.
+  // Sideframe 0 is its +y side, the "left" (+x_T) side here.
+  const Parameters p = thesisParameterSet().values;
+  const SensorLayout g{0.254, 2 * p.half_sideframe_separation};
+  for (const TruckDisplacement& t : {TruckDisplacement{1e-6, 0, 0}, TruckDisplacement{0, 2e-6, 0},
+                                     TruckDisplacement{0, 0, -3e-6},
+                                     TruckDisplacement{1e-6, -2e-6, 3e-6}}) {
+    State q = State::Zero();
+    q[kX] = t.x;
+    q[kYaw] = t.yaw;
+    q[kWarp] = t.warp;
+    const TruckPoses rest = truckPoses(p, State::Zero()), moved = truckPoses(p, q);
+    auto lateralAt = [&](const TruckPoses& poses, double s) {
+      const BodyPose& f = poses.sideframes[0];
+      return f.y + s * std::sin(f.yaw);
+    };
+    const SensorDisplacements s = sensorsFromTruck(t, g);
+    const double b = g.lateral_spacing;
+    // The poses use finite rotations: their second-order terms, d theta^2 / 2 ~ 5e-13 m here,
+    // are the only difference allowed (the first-order terms are ~1e-7 m).
+    EXPECT_NEAR(s.lateral_front, lateralAt(moved, b / 2) - lateralAt(rest, b / 2), 2e-12);
+    EXPECT_NEAR(s.lateral_rear, lateralAt(moved, -b / 2) - lateralAt(rest, -b / 2), 2e-12);
+    EXPECT_NEAR(s.longitudinal_left, moved.sideframes[0].x - rest.sideframes[0].x, 2e-12);
+    EXPECT_NEAR(s.longitudinal_right, moved.sideframes[1].x - rest.sideframes[1].x, 2e-12);
+  }
 }
 
 TEST(ImportProfile, RoundTripsThroughJson) {

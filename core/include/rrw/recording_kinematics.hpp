@@ -7,7 +7,9 @@
 //  * Axes: x lateral, s longitudinal (forward, +s = the leading wheelset's side), yaw about the
 //    vertical. A small rotation psi moves a point at (s, x) by ds = -psi x, dx = +psi s; that is
 //    the sign of 3.2.1-3.2.8, where the leading wheelset's lateral position is x_T + l1 theta_T.
-//    "Left" below is the sideframe on the +x side.
+//    "Left" below is the sideframe on the +x side. These are the 3D view's axes too
+//    (truck_kinematics.hpp: its y is this x, its sideframe 0 this left one), and its body poses
+//    give the same sensor readings (tests/core/test_recording_raw.cpp).
 //  * The sideframes carry the wheelsets' ends (their lateral positions are x_T +- l1 theta_T) and
 //    yaw with theta_T alone: I_f appears with theta_T'' only in 3.4.6.
 //  * The wheelsets and the bolster yaw by theta_T + theta_w (the lateral creepages 3.3.5-3.3.6
