@@ -25,6 +25,12 @@ target_compile_options(rrw_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 if(RRW_WERROR)
   target_compile_options(rrw_options INTERFACE -Werror)
 endif()
+# GCC 12 at -O3 reports -Wrestrict on every "literal" + std::string&& (GCC bug 105329, a false
+# positive inside libstdc++), which breaks -Werror release builds.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(rrw_options INTERFACE -Wno-restrict)
+endif()
 if(RRW_SANITIZE)
   target_compile_options(rrw_options INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
