@@ -9,6 +9,11 @@ add_library(rrw_core STATIC
   src/linear_response.cpp
   src/time_history_csv.cpp
   src/thesis_tables.cpp
+  src/conical_geometry.cpp
+  src/nonlinear_forces.cpp
+  src/bearing_friction.cpp
+  src/nonlinear_model.cpp
+  src/nonlinear_simulation.cpp
 )
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json

@@ -1,0 +1,90 @@
+// The nonlinear model's contact forces, one pure function per equation group of thesis 3.3-3.4:
+// creepages (3.3.1-3.3.10), Kalker's linear forces (3.3.19-3.3.21), the Shen-Hedrick-Elkins
+// saturation, and the generalised forces of the contact on the truck (3.4.1-3.4.7, with beta and
+// eta of 3.4.3-3.4.4). SI throughout; wheels 1..4 are indices 0..3 (front left, front right,
+// rear left, rear right).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "rrw/contact_geometry.hpp"
+#include "rrw/linear_model.hpp"  // CreepCoefficients
+#include "rrw/parameters.hpp"
+#include "rrw/state.hpp"
+
+namespace rrw {
+
+// Lateral positions (m) of the two wheelsets, as NLINMOD's LOOKUP forms them.
+struct WheelsetPositions {
+  double front, rear;
+};
+// x_T + l1 sin(theta_T) and x_T - l1 sin(theta_T).
+WheelsetPositions wheelsetPositions(const Parameters& p, const State& q);
+
+// The four wheels' contacts and the two wheelsets' roll angles.
+struct TruckContact {
+  std::array<WheelContact, 4> wheels;
+  double roll_front = 0, roll_rear = 0;  // phi_12, phi_34, rad
+};
+TruckContact truckContact(const WheelsetContact& front, const WheelsetContact& rear);
+
+// Angle of wheel i's contact plane to the horizontal: delta_1 + phi_12, delta_2 - phi_12,
+// delta_3 + phi_34, delta_4 - phi_34 (the arguments of tan and cos in 3.4.1-3.4.7).
+std::array<double, 4> groundContactAngles(const TruckContact& c);
+
+struct Creepage {
+  double longitudinal = 0;  // gamma_lo
+  double lateral = 0;       // gamma_la
+  double spin = 0;          // gamma_sp, 1/m
+};
+
+// 3.3.1-3.3.10. The wheelset yaw angle is theta_T + theta_w.
+std::array<Creepage, 4> creepages(const Parameters& p, double speed, const State& q,
+                                  const TruckContact& c);
+
+struct ContactForces {
+  double lateral = 0;       // F_la, N
+  double longitudinal = 0;  // F_lo, N
+  double spin_moment = 0;   // M_sp, N m
+};
+
+// Kalker's linear theory, 3.3.19-3.3.21, with the applied (creep_factor times 100%) coefficients.
+// F_lo = +f33 gamma_lo, as NLINMOD's CREEP computes it (FLON = F33*GLON): with the creepage signs
+// of 3.3.1-3.3.4 and the moment arm a(F_lo2 + F_lo4 - F_lo1 - F_lo3) of 3.4.6-3.4.7, this is the
+// sign that makes longitudinal creep damp the wheelset yaw (the +4 a^2 f33 / V of 3.4.9-3.4.10);
+// 3.3.20's printed minus sign would make it anti-damping.
+ContactForces kalkerForces(const Creepage& g, const CreepCoefficients& f);
+
+// Shen, Hedrick and Elkins (8th IAVSD, 1983) heuristic: with r = |F| / (mu N) the resultant of
+// the linear lateral and longitudinal forces over its limit, the saturated resultant is
+// mu N (r - r^2/3 + r^3/27) for r < 3 and mu N beyond. Returns the factor that scales every
+// component (the spin moment too): 1 - r/3 + r^2/27 below 3, 1/r above (C2 at r = 3).
+double saturationFactor(double ratio);
+
+struct SaturatedForces {
+  ContactForces forces;
+  double ratio = 0;  // r = |F_linear| / (mu N)
+};
+// `limit` = mu N (N); a limit <= 0 leaves the forces unsaturated (ratio 0).
+SaturatedForces saturate(const ContactForces& linear, double limit);
+
+// NLINMOD CREEP's printed saturation, kept for the thesis-listing mode: for r >= 3 it points the
+// force along the creepage (gamma_la, gamma_lo) instead of along the linear force, which jumps at
+// r = 3 whenever spin creep or f11 != f33 turns the force off the creepage direction (and is
+// 0/0 for pure spin); the spin moment is scaled by 1/r, as in the corrected branch.
+SaturatedForces saturateAsListed(const ContactForces& linear, const Creepage& g, double limit);
+
+// beta of 3.4.3 and eta of 3.4.4.
+double beta(const std::array<ContactForces, 4>& F, const std::array<double, 4>& ground_angle,
+            double normal_load);
+double eta(const TruckContact& c);
+
+// The right-hand sides of 3.4.5 (lateral force, N), 3.4.6 (yaw moment, N m) and 3.4.7 (warp
+// moment, N m) without the bearing moment: normal-force components N tan(delta +- phi),
+// creep forces and spin moments, and the gravitational terms a sin(psi) beta + N a^2 sin(psi) eta.
+Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q,
+                                         const TruckContact& c,
+                                         const std::array<ContactForces, 4>& F);
+
+}  // namespace rrw

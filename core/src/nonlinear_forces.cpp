@@ -1,0 +1,120 @@
+#include "rrw/nonlinear_forces.hpp"
+
+#include <cmath>
+
+namespace rrw {
+
+WheelsetPositions wheelsetPositions(const Parameters& p, const State& q) {
+  const double arm = p.half_wheelbase * std::sin(q[kYaw]);
+  return {q[kX] + arm, q[kX] - arm};
+}
+
+TruckContact truckContact(const WheelsetContact& front, const WheelsetContact& rear) {
+  return {{front.left, front.right, rear.left, rear.right}, front.roll_angle, rear.roll_angle};
+}
+
+std::array<double, 4> groundContactAngles(const TruckContact& c) {
+  const auto& w = c.wheels;
+  return {w[0].contact_angle + c.roll_front, w[1].contact_angle - c.roll_front,
+          w[2].contact_angle + c.roll_rear, w[3].contact_angle - c.roll_rear};
+}
+
+std::array<Creepage, 4> creepages(const Parameters& p, double V, const State& q,
+                                  const TruckContact& c) {
+  const double a = p.half_gauge, l1 = p.half_wheelbase;
+  const double Ro = p.wheel_radius, Rr = p.roller_radius;
+  const double psi = q[kYaw] + q[kWarp];
+  const double psiRate = (q[kYawDot] + q[kWarpDot]) / V;
+  const auto g = groundContactAngles(c);
+  std::array<Creepage, 4> out;
+  for (int i = 0; i < 4; ++i) {
+    const WheelContact& w = c.wheels[static_cast<std::size_t>(i)];
+    const double side = (i % 2 == 0) ? 1.0 : -1.0;  // left wheels 1, 3: +; right 2, 4: -
+    const double arm = (i < 2) ? l1 : -l1;            // front wheelset: +l1; rear: -l1
+    Creepage& k = out[static_cast<std::size_t>(i)];
+    // 3.3.1-3.3.4
+    k.longitudinal = -w.roller_radius / Rr + w.wheel_radius / Ro + side * a * psiRate;
+    // 3.3.5-3.3.6
+    k.lateral = q[kXDot] / V - psi + arm * q[kYawDot] / V;
+    // 3.3.7-3.3.10
+    k.spin = -side * std::sin(g[static_cast<std::size_t>(i)]) / Rr + psiRate -
+             side * std::sin(w.contact_angle) / Ro;
+  }
+  return out;
+}
+
+ContactForces kalkerForces(const Creepage& g, const CreepCoefficients& f) {
+  return {-f.f11 * g.lateral - f.f12 * g.spin,  // 3.3.19
+          f.f33 * g.longitudinal,               // 3.3.20 (sign: see the header)
+          f.f12 * g.lateral - f.f22 * g.spin};  // 3.3.21
+}
+
+double saturationFactor(double r) { return r < 3.0 ? 1.0 - r / 3.0 + r * r / 27.0 : 1.0 / r; }
+
+SaturatedForces saturate(const ContactForces& F, double limit) {
+  if (!(limit > 0)) return {F, 0.0};
+  const double r = std::hypot(F.lateral, F.longitudinal) / limit;
+  const double k = saturationFactor(r);
+  return {{k * F.lateral, k * F.longitudinal, k * F.spin_moment}, r};
+}
+
+SaturatedForces saturateAsListed(const ContactForces& F, const Creepage& g, double limit) {
+  if (!(limit > 0)) return {F, 0.0};
+  const double r = std::hypot(F.lateral, F.longitudinal) / limit;
+  const double gn = std::hypot(g.lateral, g.longitudinal);
+  if (r < 3.0 || gn == 0.0) return saturate(F, limit);
+  // CREEP, FRP >= 3 FMAX: FLAT = -FMAX GLAT/|G|, FLON = FMAX GLON/|G|, MSP = MSP/FRAT.
+  return {{-limit * g.lateral / gn, limit * g.longitudinal / gn, F.spin_moment / r}, r};
+}
+
+double beta(const std::array<ContactForces, 4>& F, const std::array<double, 4>& g, double N) {
+  double b = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double side = (i % 2 == 0) ? -1.0 : 1.0;  // 3.4.3: right wheels +, left wheels -
+    b += side * F[i].lateral * std::cos(g[i]) + N * std::tan(g[i]);
+  }
+  return b;
+}
+
+double eta(const TruckContact& c) {
+  double e = 0;
+  for (const WheelContact& w : c.wheels) e += 1.0 / (w.wheel_radius + w.roller_radius);  // 3.4.4
+  return e;
+}
+
+Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q,
+                                         const TruckContact& c,
+                                         const std::array<ContactForces, 4>& F) {
+  const double a = p.half_gauge, l1 = p.half_wheelbase, N = p.load_per_wheel;
+  const auto g = groundContactAngles(c);
+  std::array<double, 4> t, cs;
+  for (std::size_t i = 0; i < 4; ++i) {
+    t[i] = std::tan(g[i]);
+    cs[i] = std::cos(g[i]);
+  }
+  const double sF = std::sin(c.roll_front), sR = std::sin(c.roll_rear);
+  const double sinPsi = std::sin(q[kYaw] + q[kWarp]);
+
+  // 3.4.5 (= 3.4.1): normal-force components, creep forces, longitudinal forces through the roll.
+  const double normalFront = N * (t[1] - t[0]), normalRear = N * (t[3] - t[2]);
+  const double creepFront = F[0].lateral * cs[0] + F[1].lateral * cs[1];
+  const double creepRear = F[2].lateral * cs[2] + F[3].lateral * cs[3];
+  const double lonFront = (F[0].longitudinal + F[1].longitudinal) * sF;
+  const double lonRear = (F[2].longitudinal + F[3].longitudinal) * sR;
+  const double lateral = normalFront + normalRear + creepFront + creepRear + lonFront + lonRear;
+
+  // The moment on the wheelsets (3.4.2), common to 3.4.6 and 3.4.7: spin moments, the
+  // gravitational terms of the yawed wheelsets, and the longitudinal creep forces' couple.
+  double spin = 0;
+  for (std::size_t i = 0; i < 4; ++i) spin += F[i].spin_moment * cs[i];
+  const double wheelsetMoment =
+      spin + a * sinPsi * beta(F, g, N) + N * a * a * sinPsi * eta(c) +
+      a * (F[1].longitudinal + F[3].longitudinal - F[0].longitudinal - F[2].longitudinal);
+
+  // 3.4.6 adds the lateral forces' moment about the truck centre (arm l1).
+  const double yaw = wheelsetMoment + l1 * ((normalFront - normalRear) + (creepFront - creepRear) +
+                                            (lonFront - lonRear));
+  return {lateral, yaw, wheelsetMoment};  // 3.4.7: the warp equation sees the wheelset moment
+}
+
+}  // namespace rrw
