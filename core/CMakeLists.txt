@@ -14,6 +14,7 @@ add_library(rrw_core STATIC
   src/bearing_friction.cpp
   src/nonlinear_model.cpp
   src/nonlinear_simulation.cpp
+  src/decay_fit.cpp
 )
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json

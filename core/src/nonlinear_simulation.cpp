@@ -220,6 +220,7 @@ class Driver {
       if (m_.options().bearing_friction && !listing)
         rhs_.slider = acceptSliderStep(m_.slider(), q_[kWarp], rhs_.slider);
       if (truncated) f_ = rhs_(t_, q_);
+      if (s_.on_accepted_step) s_.on_accepted_step(t_, q_, rhs_.slider);
     }
     return finish(RunStatus::Completed, t_, q_);
   }

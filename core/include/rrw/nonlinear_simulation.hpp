@@ -35,6 +35,9 @@ struct NonlinearRunSettings {
   double output_interval = 1e-3;  // s; <= 0 for no samples but the first and last
   bool diagnostics = false;       // evaluate per-wheel diagnostics at each output sample
   bool stop_at_flange_contact = false;
+  // Called after every accepted step with its end time, state and the slider history as it
+  // stands after the step (for step statistics, and to test that history moves only here).
+  std::function<void(double t, const State& q, const SliderState& slider)> on_accepted_step;
 };
 
 enum class RunStatus {
