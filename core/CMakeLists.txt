@@ -15,7 +15,10 @@ add_library(rrw_core STATIC
   src/nonlinear_model.cpp
   src/nonlinear_simulation.cpp
   src/decay_fit.cpp
+  src/nonlinear_setup.cpp
+  src/hunting_analysis.cpp
 )
+find_package(Threads REQUIRED)
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json
+target_link_libraries(rrw_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json
                       PUBLIC $<BUILD_INTERFACE:rrw_options>)

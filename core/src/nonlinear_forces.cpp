@@ -19,13 +19,26 @@ std::array<double, 4> groundContactAngles(const TruckContact& c) {
           w[2].contact_angle + c.roll_rear, w[3].contact_angle - c.roll_rear};
 }
 
+ContactTrig contactTrig(const TruckContact& c) {
+  ContactTrig t;
+  const auto g = groundContactAngles(c);
+  for (std::size_t i = 0; i < 4; ++i) {
+    t.sin_ground[i] = std::sin(g[i]);
+    t.cos_ground[i] = std::cos(g[i]);
+    t.tan_ground[i] = t.sin_ground[i] / t.cos_ground[i];
+    t.sin_contact[i] = std::sin(c.wheels[i].contact_angle);
+  }
+  t.sin_roll_front = std::sin(c.roll_front);
+  t.sin_roll_rear = std::sin(c.roll_rear);
+  return t;
+}
+
 std::array<Creepage, 4> creepages(const Parameters& p, double V, const State& q,
-                                  const TruckContact& c) {
+                                  const TruckContact& c, const ContactTrig& trig) {
   const double a = p.half_gauge, l1 = p.half_wheelbase;
   const double Ro = p.wheel_radius, Rr = p.roller_radius;
   const double psi = q[kYaw] + q[kWarp];
   const double psiRate = (q[kYawDot] + q[kWarpDot]) / V;
-  const auto g = groundContactAngles(c);
   std::array<Creepage, 4> out;
   for (int i = 0; i < 4; ++i) {
     const WheelContact& w = c.wheels[static_cast<std::size_t>(i)];
@@ -37,8 +50,8 @@ std::array<Creepage, 4> creepages(const Parameters& p, double V, const State& q,
     // 3.3.5-3.3.6
     k.lateral = q[kXDot] / V - psi + arm * q[kYawDot] / V;
     // 3.3.7-3.3.10
-    k.spin = -side * std::sin(g[static_cast<std::size_t>(i)]) / Rr + psiRate -
-             side * std::sin(w.contact_angle) / Ro;
+    k.spin = -side * trig.sin_ground[static_cast<std::size_t>(i)] / Rr + psiRate -
+             side * trig.sin_contact[static_cast<std::size_t>(i)] / Ro;
   }
   return out;
 }
@@ -53,7 +66,8 @@ double saturationFactor(double r) { return r < 3.0 ? 1.0 - r / 3.0 + r * r / 27.
 
 SaturatedForces saturate(const ContactForces& F, double limit) {
   if (!(limit > 0)) return {F, 0.0};
-  const double r = std::hypot(F.lateral, F.longitudinal) / limit;
+  // sqrt, not hypot: these magnitudes cannot overflow, and hypot is a tenth of an evaluation.
+  const double r = std::sqrt(F.lateral * F.lateral + F.longitudinal * F.longitudinal) / limit;
   const double k = saturationFactor(r);
   return {{k * F.lateral, k * F.longitudinal, k * F.spin_moment}, r};
 }
@@ -67,11 +81,11 @@ SaturatedForces saturateAsListed(const ContactForces& F, const Creepage& g, doub
   return {{-limit * g.lateral / gn, limit * g.longitudinal / gn, F.spin_moment / r}, r};
 }
 
-double beta(const std::array<ContactForces, 4>& F, const std::array<double, 4>& g, double N) {
+double beta(const std::array<ContactForces, 4>& F, const ContactTrig& trig, double N) {
   double b = 0;
   for (std::size_t i = 0; i < 4; ++i) {
     const double side = (i % 2 == 0) ? -1.0 : 1.0;  // 3.4.3: right wheels +, left wheels -
-    b += side * F[i].lateral * std::cos(g[i]) + N * std::tan(g[i]);
+    b += side * F[i].lateral * trig.cos_ground[i] + N * trig.tan_ground[i];
   }
   return b;
 }
@@ -83,16 +97,12 @@ double eta(const TruckContact& c) {
 }
 
 Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q,
-                                         const TruckContact& c,
+                                         const TruckContact& c, const ContactTrig& trig,
                                          const std::array<ContactForces, 4>& F) {
   const double a = p.half_gauge, l1 = p.half_wheelbase, N = p.load_per_wheel;
-  const auto g = groundContactAngles(c);
-  std::array<double, 4> t, cs;
-  for (std::size_t i = 0; i < 4; ++i) {
-    t[i] = std::tan(g[i]);
-    cs[i] = std::cos(g[i]);
-  }
-  const double sF = std::sin(c.roll_front), sR = std::sin(c.roll_rear);
+  const auto& t = trig.tan_ground;
+  const auto& cs = trig.cos_ground;
+  const double sF = trig.sin_roll_front, sR = trig.sin_roll_rear;
   const double sinPsi = std::sin(q[kYaw] + q[kWarp]);
 
   // 3.4.5 (= 3.4.1): normal-force components, creep forces, longitudinal forces through the roll.
@@ -108,7 +118,7 @@ Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q,
   double spin = 0;
   for (std::size_t i = 0; i < 4; ++i) spin += F[i].spin_moment * cs[i];
   const double wheelsetMoment =
-      spin + a * sinPsi * beta(F, g, N) + N * a * a * sinPsi * eta(c) +
+      spin + a * sinPsi * beta(F, trig, N) + N * a * a * sinPsi * eta(c) +
       a * (F[1].longitudinal + F[3].longitudinal - F[0].longitudinal - F[2].longitudinal);
 
   // 3.4.6 adds the lateral forces' moment about the truck centre (arm l1).

@@ -48,7 +48,8 @@ Eigen::Vector3d appliedForces(const NonlinearModel& m, double V, const State& q,
   out.roll_front = c.roll_front;
   out.roll_rear = c.roll_rear;
 
-  const auto gamma = creepages(p, V, q, c);
+  const ContactTrig trig = contactTrig(c);
+  const auto gamma = creepages(p, V, q, c, trig);
   const double N = p.load_per_wheel;
   const double limit = p.friction_coefficient * N;
   const double flangeAngle = m.geometry().flangeContactAngle();
@@ -71,7 +72,7 @@ Eigen::Vector3d appliedForces(const NonlinearModel& m, double V, const State& q,
     d.flange_contact = c.wheels[i].contact_angle >= flangeAngle;
     out.flange_contact = out.flange_contact || d.flange_contact;
   }
-  Eigen::Vector3d Q = contactGeneralisedForces(p, q, c, F);
+  Eigen::Vector3d Q = contactGeneralisedForces(p, q, c, trig, F);
 
   out.bearing_moment = 0;
   if (o.bearing_friction) {

@@ -138,6 +138,8 @@ class Driver {
     if (!listing) f_ = rhs_(0.0, q_);
     double h = s_.integrator == IntegratorKind::Rk4 ? s_.step : std::min(s_.max_step, 1e-4);
     bool lastRejected = false;
+    constexpr double kBeta = 0.04;
+    double errPrev = 1e-4;
     StepInterpolant I;
     while (t_ < s_.duration) {
       const double remaining = s_.duration - t_;
@@ -166,7 +168,13 @@ class Driver {
                           : finish(RunStatus::BlowUp, t_, q_, "non-finite state");
           continue;
         }
-        const double grow = err == 0 ? 5.0 : std::min(5.0, 0.9 * std::pow(err, -0.2));
+        // Lund-stabilised (PI) step control, as Hairer's DOPRI5 (beta = 0.04): the step here is
+        // mostly bounded by the stiff creep-damping modes, where a plain controller oscillates
+        // between accepted and rejected steps.
+        const double e = std::max(err, 1e-10);
+        const double grow =
+            std::clamp(0.9 * std::pow(e, -0.2 + 0.75 * kBeta) * std::pow(errPrev, kBeta), 0.2, 5.0);
+        errPrev = e;
         h = hStep * (lastRejected ? std::min(1.0, grow) : grow);
         lastRejected = false;
         q1 = st.y1;

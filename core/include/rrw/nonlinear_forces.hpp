@@ -33,6 +33,15 @@ TruckContact truckContact(const WheelsetContact& front, const WheelsetContact& r
 // delta_3 + phi_34, delta_4 - phi_34 (the arguments of tan and cos in 3.4.1-3.4.7).
 std::array<double, 4> groundContactAngles(const TruckContact& c);
 
+// The trigonometry of one contact configuration, computed once per evaluation and shared by the
+// creepages and the equations of motion (it is most of an evaluation's cost).
+struct ContactTrig {
+  std::array<double, 4> sin_ground, cos_ground, tan_ground;  // of groundContactAngles
+  std::array<double, 4> sin_contact;                         // sin(delta_i)
+  double sin_roll_front = 0, sin_roll_rear = 0;
+};
+ContactTrig contactTrig(const TruckContact& c);
+
 struct Creepage {
   double longitudinal = 0;  // gamma_lo
   double lateral = 0;       // gamma_la
@@ -41,7 +50,7 @@ struct Creepage {
 
 // 3.3.1-3.3.10. The wheelset yaw angle is theta_T + theta_w.
 std::array<Creepage, 4> creepages(const Parameters& p, double speed, const State& q,
-                                  const TruckContact& c);
+                                  const TruckContact& c, const ContactTrig& trig);
 
 struct ContactForces {
   double lateral = 0;       // F_la, N
@@ -76,15 +85,14 @@ SaturatedForces saturate(const ContactForces& linear, double limit);
 SaturatedForces saturateAsListed(const ContactForces& linear, const Creepage& g, double limit);
 
 // beta of 3.4.3 and eta of 3.4.4.
-double beta(const std::array<ContactForces, 4>& F, const std::array<double, 4>& ground_angle,
-            double normal_load);
+double beta(const std::array<ContactForces, 4>& F, const ContactTrig& trig, double normal_load);
 double eta(const TruckContact& c);
 
 // The right-hand sides of 3.4.5 (lateral force, N), 3.4.6 (yaw moment, N m) and 3.4.7 (warp
 // moment, N m) without the bearing moment: normal-force components N tan(delta +- phi),
 // creep forces and spin moments, and the gravitational terms a sin(psi) beta + N a^2 sin(psi) eta.
 Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q,
-                                         const TruckContact& c,
+                                         const TruckContact& c, const ContactTrig& trig,
                                          const std::array<ContactForces, 4>& F);
 
 }  // namespace rrw

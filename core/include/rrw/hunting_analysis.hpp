@@ -1,0 +1,91 @@
+// Hunting analysis on the nonlinear model: classify the response at one speed, search the
+// hunting speed over a range, and trace the limit-cycle amplitude against speed both ways (the
+// hysteresis of thesis 4.3: stable past the hunting speed until disturbed).
+//
+// Runs at different speeds are independent and go to a pool of threads (both cores); the
+// model's geometry and creep sources are only read (const), which they must allow concurrently.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rrw/decay_fit.hpp"
+#include "rrw/nonlinear_simulation.hpp"
+
+namespace rrw {
+
+enum class HuntingClass {
+  Decaying,                  // the oscillation dies out (fitted zeta, omega_n)
+  SmallAmplitudeLimitCycle,  // sustained, steady amplitude, no flange contact
+  Growing,                   // sustained and still growing when the run ends, no flange contact
+  FlangeContactHunting,      // sustained with flange contact
+  Derailment,                // left the geometry's range (flange climb)
+  Failed,                    // the run could not be classified (blow-up, bad input)
+};
+std::string_view huntingClassName(HuntingClass c);
+// Sustained oscillation: anything but Decaying and Failed.
+bool isSustained(HuntingClass c);
+bool hasFlangeContact(HuntingClass c);
+
+struct HuntingSettings {
+  double duration = 20;            // s per run (stops early once decided)
+  State initial = thesisInitialState();  // x0 = -0.011 ft (5.2)
+  IntegratorKind integrator = IntegratorKind::DormandPrince;
+  double rtol = 1e-7;
+  double rk4_step = 1e-4;
+  double output_interval = 2e-3;  // s, for the amplitude, the extrema and the fit
+  // Below this fraction of |x0| (half peak-to-peak over a window) the oscillation has died out.
+  double decayed_fraction = 0.01;
+  double window = 2.0;  // s: amplitudes compare the last window with the one before
+  // Stop a run once its amplitude has held within 2% over three windows (it is a limit cycle).
+  bool stop_when_settled = true;
+  unsigned threads = 0;  // 0: one per hardware thread
+};
+
+struct HuntingRun {
+  double speed = 0;  // m/s
+  HuntingClass cls = HuntingClass::Failed;
+  double amplitude = 0;  // m: half peak-to-peak of x_T over the last window (sustained runs)
+  double frequency = 0;  // rad/s: from the extrema's spacing over the last window
+  std::optional<DecayFit> fit;  // Decaying: the fitted decaying sinusoid
+  RunStatus status = RunStatus::Completed;
+  std::string message;
+  double end_time = 0;
+  std::optional<double> first_flange_contact;  // s
+  State final_state = State::Zero();
+  SliderState final_slider;
+};
+
+// One run from settings.initial (and the given slider, default relaxed), classified.
+HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingSettings& s,
+                           std::optional<SliderState> slider = std::nullopt);
+
+struct HuntingSearch {
+  std::optional<double> onset_speed;          // m/s: first sustained oscillation
+  std::optional<double> flange_contact_speed;  // m/s: first flange contact or derailment
+  std::vector<HuntingRun> runs;               // one per speed, in speed order
+};
+// Speeds from, from + step, ... up to `to` (inclusive within round-off). Throws InputError on a
+// bad range.
+HuntingSearch huntingSpeedSearch(const NonlinearModel& m, double from, double to, double step,
+                                 const HuntingSettings& s);
+
+struct BifurcationPoint {
+  double speed = 0;      // m/s
+  double amplitude = 0;  // m (0 when decayed)
+  double frequency = 0;  // rad/s
+  HuntingClass cls = HuntingClass::Failed;
+};
+struct BifurcationDiagram {
+  std::vector<BifurcationPoint> up;    // rising speed, from near-centred (x0 = `centred_x`)
+  std::vector<BifurcationPoint> down;  // falling speed, from a hunting state (settings.initial)
+};
+// Each point starts from the previous point's final state (continuation); after a derailment the
+// sweep restarts from its own starting state. The two sweeps run in parallel.
+BifurcationDiagram bifurcationDiagram(const NonlinearModel& m, double from, double to,
+                                      double step, const HuntingSettings& s,
+                                      double centred_x = -1e-4 * kMetresPerFoot);
+
+}  // namespace rrw

@@ -1,0 +1,43 @@
+// Where the nonlinear model's geometry and creep-coefficient sources are chosen: the one place
+// that knows which implementations exist, so that a new source (the Appendix C contact table,
+// Hertz/Kalker coefficients) is swapped in here and nowhere else.
+#pragma once
+
+#include <memory>
+#include <string_view>
+
+#include "rrw/conical_geometry.hpp"
+#include "rrw/contact_geometry.hpp"
+#include "rrw/creep_coefficient_source.hpp"
+#include "rrw/nonlinear_model.hpp"
+
+namespace rrw {
+
+enum class GeometryKind {
+  // The linear model's cone on a crowned roller, ending at a flange clearance. Until the contact
+  // table is merged, the nonlinear commands run on this.
+  Conical,
+};
+std::string_view geometryKindName(GeometryKind k);
+
+struct GeometryChoice {
+  GeometryKind kind = GeometryKind::Conical;
+  double flange_clearance = kDefaultFlangeClearance;  // m, model scale (Conical)
+};
+
+// `listing_mode` is forwarded to sources that have printed-listing choices of their own.
+std::unique_ptr<WheelRailGeometry> makeGeometry(const Parameters& p, const GeometryChoice& g,
+                                                bool listing_mode);
+std::unique_ptr<CreepCoefficientSource> makeCreepSource(const Parameters& p, bool listing_mode);
+
+// A model with the sources it refers to, owned together (movable; the model's references stay
+// valid because the sources live on the heap).
+struct NonlinearSetup {
+  std::unique_ptr<WheelRailGeometry> geometry;
+  std::unique_ptr<CreepCoefficientSource> creep;
+  std::unique_ptr<NonlinearModel> model;
+};
+NonlinearSetup makeNonlinearSetup(const Parameters& p, const NonlinearOptions& o,
+                                  const GeometryChoice& g = {});
+
+}  // namespace rrw

@@ -1,0 +1,233 @@
+#include "rrw/hunting_analysis.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <thread>
+
+namespace rrw {
+
+std::string_view huntingClassName(HuntingClass c) {
+  switch (c) {
+    case HuntingClass::Decaying: return "decaying";
+    case HuntingClass::SmallAmplitudeLimitCycle: return "small-amplitude-limit-cycle";
+    case HuntingClass::Growing: return "growing";
+    case HuntingClass::FlangeContactHunting: return "flange-contact-hunting";
+    case HuntingClass::Derailment: return "derailment";
+    case HuntingClass::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+bool isSustained(HuntingClass c) { return c != HuntingClass::Decaying && c != HuntingClass::Failed; }
+
+bool hasFlangeContact(HuntingClass c) {
+  return c == HuntingClass::FlangeContactHunting || c == HuntingClass::Derailment;
+}
+
+namespace {
+
+struct Window {
+  double amplitude = 0;  // half peak-to-peak
+  double frequency = 0;  // rad/s from the extrema, 0 if fewer than two
+};
+
+Window windowOf(const std::vector<double>& t, const std::vector<double>& x, double from,
+                double to) {
+  Window w;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::size_t first = t.size(), last = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from || t[i] > to) continue;
+    lo = std::min(lo, x[i]);
+    hi = std::max(hi, x[i]);
+    first = std::min(first, i);
+    last = i;
+  }
+  if (first >= t.size()) return w;
+  w.amplitude = 0.5 * (hi - lo);
+  const auto ext = findExtrema(std::span(t).subspan(first, last - first + 1),
+                               std::span(x).subspan(first, last - first + 1));
+  if (ext.size() >= 2) {
+    const double halfPeriod = (ext.back().t - ext.front().t) / static_cast<double>(ext.size() - 1);
+    if (halfPeriod > 0) w.frequency = std::numbers::pi / halfPeriod;
+  }
+  return w;
+}
+
+template <class F>
+void parallelFor(std::size_t n, unsigned threads, F&& body) {
+  unsigned k = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  k = static_cast<unsigned>(std::min<std::size_t>(k, n));
+  if (k <= 1) {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::jthread> pool;
+  pool.reserve(k);
+  for (unsigned j = 0; j < k; ++j)
+    pool.emplace_back([&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < n;) body(i);
+    });
+}
+
+std::vector<double> speedGrid(double from, double to, double step) {
+  if (!(std::isfinite(from) && from > 0 && std::isfinite(to) && to >= from))
+    throw InputError("speed range: need finite speeds with 0 < from <= to");
+  if (!(std::isfinite(step) && step > 0)) throw InputError("speed step must be finite and > 0");
+  const double n = std::floor((to - from) / step + 1e-9);
+  if (n > 1e5) throw InputError("speed range: more than 100000 speeds");
+  std::vector<double> v;
+  for (int i = 0; i <= static_cast<int>(n); ++i) v.push_back(from + i * step);
+  return v;
+}
+
+}  // namespace
+
+HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingSettings& hs,
+                           std::optional<SliderState> slider) {
+  HuntingRun out;
+  out.speed = speed;
+  NonlinearRunSettings s;
+  s.speed = speed;
+  s.duration = hs.duration;
+  s.initial = hs.initial;
+  s.initial_slider = slider;
+  s.integrator = m.options().listing_mode ? IntegratorKind::Rk4 : hs.integrator;
+  s.rtol = hs.rtol;
+  s.step = hs.rk4_step;
+  s.output_interval = hs.output_interval;
+
+  const double x0 = std::max(std::abs(hs.initial[kX]), 1e-6);
+  const double decayed = hs.decayed_fraction * x0;
+  std::vector<double> t, x;
+  t.reserve(static_cast<std::size_t>(hs.duration / hs.output_interval) + 2);
+  x.reserve(t.capacity());
+  // Watch the running windows so that a run stops once its class is settled: the oscillation
+  // has died out, or its amplitude has held within 2% over three windows (a limit cycle).
+  double winStart = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::vector<double> windows;
+  bool diedOut = false, settled = false;
+  auto steady = [&] {
+    const std::size_t n = windows.size();
+    if (n < 4 || !(windows[n - 1] > decayed)) return false;
+    for (std::size_t k = n - 3; k < n; ++k)
+      if (std::abs(windows[k] / windows[n - 1] - 1) > 0.02) return false;
+    return true;
+  };
+  const auto r = runNonlinear(m, s, SampleSink([&](const Sample& q) {
+                                t.push_back(q.t);
+                                x.push_back(q.q[kX]);
+                                lo = std::min(lo, q.q[kX]);
+                                hi = std::max(hi, q.q[kX]);
+                                if (q.t - winStart >= hs.window) {
+                                  windows.push_back(0.5 * (hi - lo));
+                                  if (q.t >= 2 * hs.window && windows.back() < decayed) {
+                                    diedOut = true;
+                                    return false;
+                                  }
+                                  if (hs.stop_when_settled && steady()) {
+                                    settled = true;
+                                    return false;
+                                  }
+                                  winStart = q.t;
+                                  lo = hi = q.q[kX];
+                                }
+                                return true;
+                              }));
+  out.status = r.status;
+  out.message = r.message;
+  out.end_time = r.end_time;
+  out.first_flange_contact = r.first_flange_contact;
+  out.final_state = r.final_state;
+  out.final_slider = r.final_slider;
+
+  const double tEnd = r.end_time;
+  const Window last = windowOf(t, x, tEnd - hs.window, tEnd);
+  const Window before = windowOf(t, x, tEnd - 2 * hs.window, tEnd - hs.window);
+  out.amplitude = last.amplitude;
+  out.frequency = last.frequency;
+  switch (r.status) {
+    case RunStatus::FlangeClimbDerailment:
+      out.cls = HuntingClass::Derailment;
+      // The oscillation that led there (the frequency of its last window).
+      out.amplitude = windowOf(t, x, 0, tEnd).amplitude;
+      return out;
+    case RunStatus::Completed:
+    case RunStatus::Cancelled:
+    case RunStatus::FlangeContact: break;
+    default:
+      out.cls = HuntingClass::Failed;
+      return out;
+  }
+  if (r.first_flange_contact) {
+    out.cls = HuntingClass::FlangeContactHunting;
+  } else if (diedOut || last.amplitude < decayed || last.amplitude < 0.8 * before.amplitude) {
+    out.cls = HuntingClass::Decaying;
+    out.amplitude = 0;
+    const DecayFit f = fitDecayingSinusoid(t, x, std::min(0.3, tEnd / 4));
+    if (f.ok) {
+      out.fit = f;
+      out.frequency = f.natural_frequency;
+    }
+  } else if (settled) {
+    out.cls = HuntingClass::SmallAmplitudeLimitCycle;
+  } else if (last.amplitude > 1.25 * before.amplitude) {
+    out.cls = HuntingClass::Growing;
+  } else {
+    out.cls = HuntingClass::SmallAmplitudeLimitCycle;
+  }
+  return out;
+}
+
+HuntingSearch huntingSpeedSearch(const NonlinearModel& m, double from, double to, double step,
+                                 const HuntingSettings& s) {
+  const std::vector<double> v = speedGrid(from, to, step);
+  HuntingSearch out;
+  out.runs.resize(v.size());
+  parallelFor(v.size(), s.threads, [&](std::size_t i) { out.runs[i] = classifyHunting(m, v[i], s); });
+  for (const HuntingRun& r : out.runs) {
+    if (!out.onset_speed && isSustained(r.cls)) out.onset_speed = r.speed;
+    if (!out.flange_contact_speed && hasFlangeContact(r.cls)) out.flange_contact_speed = r.speed;
+  }
+  return out;
+}
+
+BifurcationDiagram bifurcationDiagram(const NonlinearModel& m, double from, double to,
+                                      double step, const HuntingSettings& s, double centred_x) {
+  const std::vector<double> v = speedGrid(from, to, step);
+  BifurcationDiagram out;
+  auto sweep = [&](bool up) {
+    HuntingSettings hs = s;
+    State start = s.initial;
+    if (up) {
+      start = State::Zero();
+      start[kX] = centred_x;
+    }
+    hs.initial = start;
+    // Continuation must not stop early: the state it hands on is what the next speed starts from.
+    hs.decayed_fraction = 0;
+    hs.stop_when_settled = false;
+    std::optional<SliderState> slider;
+    std::vector<BifurcationPoint>& pts = up ? out.up : out.down;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const double speed = up ? v[k] : v[v.size() - 1 - k];
+      const HuntingRun r = classifyHunting(m, speed, hs, slider);
+      pts.push_back({speed, r.cls == HuntingClass::Decaying ? 0.0 : r.amplitude, r.frequency, r.cls});
+      if (r.cls == HuntingClass::Derailment || r.cls == HuntingClass::Failed) {
+        hs.initial = start;
+        slider.reset();
+      } else {
+        hs.initial = r.final_state;
+        slider = r.final_slider;
+      }
+    }
+  };
+  parallelFor(2, s.threads, [&](std::size_t i) { sweep(i == 0); });
+  return out;
+}
+
+}  // namespace rrw
