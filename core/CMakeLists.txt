@@ -17,6 +17,7 @@ add_library(rrw_core STATIC
   src/decay_fit.cpp
   src/nonlinear_setup.cpp
   src/hunting_analysis.cpp
+  src/nonlinear_csv.cpp
 )
 find_package(Threads REQUIRED)
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

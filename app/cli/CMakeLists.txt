@@ -6,6 +6,9 @@ add_executable(rollerrig-cli
   cmd_eig.cpp
   cmd_critical.cpp
   cmd_simulate.cpp
+  cli_nonlinear.cpp
+  cmd_hunting.cpp
+  cmd_validate.cpp
 )
 target_link_libraries(rollerrig-cli PRIVATE rrw_core CLI11::CLI11 nlohmann_json::nlohmann_json
                       rrw_options)

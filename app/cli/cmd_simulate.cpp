@@ -1,35 +1,46 @@
-// rollerrig-cli simulate: a time history from an initial lateral displacement.
+// rollerrig-cli simulate: a time history from an initial lateral displacement, on the linear or
+// the nonlinear model.
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "cli_nonlinear.hpp"
 #include "rrw/csv_export.hpp"
 #include "rrw/linear_response.hpp"
+#include "rrw/nonlinear_csv.hpp"
 
 namespace rrw::cli {
 namespace {
 
 struct SimulateOptions {
   CommonOptions common;
+  NonlinearCliOptions nonlinear;
   std::string model = "linear";
   std::string method = "exact";
   double speed = 0, duration = 0, step = 1e-3;
+  bool step_given = false;
+  double output_interval = 1e-3;
+  bool diagnostics = false;
   double x0 = -0.011;  // thesis initial condition, ft (converted when --units si)
   bool x0_given = false;
 };
 
-void run(const SimulateOptions& o) {
-  const ParameterSet set = o.common.resolveParameters();
+State initialState(const SimulateOptions& o) {
+  State q = State::Zero();
+  q[kX] = o.x0_given ? o.common.lengthToSi(o.x0) : -0.011 * kMetresPerFoot;
+  if (!std::isfinite(q[kX])) throw InputError("--x0: must be a finite number");
+  return q;
+}
+
+void runLinearModel(const SimulateOptions& o, const ParameterSet& set) {
   LinearRunSettings s;
   s.speed = o.common.speedToSi(o.speed, "--speed");
   s.duration = o.duration;
   s.step = o.step;
   s.method = o.method == "rk4" ? LinearMethod::Rk4 : LinearMethod::Exact;
-  s.initial = State::Zero();
-  s.initial[kX] = o.x0_given ? o.common.lengthToSi(o.x0) : -0.011 * kMetresPerFoot;
-  if (!std::isfinite(s.initial[kX])) throw InputError("--x0: must be a finite number");
+  s.initial = initialState(o);
   const TimeHistory h = linearResponse(set.values, s);
 
   if (!o.common.csv.empty()) {
@@ -63,21 +74,105 @@ void run(const SimulateOptions& o) {
   std::printf("  (write every sample with --csv FILE)\n");
 }
 
+void runNonlinearModel(const SimulateOptions& o, const ParameterSet& set) {
+  NonlinearCliOptions nl = o.nonlinear;
+  if (o.step_given) nl.step = o.step;
+  const NonlinearSetup setup = makeSetup(nl, o.common, set.values);
+  NonlinearRunSettings s;
+  s.speed = o.common.speedToSi(o.speed, "--speed");
+  s.duration = o.duration;
+  s.initial = initialState(o);
+  s.integrator = nl.integratorKind();
+  s.step = nl.step;
+  s.rtol = nl.tolerance;
+  s.output_interval = o.output_interval;
+  s.diagnostics = o.diagnostics;
+  std::vector<NonlinearSample> h;
+  double peak = 0;
+  const auto r = runNonlinear(*setup.model, s, [&](const NonlinearSample& x) {
+    peak = std::max(peak, std::abs(x.q[kX]));
+    if (!o.common.csv.empty()) h.push_back(x);
+    return true;
+  });
+  if (r.status == RunStatus::InvalidInput) throw InputError(r.message);
+
+  if (!o.common.csv.empty()) {
+    std::ostringstream csv;
+    writeNonlinearHistoryCsv(csv, h, o.common.unitSystem(), o.diagnostics);
+    writeCsvTarget(o.common.csv, csv.str());
+    if (o.common.csv == "-") return;
+  }
+  const double len = fromSi(1.0, Dimension::Length, o.common.unitSystem());
+  if (o.common.json) {
+    nlohmann::ordered_json j;
+    j["model"] = "nonlinear";
+    j["speed_m_s"] = s.speed;
+    j["speed_ft_s"] = s.speed / kMetresPerFoot;
+    j["units"] = unitSystemName(o.common.unitSystem());
+    j["status"] = runStatusName(r.status);
+    j["message"] = r.message;
+    j["end_time_s"] = r.end_time;
+    j["first_flange_contact_s"] =
+        r.first_flange_contact ? nlohmann::ordered_json(*r.first_flange_contact) : nullptr;
+    j["peak_abs_x"] = peak * len;
+    j["final"] = {{"x", r.final_state[kX] * len},
+                  {"yaw", r.final_state[kYaw]},
+                  {"warp", r.final_state[kWarp]}};
+    j["steps"] = {{"accepted", r.accepted_steps},
+                  {"rejected", r.rejected_steps},
+                  {"evaluations", r.evaluations}};
+    j["model_options"] = nl.describe(setup);
+    printJson(j);
+    return;
+  }
+  const auto L = std::string(unitLabel(Dimension::Length, o.common.unitSystem()));
+  std::printf("Nonlinear response (%s%s), %s, V = %.6g\n",
+              nl.integratorKind() == IntegratorKind::Rk4 ? "RK4" : "Dormand-Prince 5(4)",
+              nl.listing_mode ? ", thesis-listing mode" : "", set.name.c_str(), o.speed);
+  std::printf("  geometry: %s\n", setup.geometry->describe().c_str());
+  std::printf("  status: %s at t = %.6g s%s%s\n", std::string(runStatusName(r.status)).c_str(),
+              r.end_time, r.message.empty() ? "" : ": ", r.message.c_str());
+  if (r.first_flange_contact) std::printf("  first flange contact at t = %.6g s\n", *r.first_flange_contact);
+  std::printf("  peak |x| = %.6g %s; final x = %.6g %s, yaw = %.6g rad, warp = %.6g rad\n",
+              peak * len, L.c_str(), r.final_state[kX] * len, L.c_str(), r.final_state[kYaw],
+              r.final_state[kWarp]);
+  std::printf("  %lld steps accepted, %lld rejected, %lld evaluations\n", r.accepted_steps,
+              r.rejected_steps, r.evaluations);
+  std::printf("  (write every sample with --csv FILE; add --diagnostics for per-wheel columns)\n");
+}
+
+void run(const SimulateOptions& o) {
+  const ParameterSet set = o.common.resolveParameters();
+  if (o.model == "nonlinear") runNonlinearModel(o, set);
+  else runLinearModel(o, set);
+}
+
 }  // namespace
 
 void registerSimulateCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Time history from an initial lateral displacement");
   addCommonOptions(*cmd, o->common);
-  cmd->add_option("--model", o->model, "Model")->check(CLI::IsMember({"linear"}))->capture_default_str();
+  cmd->add_option("--model", o->model, "Model")
+      ->check(CLI::IsMember({"linear", "nonlinear"}))
+      ->capture_default_str();
   cmd->add_option("--speed", o->speed, "Forward speed, in --units")->required();
   cmd->add_option("--duration", o->duration, "Simulated time, s")->required();
-  cmd->add_option("--step", o->step, "Output (and RK4) step, s")->capture_default_str();
+  cmd->add_option("--step", o->step,
+                  "Linear: output (and RK4) step, s. Nonlinear: RK4 step (default 1e-4 s)")
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->step_given = true; });
+  cmd->add_option("--output-interval", o->output_interval, "Nonlinear: output interval, s")
+      ->capture_default_str();
+  cmd->add_flag("--diagnostics", o->diagnostics,
+                "Nonlinear: per-wheel contact angle, radii, creepages, forces, saturation ratio "
+                "and flange flag as extra CSV columns");
   cmd->add_option("--x0", o->x0, "Initial lateral displacement, in --units (default -0.011 ft)")
       ->each([o](const std::string&) { o->x0_given = true; });
-  cmd->add_option("--method", o->method, "exact: matrix exponential; rk4: LINMOD's integrator")
+  cmd->add_option("--method", o->method, "Linear: exact (matrix exponential) or rk4 (LINMOD's)")
       ->check(CLI::IsMember({"exact", "rk4"}))
       ->capture_default_str();
+  addNonlinearOptions(*cmd, o->nonlinear, "");
   cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
 }
 

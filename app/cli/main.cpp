@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli_common.hpp"
+#include "cli_nonlinear.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
   rrw::cli::registerEigCommands(app, exitCode);
   rrw::cli::registerCriticalCommand(app, exitCode);
   rrw::cli::registerSimulateCommand(app, exitCode);
+  rrw::cli::registerHuntingCommands(app, exitCode);
+  rrw::cli::registerValidateCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

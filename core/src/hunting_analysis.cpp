@@ -138,7 +138,8 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
                                 }
                                 return true;
                               }));
-  out.status = r.status;
+  out.stopped_early = diedOut || settled;
+  out.status = out.stopped_early ? RunStatus::Completed : r.status;
   out.message = r.message;
   out.end_time = r.end_time;
   out.first_flange_contact = r.first_flange_contact;

@@ -53,6 +53,7 @@ struct HuntingRun {
   RunStatus status = RunStatus::Completed;
   std::string message;
   double end_time = 0;
+  bool stopped_early = false;  // the class was settled before the duration ran out
   std::optional<double> first_flange_contact;  // s
   State final_state = State::Zero();
   SliderState final_slider;

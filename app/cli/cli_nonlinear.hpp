@@ -1,0 +1,44 @@
+// Options shared by the nonlinear-model commands (simulate --model nonlinear, hunting,
+// bifurcation, validate) and how they resolve to a core NonlinearSetup.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_common.hpp"
+#include "rrw/hunting_analysis.hpp"
+#include "rrw/nonlinear_setup.hpp"
+
+namespace rrw::cli {
+
+struct NonlinearCliOptions {
+  bool listing_mode = false;
+  std::string integrator = "adaptive";
+  double step = 1e-4;       // RK4 step, s
+  double tolerance = 1e-7;  // adaptive rtol
+  double flange_clearance = 0;  // in --units lengths; 0: the default
+  bool no_saturation = false, no_bearing_friction = false;
+
+  NonlinearOptions modelOptions() const;
+  GeometryChoice geometry(const CommonOptions& c) const;
+  IntegratorKind integratorKind() const;
+  // The settings a hunting analysis runs with (duration in s).
+  HuntingSettings huntingSettings(double duration) const;
+  // Describes the model choices for JSON output.
+  nlohmann::ordered_json describe(const NonlinearSetup& s) const;
+};
+
+// Adds --listing-mode, --integrator, the RK4 step as `step_flag` (none when empty: the command
+// has a --step of its own), --tolerance, --flange-clearance, --no-saturation and
+// --no-bearing-friction.
+void addNonlinearOptions(CLI::App& cmd, NonlinearCliOptions& o, const std::string& step_flag);
+
+// The model on the resolved parameters; throws InputError.
+NonlinearSetup makeSetup(const NonlinearCliOptions& o, const CommonOptions& c,
+                         const Parameters& p);
+
+void registerHuntingCommands(CLI::App& app, int& exitCode);
+void registerValidateCommand(CLI::App& app, int& exitCode);
+
+}  // namespace rrw::cli

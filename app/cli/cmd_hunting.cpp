@@ -1,0 +1,176 @@
+// rollerrig-cli hunting / bifurcation: the nonlinear model's hunting-speed search and its
+// limit-cycle amplitude against speed, swept both ways.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "cli_nonlinear.hpp"
+#include "rrw/nonlinear_csv.hpp"
+
+namespace rrw::cli {
+namespace {
+
+struct SweepOptions {
+  CommonOptions common;
+  NonlinearCliOptions nonlinear;
+  double from = 10, to = 55, step = 1;  // in --units speeds (defaults are ft/s)
+  double duration = 20;
+};
+
+struct Range {
+  double from, to, step;
+};
+Range speedRange(const SweepOptions& o) {
+  if (!std::isfinite(o.step) || o.step <= 0)
+    throw InputError("--step: the speed step must be finite and > 0");
+  const double from = o.common.speedToSi(o.from, "--from"), to = o.common.speedToSi(o.to, "--to");
+  if (to < from) throw InputError("--to must not be below --from");
+  return {from, to, toSi(o.step, Dimension::Speed, o.common.unitSystem())};
+}
+
+// Speeds come back through m/s: round off the conversion's last bits for printing.
+double tidy(double v) { return std::round(v * 1e9) / 1e9; }
+
+nlohmann::ordered_json optional(const std::optional<double>& v, double scale = 1) {
+  return v ? nlohmann::ordered_json(tidy(*v * scale)) : nullptr;
+}
+
+void runHunting(const SweepOptions& o) {
+  const ParameterSet set = o.common.resolveParameters();
+  const NonlinearSetup setup = makeSetup(o.nonlinear, o.common, set.values);
+  const Range r = speedRange(o);
+  const auto t0 = std::chrono::steady_clock::now();
+  const HuntingSearch h = huntingSpeedSearch(*setup.model, r.from, r.to, r.step,
+                                             o.nonlinear.huntingSettings(o.duration));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double ft = 1.0 / kMetresPerFoot;
+  if (o.common.json) {
+    nlohmann::ordered_json j;
+    j["onset_speed_ft_s"] = optional(h.onset_speed, ft);
+    j["flange_contact_speed_ft_s"] = optional(h.flange_contact_speed, ft);
+    nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+    for (const HuntingRun& run : h.runs) {
+      nlohmann::ordered_json x;
+      x["speed_ft_s"] = tidy(run.speed * ft);
+      x["class"] = huntingClassName(run.cls);
+      x["amplitude_ft"] = run.amplitude * ft;
+      x["frequency_rad_s"] = run.frequency;
+      if (run.fit) {
+        x["zeta"] = run.fit->damping_ratio;
+        x["wn_rad_s"] = run.fit->natural_frequency;
+      }
+      x["status"] = runStatusName(run.status);
+      x["end_time_s"] = run.end_time;
+      x["stopped_early"] = run.stopped_early;
+      x["first_flange_contact_s"] = optional(run.first_flange_contact);
+      runs.push_back(std::move(x));
+    }
+    j["runs"] = std::move(runs);
+    j["parameter_set"] = set.name;
+    j["duration_s"] = o.duration;
+    j["initial_x_ft"] = thesisInitialState()[kX] * ft;
+    j["model_options"] = o.nonlinear.describe(setup);
+    j["wall_time_s"] = wall;
+    printJson(j);
+    return;
+  }
+  const auto spd = std::string(unitLabel(Dimension::Speed, o.common.unitSystem()));
+  const auto len = std::string(unitLabel(Dimension::Length, o.common.unitSystem()));
+  const double lenScale = fromSi(1.0, Dimension::Length, o.common.unitSystem());
+  std::printf("Hunting-speed search, %s, x0 = -0.011 ft, %g s per run\n", set.name.c_str(),
+              o.duration);
+  std::printf("  geometry: %s%s\n", setup.geometry->describe().c_str(),
+              o.nonlinear.listing_mode ? "; thesis-listing mode" : "");
+  std::printf("  %10s  %-28s %14s %12s %8s\n", ("V [" + spd + "]").c_str(), "class",
+              ("amplitude [" + len + "]").c_str(), "w [rad/s]", "zeta");
+  for (const HuntingRun& run : h.runs) {
+    std::printf("  %10.4g  %-28s %14.6g %12.4f", o.common.speedFromSi(run.speed),
+                std::string(huntingClassName(run.cls)).c_str(), run.amplitude * lenScale,
+                run.frequency);
+    if (run.fit) std::printf(" %8.4f", run.fit->damping_ratio);
+    std::printf("\n");
+  }
+  auto show = [&](const char* what, const std::optional<double>& v) {
+    if (v) std::printf("  %s: %.6g %s\n", what, o.common.speedFromSi(*v), spd.c_str());
+    else std::printf("  %s: none in the range\n", what);
+  };
+  show("onset of sustained oscillation", h.onset_speed);
+  show("first flange contact (hunting speed as the thesis recorded it)", h.flange_contact_speed);
+  std::printf("  (%.3g s wall time)\n", wall);
+}
+
+void runBifurcation(const SweepOptions& o) {
+  const ParameterSet set = o.common.resolveParameters();
+  const NonlinearSetup setup = makeSetup(o.nonlinear, o.common, set.values);
+  const Range r = speedRange(o);
+  const BifurcationDiagram d = bifurcationDiagram(*setup.model, r.from, r.to, r.step,
+                                                  o.nonlinear.huntingSettings(o.duration));
+  if (!o.common.csv.empty()) {
+    std::ostringstream csv;
+    writeBifurcationCsv(csv, d, o.common.unitSystem());
+    writeCsvTarget(o.common.csv, csv.str());
+    if (o.common.csv == "-") return;
+  }
+  const double ft = 1.0 / kMetresPerFoot;
+  if (o.common.json) {
+    nlohmann::ordered_json j;
+    for (const auto* sweep : {&d.up, &d.down}) {
+      nlohmann::ordered_json pts = nlohmann::ordered_json::array();
+      for (const BifurcationPoint& p : *sweep)
+        pts.push_back({{"speed_ft_s", tidy(p.speed * ft)},
+                       {"amplitude_ft", p.amplitude * ft},
+                       {"frequency_rad_s", p.frequency},
+                       {"class", huntingClassName(p.cls)}});
+      j[sweep == &d.up ? "up" : "down"] = std::move(pts);
+    }
+    j["model_options"] = o.nonlinear.describe(setup);
+    printJson(j);
+    return;
+  }
+  const double lenScale = fromSi(1.0, Dimension::Length, o.common.unitSystem());
+  const auto len = std::string(unitLabel(Dimension::Length, o.common.unitSystem()));
+  std::printf("Bifurcation diagram, %s; up from near-centred, down from x0 = -0.011 ft\n",
+              set.name.c_str());
+  std::printf("  geometry: %s\n", setup.geometry->describe().c_str());
+  std::printf("  %10s %16s %-28s %16s %-28s\n", "V", ("up [" + len + "]").c_str(), "",
+              ("down [" + len + "]").c_str(), "");
+  for (std::size_t i = 0; i < d.up.size(); ++i) {
+    const BifurcationPoint& u = d.up[i];
+    const BifurcationPoint& w = d.down[d.down.size() - 1 - i];
+    std::printf("  %10.4g %16.6g %-28s %16.6g %-28s\n", o.common.speedFromSi(u.speed),
+                u.amplitude * lenScale, std::string(huntingClassName(u.cls)).c_str(),
+                w.amplitude * lenScale, std::string(huntingClassName(w.cls)).c_str());
+  }
+}
+
+void addSweepOptions(CLI::App& cmd, SweepOptions& o) {
+  addCommonOptions(cmd, o.common);
+  cmd.add_option("--from", o.from, "Lowest speed, in --units")->capture_default_str();
+  cmd.add_option("--to", o.to, "Highest speed, in --units")->capture_default_str();
+  cmd.add_option("--step", o.step, "Speed step, in --units")->capture_default_str();
+  cmd.add_option("--duration", o.duration, "Simulated time per run, s")->capture_default_str();
+  addNonlinearOptions(cmd, o.nonlinear, "--rk4-step");
+}
+
+}  // namespace
+
+void registerHuntingCommands(CLI::App& app, int& exitCode) {
+  auto h = std::make_shared<SweepOptions>();
+  auto* hunting = app.add_subcommand(
+      "hunting", "Nonlinear hunting-speed search: classify the response from x0 = -0.011 ft at "
+                 "each speed; report the onset of sustained oscillation and the first flange "
+                 "contact");
+  addSweepOptions(*hunting, *h);
+  hunting->callback([h, &exitCode] { guarded(exitCode, [&] { runHunting(*h); }); });
+
+  auto b = std::make_shared<SweepOptions>();
+  auto* bif = app.add_subcommand(
+      "bifurcation", "Limit-cycle amplitude against speed, sweeping up from near-centred and down "
+                     "from a hunting state (hysteresis)");
+  addSweepOptions(*bif, *b);
+  bif->callback([b, &exitCode] { guarded(exitCode, [&] { runBifurcation(*b); }); });
+}
+
+}  // namespace rrw::cli

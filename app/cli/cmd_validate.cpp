@@ -1,0 +1,236 @@
+// rollerrig-cli validate: the thesis's tables as printed beside this program's numbers: Table 6
+// (LINMOD damping and frequency) and Table 8 (LINMOD and NLINMOD hunting speeds), and the
+// experiments (Tables 2 and 4) beside the models.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli_nonlinear.hpp"
+#include "rrw/modal_analysis.hpp"
+#include "rrw/presets.hpp"
+#include "rrw/thesis_tables.hpp"
+
+namespace rrw::cli {
+namespace {
+
+constexpr double kZetaTolerance = 0.002;  // Table 6 rows (issue 2)
+constexpr double kFrequencyTolerance = 0.01;
+constexpr double kLinmodSpeedTolerance = 1.0;  // ft/s, Table 8 LINMOD column
+
+struct ValidateOptions {
+  CommonOptions common;
+  NonlinearCliOptions nonlinear;
+  bool skip_nonlinear = false;
+  double duration = 20;
+};
+
+Parameters setup(const Parameters& base, double yaw_lbft, double warp_lbft) {
+  Parameters p = base;
+  p.yaw_stiffness = toSi(yaw_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
+  p.warp_stiffness = toSi(warp_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
+  return p;
+}
+
+const Mode& huntingMode(const ModalAnalysis& m) {
+  if (m.hunting_mode < 0) throw InputError("no oscillatory mode at " + std::to_string(m.speed) + " m/s");
+  return m.modes[static_cast<std::size_t>(m.hunting_mode)];
+}
+
+nlohmann::ordered_json orNull(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nullptr;
+}
+
+void run(const ValidateOptions& o) {
+  const ParameterSet base = o.common.resolveParameters();
+  const double ft = kMetresPerFoot;
+  nlohmann::ordered_json j;
+  j["parameter_set"] = base.name;
+
+  // Table 6: LINMOD's damping ratio and natural frequency.
+  nlohmann::ordered_json t6 = nlohmann::ordered_json::array();
+  int t6pass = 0;
+  for (const auto& row : thesis::table6Linmod()) {
+    const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+    const Mode& m = huntingMode(analyseModes(p, row.speed_ft_s * ft));
+    const double dz = m.damping_ratio - row.damping_ratio;
+    const double dw = m.natural_frequency / row.natural_frequency_rad_s - 1;
+    const bool ok = std::abs(dz) <= kZetaTolerance && std::abs(dw) <= kFrequencyTolerance;
+    t6pass += ok;
+    t6.push_back({{"speed_ft_s", row.speed_ft_s},
+                  {"warp_stiffness_lbft", row.warp_stiffness_lbft},
+                  {"yaw_stiffness_lbft", row.yaw_stiffness_lbft},
+                  {"thesis_zeta", row.damping_ratio},
+                  {"zeta", m.damping_ratio},
+                  {"zeta_difference", dz},
+                  {"thesis_wn_rad_s", row.natural_frequency_rad_s},
+                  {"wn_rad_s", m.natural_frequency},
+                  {"wn_relative_difference", dw},
+                  {"within_tolerance", ok}});
+  }
+
+  // Table 2 (experiment) against the linear model.
+  nlohmann::ordered_json t2 = nlohmann::ordered_json::array();
+  for (const auto& row : thesis::table2Experiment()) {
+    const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+    const Mode& m = huntingMode(analyseModes(p, row.speed_ft_s * ft));
+    t2.push_back({{"speed_ft_s", row.speed_ft_s},
+                  {"warp_stiffness_lbft", row.warp_stiffness_lbft},
+                  {"yaw_stiffness_lbft", row.yaw_stiffness_lbft},
+                  {"experiment_zeta", row.damping_ratio},
+                  {"linear_zeta", m.damping_ratio},
+                  {"experiment_wn_rad_s", row.natural_frequency_rad_s},
+                  {"linear_wn_rad_s", m.natural_frequency},
+                  {"wn_relative_difference", m.natural_frequency / row.natural_frequency_rad_s - 1}});
+  }
+
+  // Table 8 (and Table 4): hunting speeds per stiffness setup.
+  nlohmann::ordered_json t8 = nlohmann::ordered_json::array();
+  int t8pass = 0;
+  std::string geometry;
+  for (const auto& row : thesis::table8Hunting()) {
+    const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+    const CriticalSpeed c = linearCriticalSpeed(p, 1 * ft, 100 * ft);
+    const bool hasLin = c.speed.has_value();
+    const double linFt = hasLin ? *c.speed / ft : 0.0;
+    const nlohmann::ordered_json lin = hasLin ? nlohmann::ordered_json(linFt) : nullptr;
+    const bool ok = hasLin && std::abs(linFt - row.linmod_ft_s) <= kLinmodSpeedTolerance;
+    t8pass += ok;
+    nlohmann::ordered_json r{{"yaw_stiffness_lbft", row.yaw_stiffness_lbft},
+                             {"warp_stiffness_lbft", row.warp_stiffness_lbft},
+                             {"thesis_linmod_ft_s", row.linmod_ft_s},
+                             {"linear_ft_s", lin},
+                             {"linmod_difference_ft_s",
+                              hasLin ? nlohmann::ordered_json(linFt - row.linmod_ft_s) : nullptr},
+                             {"linmod_within_tolerance", ok},
+                             {"thesis_nlinmod_ft_s", row.nlinmod_ft_s},
+                             {"experiment_ft_s", row.experiment_ft_s}};
+    if (!o.skip_nonlinear) {
+      const NonlinearSetup s = makeSetup(o.nonlinear, o.common, p);
+      geometry = s.geometry->describe();
+      const HuntingSearch h = huntingSpeedSearch(*s.model, 10 * ft, 55 * ft, 1 * ft,
+                                                 o.nonlinear.huntingSettings(o.duration));
+      auto inFt = [&](const std::optional<double>& v) {
+        return v ? std::optional(*v / ft) : std::nullopt;
+      };
+      const auto flange = inFt(h.flange_contact_speed);
+      r["nonlinear_onset_ft_s"] = orNull(inFt(h.onset_speed));
+      r["nonlinear_flange_contact_ft_s"] = orNull(flange);
+      r["nlinmod_difference_ft_s"] =
+          flange ? nlohmann::ordered_json(*flange - row.nlinmod_ft_s) : nullptr;
+    }
+    // The thesis: its models put hunting 5-15% above the experiment.
+    r["linmod_above_experiment"] = row.linmod_ft_s / row.experiment_ft_s - 1;
+    r["nlinmod_above_experiment"] = row.nlinmod_ft_s / row.experiment_ft_s - 1;
+    r["linear_above_experiment"] =
+        hasLin ? nlohmann::ordered_json(linFt / row.experiment_ft_s - 1) : nullptr;
+    t8.push_back(std::move(r));
+  }
+
+  if (o.common.json) {
+    j["table6"] = t6;
+    j["table8"] = t8;
+    j["table2_experiment"] = t2;
+    j["summary"] = {{"table6_rows_within_tolerance", t6pass},
+                    {"table6_rows", t6.size()},
+                    {"table8_linmod_within_tolerance", t8pass},
+                    {"table8_rows", t8.size()},
+                    {"tolerances", {{"zeta", kZetaTolerance},
+                                    {"wn_relative", kFrequencyTolerance},
+                                    {"linmod_ft_s", kLinmodSpeedTolerance}}},
+                    {"nonlinear_geometry", o.skip_nonlinear ? nlohmann::ordered_json(nullptr)
+                                                            : nlohmann::ordered_json(geometry)},
+                    {"nonlinear_comparable_with_nlinmod", false},
+                    {"note", "NLINMOD's hunting speeds need the Appendix C contact table; until "
+                             "it is merged the nonlinear model runs on the conical geometry, "
+                             "whose range ends at the flange clearance"}};
+    printJson(j);
+    return;
+  }
+
+  std::printf("Validation against the thesis, %s\n\n", base.name.c_str());
+  std::printf("Table 6 (LINMOD) beside the linear model: tolerance %.3f in zeta, %.0f%% in wn\n",
+              kZetaTolerance, 100 * kFrequencyTolerance);
+  std::printf("  %7s %7s %7s | %7s %7s %8s | %7s %7s %7s |\n", "V ft/s", "K_w", "K_th", "zeta",
+              "here", "diff", "wn", "here", "diff%");
+  for (const auto& r : t6)
+    std::printf("  %7.2f %7.1f %7.1f | %7.3f %7.4f %+8.4f | %7.2f %7.3f %+7.2f | %s\n",
+                r["speed_ft_s"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
+                r["yaw_stiffness_lbft"].get<double>(), r["thesis_zeta"].get<double>(),
+                r["zeta"].get<double>(), r["zeta_difference"].get<double>(),
+                r["thesis_wn_rad_s"].get<double>(), r["wn_rad_s"].get<double>(),
+                100 * r["wn_relative_difference"].get<double>(),
+                r["within_tolerance"].get<bool>() ? "ok" : "OUTSIDE");
+  std::printf("  %d of %zu rows within tolerance\n\n", t6pass, t6.size());
+
+  std::printf("Table 8 hunting speeds (ft/s): LINMOD beside the linear critical speed "
+              "(tolerance %.0f ft/s); NLINMOD beside the nonlinear model's first flange contact\n",
+              kLinmodSpeedTolerance);
+  if (!o.skip_nonlinear) std::printf("  nonlinear geometry: %s\n", geometry.c_str());
+  std::printf("  %6s %6s | %6s %7s %6s | %7s %7s %6s | %5s\n", "K_th", "K_w", "LINMOD", "here",
+              "diff", "NLINMOD", "here", "diff", "");
+  // "-" for a missing number, else the number with `decimals` places (signed if `sign`).
+  auto num = [](const nlohmann::ordered_json& v, int decimals, bool sign, char* buf) {
+    if (v.is_null()) std::snprintf(buf, 32, "%s", "-");
+    else if (sign) std::snprintf(buf, 32, "%+.*f", decimals, v.get<double>());
+    else std::snprintf(buf, 32, "%.*f", decimals, v.get<double>());
+    return buf;
+  };
+  for (const auto& r : t8) {
+    char a[32], b[32], c[32], d[32];
+    std::printf("  %6.1f %6.1f | %6.0f %7s %6s | %7.0f %7s %6s | %s\n",
+                r["yaw_stiffness_lbft"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
+                r["thesis_linmod_ft_s"].get<double>(), num(r["linear_ft_s"], 2, false, a),
+                num(r["linmod_difference_ft_s"], 2, true, b), r["thesis_nlinmod_ft_s"].get<double>(),
+                num(r.value("nonlinear_flange_contact_ft_s", nlohmann::ordered_json()), 0, false, c),
+                num(r.value("nlinmod_difference_ft_s", nlohmann::ordered_json()), 0, true, d),
+                r["linmod_within_tolerance"].get<bool>() ? "ok" : "OUTSIDE");
+  }
+  std::printf("  %d of %zu LINMOD rows within tolerance. The NLINMOD column needs the Appendix C\n"
+              "  contact table (not merged yet): on the conical geometry the nonlinear numbers are\n"
+              "  not comparable with it and are not held to a tolerance.\n\n",
+              t8pass, t8.size());
+
+  std::printf("Experiments beside the models\n");
+  std::printf("  Table 2 (initial-condition response) beside the linear model:\n");
+  std::printf("  %7s %7s %7s | %6s %7s | %6s %7s %7s\n", "V ft/s", "K_w", "K_th", "zeta", "linear",
+              "wn", "linear", "diff%");
+  for (const auto& r : t2)
+    std::printf("  %7.2f %7.1f %7.1f | %6.3f %7.4f | %6.1f %7.2f %+7.1f\n",
+                r["speed_ft_s"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
+                r["yaw_stiffness_lbft"].get<double>(), r["experiment_zeta"].get<double>(),
+                r["linear_zeta"].get<double>(), r["experiment_wn_rad_s"].get<double>(),
+                r["linear_wn_rad_s"].get<double>(), 100 * r["wn_relative_difference"].get<double>());
+  std::printf("  Table 4 (measured hunting speed) beside the models, and how far above it they sit:\n");
+  std::printf("  %6s %6s | %5s | %6s %6s | %7s %6s | %7s %6s\n", "K_th", "K_w", "exp", "LINMOD",
+              "above", "NLINMOD", "above", "linear", "above");
+  for (const auto& r : t8) {
+    char a[32], b[32];
+    std::printf("  %6.1f %6.1f | %5.0f | %6.0f %+5.0f%% | %7.0f %+5.0f%% | %7s %6s\n",
+                r["yaw_stiffness_lbft"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
+                r["experiment_ft_s"].get<double>(), r["thesis_linmod_ft_s"].get<double>(),
+                100 * r["linmod_above_experiment"].get<double>(),
+                r["thesis_nlinmod_ft_s"].get<double>(),
+                100 * r["nlinmod_above_experiment"].get<double>(), num(r["linear_ft_s"], 2, false, a),
+                r["linear_above_experiment"].is_null()
+                    ? "-"
+                    : (std::snprintf(b, 32, "%+.0f%%", 100 * r["linear_above_experiment"].get<double>()), b));
+  }
+}
+
+}  // namespace
+
+void registerValidateCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<ValidateOptions>();
+  auto* cmd = app.add_subcommand(
+      "validate", "The thesis's Tables 6 and 8 beside this program's numbers, and the "
+                  "experiments (Tables 2 and 4) beside the models");
+  addCommonOptions(*cmd, o->common);
+  cmd->add_flag("--skip-nonlinear", o->skip_nonlinear,
+                "Leave out the nonlinear hunting-speed searches (seven setups, 10-55 ft/s)");
+  cmd->add_option("--duration", o->duration, "Simulated time per nonlinear run, s")
+      ->capture_default_str();
+  addNonlinearOptions(*cmd, o->nonlinear, "--rk4-step");
+  cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
+}
+
+}  // namespace rrw::cli
