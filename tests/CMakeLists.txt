@@ -9,6 +9,7 @@ add_executable(rrw_core_tests
   core/test_nonlinear_model.cpp
   core/test_nonlinear_simulation.cpp
   core/test_decay_fit.cpp
+  core/test_hunting_analysis.cpp
 )
 target_link_libraries(rrw_core_tests PRIVATE rrw_core GTest::gtest_main rrw_options)
 gtest_discover_tests(rrw_core_tests DISCOVERY_MODE PRE_TEST

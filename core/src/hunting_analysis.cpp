@@ -101,8 +101,8 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
   s.step = hs.rk4_step;
   s.output_interval = hs.output_interval;
 
-  const double x0 = std::max(std::abs(hs.initial[kX]), 1e-6);
-  const double decayed = hs.decayed_fraction * x0;
+  const double ref = hs.reference_amplitude > 0 ? hs.reference_amplitude : std::abs(hs.initial[kX]);
+  const double decayed = hs.decayed_fraction * std::max(ref, 1e-9);
   std::vector<double> t, x;
   t.reserve(static_cast<std::size_t>(hs.duration / hs.output_interval) + 2);
   x.reserve(t.capacity());
@@ -125,11 +125,12 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
                                 hi = std::max(hi, q.q[kX]);
                                 if (q.t - winStart >= hs.window) {
                                   windows.push_back(0.5 * (hi - lo));
-                                  if (q.t >= 2 * hs.window && windows.back() < decayed) {
+                                  if (hs.stop_early && q.t >= 2 * hs.window &&
+                                      windows.back() < decayed) {
                                     diedOut = true;
                                     return false;
                                   }
-                                  if (hs.stop_when_settled && steady()) {
+                                  if (hs.stop_early && steady()) {
                                     settled = true;
                                     return false;
                                   }
@@ -164,9 +165,21 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
       out.cls = HuntingClass::Failed;
       return out;
   }
+  // Amplitude ratio per window: the geometric mean over the last three windows when there are
+  // that many (steadier against stick-slip ripple), else the last against the one before.
+  double ratio = before.amplitude > 0 ? last.amplitude / before.amplitude : 1.0;
+  // An approach to a limit cycle decays ever more slowly; an exponential decay keeps its ratio.
+  bool decelerating = false;
+  if (const std::size_t n = windows.size(); n >= 4 && windows[n - 4] > 0) {
+    ratio = std::cbrt(windows[n - 1] / windows[n - 4]);
+    if (n >= 7 && windows[n - 7] > 0)
+      decelerating = ratio > std::cbrt(windows[n - 4] / windows[n - 7]) + 0.005;
+  }
   if (r.first_flange_contact) {
     out.cls = HuntingClass::FlangeContactHunting;
-  } else if (diedOut || last.amplitude < decayed || last.amplitude < 0.8 * before.amplitude) {
+  } else if (!diedOut && !settled && ratio > 1.02 && before.amplitude > 0) {
+    out.cls = HuntingClass::Growing;  // however small yet: it is on its way out of the centre
+  } else if (diedOut || last.amplitude < decayed || (!settled && ratio < 0.98 && !decelerating)) {
     out.cls = HuntingClass::Decaying;
     out.amplitude = 0;
     const DecayFit f = fitDecayingSinusoid(t, x, std::min(0.3, tEnd / 4));
@@ -174,10 +187,6 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
       out.fit = f;
       out.frequency = f.natural_frequency;
     }
-  } else if (settled) {
-    out.cls = HuntingClass::SmallAmplitudeLimitCycle;
-  } else if (last.amplitude > 1.25 * before.amplitude) {
-    out.cls = HuntingClass::Growing;
   } else {
     out.cls = HuntingClass::SmallAmplitudeLimitCycle;
   }
@@ -209,9 +218,10 @@ BifurcationDiagram bifurcationDiagram(const NonlinearModel& m, double from, doub
       start[kX] = centred_x;
     }
     hs.initial = start;
-    // Continuation must not stop early: the state it hands on is what the next speed starts from.
-    hs.decayed_fraction = 0;
-    hs.stop_when_settled = false;
+    // Continuation must not stop early: the state it hands on is what the next speed starts
+    // from. Both sweeps judge "died out" against the same amplitude, the hunting start's.
+    hs.stop_early = false;
+    hs.reference_amplitude = std::abs(s.initial[kX]);
     std::optional<SliderState> slider;
     std::vector<BifurcationPoint>& pts = up ? out.up : out.down;
     for (std::size_t k = 0; k < v.size(); ++k) {

@@ -36,11 +36,14 @@ struct HuntingSettings {
   double rtol = 1e-7;
   double rk4_step = 1e-4;
   double output_interval = 2e-3;  // s, for the amplitude, the extrema and the fit
-  // Below this fraction of |x0| (half peak-to-peak over a window) the oscillation has died out.
+  // Below this fraction of the reference amplitude (half peak-to-peak over a window) the
+  // oscillation has died out. Reference: `reference_amplitude`, or |x0| when that is 0.
   double decayed_fraction = 0.01;
+  double reference_amplitude = 0;  // m
   double window = 2.0;  // s: amplitudes compare the last window with the one before
-  // Stop a run once its amplitude has held within 2% over three windows (it is a limit cycle).
-  bool stop_when_settled = true;
+  // Stop a run once its class is settled: died out, or its amplitude held within 2% over three
+  // windows (a limit cycle).
+  bool stop_early = true;
   unsigned threads = 0;  // 0: one per hardware thread
 };
 

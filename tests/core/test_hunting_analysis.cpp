@@ -1,0 +1,110 @@
+// Hunting analysis against the linear model (the critical speed, the decay below it), and its
+// parallel runs against serial ones.
+#include <gtest/gtest.h>
+
+#include "rrw/hunting_analysis.hpp"
+#include "rrw/modal_analysis.hpp"
+#include "rrw/nonlinear_setup.hpp"
+#include "rrw/presets.hpp"
+
+using namespace rrw;
+
+namespace {
+const double kFt = kMetresPerFoot;
+}
+
+TEST(HuntingAnalysis, WithoutFrictionTheOnsetIsTheLinearCriticalSpeed) {
+  // Bearing friction and saturation off on the cone: the nonlinear model is the linear one up to
+  // the range's end, so sustained oscillation must start at the first speed above the linear
+  // critical speed (41.17 ft/s), and the decaying runs below it must fit the linear modes.
+  const Parameters p = thesisParameterSet().values;
+  const auto setup = makeNonlinearSetup(p, {.saturation = false, .bearing_friction = false});
+  HuntingSettings s;
+  s.initial = State::Zero();
+  s.initial[kX] = -0.001 * kFt;  // far from the range's end
+  s.duration = 20;
+  const HuntingSearch h = huntingSpeedSearch(*setup.model, 38 * kFt, 44 * kFt, 1 * kFt, s);
+  ASSERT_TRUE(h.onset_speed.has_value());
+  EXPECT_NEAR(*h.onset_speed / kFt, 42.0, 1e-9);
+  for (const HuntingRun& r : h.runs) {
+    if (r.speed < 41.5 * kFt) {
+      ASSERT_EQ(r.cls, HuntingClass::Decaying) << r.speed / kFt;
+      ASSERT_TRUE(r.fit.has_value());
+      const ModalAnalysis m = analyseModes(p, r.speed);
+      const Mode& lin = m.modes[static_cast<std::size_t>(m.hunting_mode)];
+      EXPECT_NEAR(r.fit->damping_ratio, lin.damping_ratio, 0.002) << r.speed / kFt;
+      EXPECT_NEAR(r.fit->natural_frequency / lin.natural_frequency, 1.0, 0.005);
+    } else {
+      EXPECT_TRUE(isSustained(r.cls)) << r.speed / kFt;
+    }
+  }
+}
+
+TEST(HuntingAnalysis, ParallelRunsGiveTheSerialAnswer) {
+  const Parameters p = thesisParameterSet().values;
+  const auto setup = makeNonlinearSetup(p, {});
+  HuntingSettings s;
+  s.duration = 6;
+  s.threads = 1;
+  const HuntingSearch serial = huntingSpeedSearch(*setup.model, 16 * kFt, 40 * kFt, 4 * kFt, s);
+  s.threads = 2;
+  const HuntingSearch parallel = huntingSpeedSearch(*setup.model, 16 * kFt, 40 * kFt, 4 * kFt, s);
+  ASSERT_EQ(serial.runs.size(), parallel.runs.size());
+  for (std::size_t i = 0; i < serial.runs.size(); ++i) {
+    EXPECT_EQ(serial.runs[i].cls, parallel.runs[i].cls);
+    EXPECT_EQ(serial.runs[i].amplitude, parallel.runs[i].amplitude);
+    EXPECT_EQ(serial.runs[i].end_time, parallel.runs[i].end_time);
+  }
+  EXPECT_EQ(serial.onset_speed, parallel.onset_speed);
+  EXPECT_EQ(serial.flange_contact_speed, parallel.flange_contact_speed);
+}
+
+TEST(HuntingAnalysis, StuckBearingsGiveSmallAmplitudeHuntingBelowTheLinearCriticalSpeed) {
+  // Thesis 4.3 and 5.4: continuous oscillation without flange contact. With the bearings'
+  // friction, at small amplitude they stick, lock the warp, and the locked truck is less stable
+  // than the flexible one: a limit cycle well below 41 ft/s that friction-free runs do not show.
+  const Parameters p = thesisParameterSet().values;
+  const auto withFriction = makeNonlinearSetup(p, {});
+  const auto without = makeNonlinearSetup(p, {.bearing_friction = false});
+  HuntingSettings s;
+  const HuntingRun a = classifyHunting(*withFriction.model, 30 * kFt, s);
+  const HuntingRun b = classifyHunting(*without.model, 30 * kFt, s);
+  EXPECT_EQ(a.cls, HuntingClass::SmallAmplitudeLimitCycle);
+  EXPECT_GT(a.amplitude, 1e-4 * kFt);
+  EXPECT_LT(a.amplitude, 0.5 * withFriction.geometry->maxLateral());
+  EXPECT_EQ(b.cls, HuntingClass::Decaying);
+}
+
+TEST(HuntingAnalysis, BifurcationSweepsShowHysteresis) {
+  // Swept up from the centre the truck stays centred where, swept down from a hunting state, it
+  // keeps hunting: stable past the hunting speed until disturbed (4.3).
+  const Parameters p = thesisParameterSet().values;
+  const auto setup = makeNonlinearSetup(p, {});
+  HuntingSettings s;
+  const BifurcationDiagram d = bifurcationDiagram(*setup.model, 28 * kFt, 34 * kFt, 2 * kFt, s);
+  ASSERT_EQ(d.up.size(), 4u);
+  ASSERT_EQ(d.down.size(), 4u);
+  EXPECT_NEAR(d.down.front().speed, 34 * kFt, 1e-9);
+  int hysteretic = 0;
+  for (std::size_t i = 0; i < d.up.size(); ++i) {
+    const BifurcationPoint& u = d.up[i];
+    const BifurcationPoint& w = d.down[d.down.size() - 1 - i];
+    EXPECT_NEAR(u.speed, w.speed, 1e-9);
+    // Centred (whatever creeping growth from 1e-4 ft it shows) against a limit cycle.
+    hysteretic += u.amplitude < 0.01 * w.amplitude && w.cls == HuntingClass::SmallAmplitudeLimitCycle;
+  }
+  EXPECT_GE(hysteretic, 3);
+}
+
+TEST(HuntingAnalysis, BadRangesAreInputErrors) {
+  const Parameters p = thesisParameterSet().values;
+  const auto setup = makeNonlinearSetup(p, {});
+  EXPECT_THROW(huntingSpeedSearch(*setup.model, 0, 10, 1, {}), InputError);
+  EXPECT_THROW(huntingSpeedSearch(*setup.model, 10, 5, 1, {}), InputError);
+  EXPECT_THROW(huntingSpeedSearch(*setup.model, 5, 10, 0, {}), InputError);
+  EXPECT_THROW(bifurcationDiagram(*setup.model, 5, 10, std::nan(""), {}), InputError);
+  // A bad speed inside a single classification is a Failed run with the reason, not a throw.
+  const HuntingRun r = classifyHunting(*setup.model, -1, {});
+  EXPECT_EQ(r.cls, HuntingClass::Failed);
+  EXPECT_EQ(r.status, RunStatus::InvalidInput);
+}
