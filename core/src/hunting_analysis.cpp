@@ -151,6 +151,7 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
   const Window last = windowOf(t, x, tEnd - hs.window, tEnd);
   const Window before = windowOf(t, x, tEnd - 2 * hs.window, tEnd - hs.window);
   out.amplitude = last.amplitude;
+  out.last_window_amplitude = last.amplitude;
   out.frequency = last.frequency;
   switch (r.status) {
     case RunStatus::FlangeClimbDerailment:
@@ -227,7 +228,7 @@ BifurcationDiagram bifurcationDiagram(const NonlinearModel& m, double from, doub
     for (std::size_t k = 0; k < v.size(); ++k) {
       const double speed = up ? v[k] : v[v.size() - 1 - k];
       const HuntingRun r = classifyHunting(m, speed, hs, slider);
-      pts.push_back({speed, r.cls == HuntingClass::Decaying ? 0.0 : r.amplitude, r.frequency, r.cls});
+      pts.push_back({speed, r.last_window_amplitude, r.frequency, r.cls});
       if (r.cls == HuntingClass::Derailment || r.cls == HuntingClass::Failed) {
         hs.initial = start;
         slider.reset();

@@ -75,23 +75,35 @@ TEST(HuntingAnalysis, StuckBearingsGiveSmallAmplitudeHuntingBelowTheLinearCritic
   EXPECT_EQ(b.cls, HuntingClass::Decaying);
 }
 
-TEST(HuntingAnalysis, BifurcationSweepsShowHysteresis) {
-  // Swept up from the centre the truck stays centred where, swept down from a hunting state, it
-  // keeps hunting: stable past the hunting speed until disturbed (4.3).
+TEST(HuntingAnalysis, BifurcationSweepsShowHysteresisAboveTheLockedWarpCriticalSpeed) {
+  // Stuck bearings lock the warp: at small amplitude the truck is the linear model with K_w
+  // raised by the four bearing springs, whose critical speed (26.9 ft/s) is far below the
+  // flexible truck's (41.2). Below it both sweeps die out. Above it, swept up from the centre the
+  // truck stays (nearly) centred, the growth from there being slow, where swept down from a
+  // hunting state it keeps a limit cycle: stable until disturbed (4.3).
   const Parameters p = thesisParameterSet().values;
+  Parameters locked = p;
+  locked.warp_stiffness += 4 * bearingSlider(p).stiffness;
+  const double vLocked = *linearCriticalSpeed(locked, 5 * kFt, 60 * kFt).speed;
+  ASSERT_NEAR(vLocked / kFt, 26.86, 0.05);
   const auto setup = makeNonlinearSetup(p, {});
   HuntingSettings s;
-  const BifurcationDiagram d = bifurcationDiagram(*setup.model, 28 * kFt, 34 * kFt, 2 * kFt, s);
-  ASSERT_EQ(d.up.size(), 4u);
-  ASSERT_EQ(d.down.size(), 4u);
+  const BifurcationDiagram d = bifurcationDiagram(*setup.model, 20 * kFt, 34 * kFt, 2 * kFt, s);
+  ASSERT_EQ(d.up.size(), 8u);
+  ASSERT_EQ(d.down.size(), 8u);
   EXPECT_NEAR(d.down.front().speed, 34 * kFt, 1e-9);
   int hysteretic = 0;
   for (std::size_t i = 0; i < d.up.size(); ++i) {
     const BifurcationPoint& u = d.up[i];
     const BifurcationPoint& w = d.down[d.down.size() - 1 - i];
     EXPECT_NEAR(u.speed, w.speed, 1e-9);
-    // Centred (whatever creeping growth from 1e-4 ft it shows) against a limit cycle.
-    hysteretic += u.amplitude < 0.01 * w.amplitude && w.cls == HuntingClass::SmallAmplitudeLimitCycle;
+    if (u.speed < vLocked) {
+      EXPECT_EQ(u.cls, HuntingClass::Decaying) << u.speed / kFt;
+      EXPECT_EQ(w.cls, HuntingClass::Decaying) << w.speed / kFt;
+    } else {
+      EXPECT_EQ(w.cls, HuntingClass::SmallAmplitudeLimitCycle) << w.speed / kFt;
+      hysteretic += u.amplitude < 0.2 * w.amplitude;
+    }
   }
   EXPECT_GE(hysteretic, 3);
 }

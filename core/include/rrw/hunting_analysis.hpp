@@ -51,6 +51,7 @@ struct HuntingRun {
   double speed = 0;  // m/s
   HuntingClass cls = HuntingClass::Failed;
   double amplitude = 0;  // m: half peak-to-peak of x_T over the last window (sustained runs)
+  double last_window_amplitude = 0;  // m: the same whatever the class (0 only if it is 0)
   double frequency = 0;  // rad/s: from the extrema's spacing over the last window
   std::optional<DecayFit> fit;  // Decaying: the fitted decaying sinusoid
   RunStatus status = RunStatus::Completed;
@@ -78,7 +79,7 @@ HuntingSearch huntingSpeedSearch(const NonlinearModel& m, double from, double to
 
 struct BifurcationPoint {
   double speed = 0;      // m/s
-  double amplitude = 0;  // m (0 when decayed)
+  double amplitude = 0;  // m: over the last window, whatever the class
   double frequency = 0;  // rad/s
   HuntingClass cls = HuntingClass::Failed;
 };
