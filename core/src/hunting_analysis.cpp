@@ -173,8 +173,9 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
   bool decelerating = false;
   if (const std::size_t n = windows.size(); n >= 4 && windows[n - 4] > 0) {
     ratio = std::cbrt(windows[n - 1] / windows[n - 4]);
+    // Only near-steady amplitudes count: a faster decay's ratio wanders with stick-slip ripple.
     if (n >= 7 && windows[n - 7] > 0)
-      decelerating = ratio > std::cbrt(windows[n - 4] / windows[n - 7]) + 0.005;
+      decelerating = ratio > 0.95 && ratio > std::cbrt(windows[n - 4] / windows[n - 7]) + 0.005;
   }
   if (r.first_flange_contact) {
     out.cls = HuntingClass::FlangeContactHunting;
