@@ -1,6 +1,7 @@
 // rollerrig-cli as scripts use it: the real binary, its exit codes, JSON and CSV.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -146,4 +147,80 @@ TEST(Cli, EverySubcommandHasHelp) {
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("--units"), std::string::npos) << sub;
   }
+}
+
+// The nonlinear commands.
+
+TEST(Cli, HuntingPrintsTheIssuesJsonShape) {
+  const auto j = json(cli("hunting --from 24 --to 42 --step 6 --duration 6 --json"));
+  ASSERT_TRUE(j.contains("onset_speed_ft_s"));
+  ASSERT_TRUE(j.contains("flange_contact_speed_ft_s"));
+  ASSERT_EQ(j["runs"].size(), 4u);
+  for (const auto& r : j["runs"]) {
+    for (const char* k : {"speed_ft_s", "class", "amplitude_ft", "frequency_rad_s"})
+      EXPECT_TRUE(r.contains(k)) << k;
+  }
+  EXPECT_NEAR(j["runs"][0]["speed_ft_s"].get<double>(), 24.0, 1e-9);
+  EXPECT_EQ(j["runs"][0]["class"], "decaying");
+  EXPECT_EQ(j["runs"][3]["class"], "derailment");
+  EXPECT_NEAR(j["flange_contact_speed_ft_s"].get<double>(), 42.0, 1e-9);
+  EXPECT_EQ(j["model_options"]["listing_mode"], false);
+}
+
+TEST(Cli, SimulateNonlinearWritesDiagnosticColumns) {
+  const fs::path dir = scratch();
+  const fs::path csv = dir / "run.csv";
+  const Result r = cli("simulate --model nonlinear --speed 25 --duration 0.5 --diagnostics --csv " +
+                       csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(slurp(csv));
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  EXPECT_EQ(header.rfind("t,x,xdot,yaw,yawdot,warp,warpdot,delta_1,r_1,R_1,", 0), 0u);
+  EXPECT_NE(header.find("flange_4,M_bear"), std::string::npos);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','),
+            std::count(first.begin(), first.end(), ','));
+  int rows = 1;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 501);  // 0 to 0.5 s at 1 ms
+  fs::remove_all(dir);
+}
+
+TEST(Cli, SimulateNonlinearRk4ListingModeAndStatus) {
+  const auto j = json(cli("simulate --model nonlinear --speed 45 --duration 2 --listing-mode "
+                          "--step 2e-4 --json"));
+  EXPECT_EQ(j["model_options"]["integrator"], "rk4");
+  EXPECT_EQ(j["model_options"]["listing_mode"], true);
+  EXPECT_EQ(j["status"], "flange-climb-derailment");
+  EXPECT_LT(j["end_time_s"].get<double>(), 2.0);
+}
+
+TEST(Cli, NonlinearBadSpeedIsAnErrorWithAMessage) {
+  const Result r = cli("simulate --model nonlinear --speed 0 --duration 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("speed"), std::string::npos);
+  const Result h = cli("hunting --from 20 --to 10 --step 1");
+  EXPECT_EQ(h.exit_code, 2);
+}
+
+TEST(Cli, BifurcationWritesBothSweeps) {
+  const fs::path dir = scratch();
+  const fs::path csv = dir / "bif.csv";
+  const Result r = cli("bifurcation --from 28 --to 32 --step 2 --duration 4 --csv " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = slurp(csv);
+  EXPECT_EQ(text.rfind("sweep,speed,amplitude,frequency,class\n", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 7);  // header + 3 up + 3 down
+  EXPECT_NE(text.find("down,32,"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, ValidatePutsEveryLinearRowInsideTheTolerances) {
+  const auto j = json(cli("validate --skip-nonlinear --json"));
+  EXPECT_EQ(j["summary"]["table6_rows_within_tolerance"], 23);
+  EXPECT_EQ(j["summary"]["table8_linmod_within_tolerance"], 7);
+  ASSERT_EQ(j["table2_experiment"].size(), 22u);
+  // The thesis: the models put hunting above the experiment (Table 4).
+  for (const auto& r : j["table8"]) EXPECT_GT(r["linmod_above_experiment"].get<double>(), 0);
 }
