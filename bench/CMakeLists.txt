@@ -2,8 +2,11 @@
 find_package(benchmark REQUIRED)
 add_executable(rrw_bench_linear bench_linear.cpp)
 target_link_libraries(rrw_bench_linear PRIVATE rrw_core benchmark::benchmark_main)
+add_executable(rrw_bench_nonlinear bench_nonlinear.cpp)
+target_link_libraries(rrw_bench_nonlinear PRIVATE rrw_core benchmark::benchmark_main)
 add_custom_target(bench
   COMMAND rrw_bench_linear --benchmark_min_time=0.2
-  DEPENDS rrw_bench_linear
+  COMMAND rrw_bench_nonlinear --benchmark_min_time=0.2
+  DEPENDS rrw_bench_linear rrw_bench_nonlinear
   COMMENT "Running the core benchmarks (build type ${CMAKE_BUILD_TYPE})"
   USES_TERMINAL)

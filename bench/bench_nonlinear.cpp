@@ -1,0 +1,126 @@
+// Nonlinear model benchmarks (issue 3 item 12). Goals: >= 1000x real time on one core at the
+// accuracy of RK4 with h = 1e-4 s; the seven-setup hunting-speed table (10-55 ft/s in 1 ft/s
+// steps, 20 s runs) in under 2 s on two cores.
+//
+// Accuracy is measured on the thesis run (vt-1989, 19.85 ft/s, x0 = -0.011 ft, saturation and
+// bearing friction on, 10 s): the largest |x(t) - x_ref(t)| over the 1 ms output grid, over
+// max |x_ref|, with x_ref from Dormand-Prince at rtol 1e-12 (BM_AccuracyAgainstReference
+// reports it for RK4 h = 1e-4 s and for the default tolerance).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "rrw/hunting_analysis.hpp"
+#include "rrw/nonlinear_setup.hpp"
+#include "rrw/presets.hpp"
+
+namespace {
+
+using namespace rrw;
+constexpr double kFt = kMetresPerFoot;
+
+const NonlinearSetup& thesisSetup() {
+  static const NonlinearSetup s = makeNonlinearSetup(thesisParameterSet().values, {});
+  return s;
+}
+
+NonlinearRunSettings thesisRun(double duration) {
+  NonlinearRunSettings s;
+  s.speed = 19.85 * kFt;
+  s.duration = duration;
+  s.initial = thesisInitialState();
+  return s;
+}
+
+std::vector<double> lateral(const NonlinearRunSettings& s) {
+  std::vector<double> x;
+  runNonlinear(*thesisSetup().model, s, SampleSink([&](const Sample& q) {
+                 x.push_back(q.q[kX]);
+                 return true;
+               }));
+  return x;
+}
+
+double processCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+void BM_DerivativeEvaluation(benchmark::State& state) {
+  const NonlinearModel& m = *thesisSetup().model;
+  State q;
+  q << 0.002, 0.01, 0.003, -0.02, 0.001, 0.05;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(derivatives(m, 6.05, q, SliderState{}));
+  }
+}
+BENCHMARK(BM_DerivativeEvaluation)->Unit(benchmark::kNanosecond);
+
+void runTenSeconds(benchmark::State& state, IntegratorKind kind) {
+  NonlinearRunSettings s = thesisRun(10);
+  s.integrator = kind;
+  long long evals = 0;
+  for (auto _ : state) {
+    const auto r = runNonlinear(*thesisSetup().model, s, SampleSink([](const Sample&) { return true; }));
+    evals = r.evaluations;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["evaluations"] = static_cast<double>(evals);
+  // Simulated seconds per CPU second.
+  state.counters["x_real_time"] =
+      benchmark::Counter(10.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+void BM_TenSecondsDefaultAccuracy(benchmark::State& state) {
+  runTenSeconds(state, IntegratorKind::DormandPrince);
+}
+BENCHMARK(BM_TenSecondsDefaultAccuracy)->Unit(benchmark::kMillisecond);
+void BM_TenSecondsRk4Step1e4(benchmark::State& state) { runTenSeconds(state, IntegratorKind::Rk4); }
+BENCHMARK(BM_TenSecondsRk4Step1e4)->Unit(benchmark::kMillisecond);
+
+void BM_AccuracyAgainstReference(benchmark::State& state) {
+  for (auto _ : state) {
+    NonlinearRunSettings s = thesisRun(10);
+    s.rtol = 1e-12;
+    const std::vector<double> ref = lateral(s);
+    double scale = 0;
+    for (double v : ref) scale = std::max(scale, std::abs(v));
+    auto error = [&](const std::vector<double>& x) {
+      double e = 0;
+      for (std::size_t i = 0; i < std::min(x.size(), ref.size()); ++i)
+        e = std::max(e, std::abs(x[i] - ref[i]));
+      return e / scale;
+    };
+    s = thesisRun(10);
+    state.counters["error_default_adaptive"] = error(lateral(s));
+    s.integrator = IntegratorKind::Rk4;
+    state.counters["error_rk4_1e-4"] = error(lateral(s));
+  }
+}
+BENCHMARK(BM_AccuracyAgainstReference)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_SevenSetupHuntingTable(benchmark::State& state) {
+  std::vector<NonlinearSetup> setups;
+  for (const PresetInfo& p : presets())
+    if (p.name != kDefaultPreset) setups.push_back(makeNonlinearSetup(findPreset(p.name)->values, {}));
+  HuntingSettings s;
+  s.threads = 2;
+  double cpu = 0;
+  for (auto _ : state) {
+    const double c0 = processCpuSeconds();
+    for (const NonlinearSetup& n : setups)
+      benchmark::DoNotOptimize(huntingSpeedSearch(*n.model, 10 * kFt, 55 * kFt, 1 * kFt, s));
+    cpu += processCpuSeconds() - c0;
+  }
+  state.counters["setups"] = static_cast<double>(setups.size());
+  // CPU seconds over both threads: half of it is the wall time on two idle cores.
+  state.counters["process_cpu_s"] = cpu / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_SevenSetupHuntingTable)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace
