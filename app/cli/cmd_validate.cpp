@@ -200,7 +200,8 @@ void run(const ValidateOptions& o) {
                 r["yaw_stiffness_lbft"].get<double>(), r["experiment_zeta"].get<double>(),
                 r["linear_zeta"].get<double>(), r["experiment_wn_rad_s"].get<double>(),
                 r["linear_wn_rad_s"].get<double>(), 100 * r["wn_relative_difference"].get<double>());
-  std::printf("  Table 4 (measured hunting speed) beside the models, and how far above it they sit:\n");
+  std::printf("  Table 4 (measured hunting speed) beside the models, and how far above it they sit\n"
+              "  (the thesis says 5-15%%: true of the three K_theta = 350 setups, not of the others):\n");
   std::printf("  %6s %6s | %5s | %6s %6s | %7s %6s | %7s %6s\n", "K_th", "K_w", "exp", "LINMOD",
               "above", "NLINMOD", "above", "linear", "above");
   for (const auto& r : t8) {

@@ -337,3 +337,30 @@ TEST(NonlinearSimulation, SinkCancelsAndSamplesAreOnTheOutputGrid) {
   ASSERT_EQ(times.size(), 50u);
   for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(times[i], 0.01 * i, 1e-12);
 }
+
+TEST(NonlinearSimulation, ListingModesFrozenForcesMakeRk4FirstOrder) {
+  // NLINMOD calls CALCNL once per RK4 step: the contact forces are held over the four stages,
+  // which leaves the method first order in them. Halving h halves the listing's error, where
+  // the corrected RK4 gains a factor of 16.
+  const Parameters p = thesis();
+  const ConicalGeometry g(p);
+  const ConstantCreepCoefficients c(p);
+  const NonlinearOptions plain{.saturation = false, .bearing_friction = false};
+  NonlinearOptions listing = plain;
+  listing.listing_mode = true;
+  const NonlinearModel corrected(p, g, c, plain), printed(p, g, c, listing);
+  NonlinearRunSettings s;
+  s.speed = 30 * kFt;
+  s.duration = 0.5;
+  s.initial = thesisInitialState();
+  s.rtol = 1e-12;
+  const State ref = runNonlinear(corrected, s, NonlinearSampleSink{}).final_state;
+  auto error = [&](const NonlinearModel& m, double h) {
+    NonlinearRunSettings r = s;
+    r.integrator = IntegratorKind::Rk4;
+    r.step = h;
+    return (runNonlinear(m, r, NonlinearSampleSink{}).final_state - ref).norm() / ref.norm();
+  };
+  EXPECT_NEAR(observedOrder(error(printed, 2e-4), error(printed, 1e-4)), 1.0, 0.2);
+  EXPECT_NEAR(observedOrder(error(corrected, 2e-3), error(corrected, 1e-3)), 4.0, 0.3);
+}
