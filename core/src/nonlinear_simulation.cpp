@@ -200,7 +200,10 @@ class Driver {
         }
       }
 
-      if (rhs_.out_of_range || rangeMargin(m_, q1) < 0) {
+      // The last evaluation's flags describe the step's full end, not a truncated one.
+      const bool outside = truncated ? rangeMargin(m_, q1) < 0
+                                     : rhs_.out_of_range || rangeMargin(m_, q1) < 0;
+      if (outside) {
         const double te = bisect(t_, t1, [&](double t) { return rangeMargin(m_, I.at(t)) < 0; });
         if (!emitUpTo(I, te)) return finish(RunStatus::Cancelled, te, I.at(te));
         std::ostringstream why;
@@ -208,7 +211,7 @@ class Driver {
             << " m) at t = " << te << " s";
         return finish(RunStatus::FlangeClimbDerailment, te, I.at(te), why.str());
       }
-      const bool flange1 = listing ? flangeAt(m_, q1) : rhs_.flange;
+      const bool flange1 = listing || truncated ? flangeAt(m_, q1) : rhs_.flange;
       if (flange1 && !flange_) {
         const double tf = bisect(t_, t1, [&](double t) { return flangeAt(m_, I.at(t)); });
         note_flange(tf);
