@@ -96,17 +96,25 @@ double eta(const TruckContact& c) {
   return e;
 }
 
+WheelsetPair normalForceLateral(const ContactTrig& trig, double N) {
+  const auto& t = trig.tan_ground;
+  return {N * (t[1] - t[0]), N * (t[3] - t[2])};
+}
+
+double gravitationalMoment(const Parameters& p, const State& q, double b, double e) {
+  const double a = p.half_gauge, sinPsi = std::sin(q[kYaw] + q[kWarp]);
+  return a * sinPsi * b + p.load_per_wheel * a * a * sinPsi * e;
+}
+
 Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q,
                                          const TruckContact& c, const ContactTrig& trig,
                                          const std::array<ContactForces, 4>& F) {
   const double a = p.half_gauge, l1 = p.half_wheelbase, N = p.load_per_wheel;
-  const auto& t = trig.tan_ground;
   const auto& cs = trig.cos_ground;
   const double sF = trig.sin_roll_front, sR = trig.sin_roll_rear;
-  const double sinPsi = std::sin(q[kYaw] + q[kWarp]);
 
   // 3.4.5 (= 3.4.1): normal-force components, creep forces, longitudinal forces through the roll.
-  const double normalFront = N * (t[1] - t[0]), normalRear = N * (t[3] - t[2]);
+  const auto [normalFront, normalRear] = normalForceLateral(trig, N);
   const double creepFront = F[0].lateral * cs[0] + F[1].lateral * cs[1];
   const double creepRear = F[2].lateral * cs[2] + F[3].lateral * cs[3];
   const double lonFront = (F[0].longitudinal + F[1].longitudinal) * sF;
@@ -118,7 +126,7 @@ Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q,
   double spin = 0;
   for (std::size_t i = 0; i < 4; ++i) spin += F[i].spin_moment * cs[i];
   const double wheelsetMoment =
-      spin + a * sinPsi * beta(F, trig, N) + N * a * a * sinPsi * eta(c) +
+      spin + gravitationalMoment(p, q, beta(F, trig, N), eta(c)) +
       a * (F[1].longitudinal + F[3].longitudinal - F[0].longitudinal - F[2].longitudinal);
 
   // 3.4.6 adds the lateral forces' moment about the truck centre (arm l1).

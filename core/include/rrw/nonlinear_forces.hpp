@@ -88,6 +88,18 @@ SaturatedForces saturateAsListed(const ContactForces& linear, const Creepage& g,
 double beta(const std::array<ContactForces, 4>& F, const ContactTrig& trig, double normal_load);
 double eta(const TruckContact& c);
 
+// Lateral components of the normal forces on each wheelset, 3.4.5: N [tan(delta_2 - phi_12) -
+// tan(delta_1 + phi_12)] for the front, N [tan(delta_4 - phi_34) - tan(delta_3 + phi_34)] rear.
+// With N the (constant) load per wheel, as NLINMOD: the vertical equilibrium of each contact.
+struct WheelsetPair {
+  double front, rear;
+};
+WheelsetPair normalForceLateral(const ContactTrig& trig, double normal_load);
+
+// The gravitational moment of the yawed wheelsets, a sin(psi) beta + N a^2 sin(psi) eta
+// (3.4.2, 3.4.6-3.4.7), psi = theta_T + theta_w.
+double gravitationalMoment(const Parameters& p, const State& q, double beta, double eta);
+
 // The right-hand sides of 3.4.5 (lateral force, N), 3.4.6 (yaw moment, N m) and 3.4.7 (warp
 // moment, N m) without the bearing moment: normal-force components N tan(delta +- phi),
 // creep forces and spin moments, and the gravitational terms a sin(psi) beta + N a^2 sin(psi) eta.
