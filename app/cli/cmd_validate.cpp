@@ -51,7 +51,8 @@ void run(const ValidateOptions& o) {
   int t6pass = 0;
   for (const auto& row : thesis::table6Linmod()) {
     const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
-    const Mode& m = huntingMode(analyseModes(p, row.speed_ft_s * ft));
+    const ModalAnalysis modes = analyseModes(p, row.speed_ft_s * ft);
+    const Mode& m = huntingMode(modes);
     const double dz = m.damping_ratio - row.damping_ratio;
     const double dw = m.natural_frequency / row.natural_frequency_rad_s - 1;
     const bool ok = std::abs(dz) <= kZetaTolerance && std::abs(dw) <= kFrequencyTolerance;
@@ -72,7 +73,8 @@ void run(const ValidateOptions& o) {
   nlohmann::ordered_json t2 = nlohmann::ordered_json::array();
   for (const auto& row : thesis::table2Experiment()) {
     const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
-    const Mode& m = huntingMode(analyseModes(p, row.speed_ft_s * ft));
+    const ModalAnalysis modes = analyseModes(p, row.speed_ft_s * ft);
+    const Mode& m = huntingMode(modes);
     t2.push_back({{"speed_ft_s", row.speed_ft_s},
                   {"warp_stiffness_lbft", row.warp_stiffness_lbft},
                   {"yaw_stiffness_lbft", row.yaw_stiffness_lbft},

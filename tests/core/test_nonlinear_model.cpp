@@ -102,7 +102,8 @@ TEST(NonlinearModel, TheModelsAgreeOnTheHuntingModeAt19_85FtPerS) {
   // model's hunting eigenvalue (Table 6: 0.077, 11.38 rad/s).
   const Parameters p = thesis();
   const double V = 19.85 * kFt;
-  const Mode& lin = hunting(analyseModes(p, V));
+  const ModalAnalysis modes = analyseModes(p, V);
+  const Mode& lin = hunting(modes);
   const ConicalGeometry g(p);
   const ConstantCreepCoefficients c(p);
   const NonlinearModel m(p, g, c, {.saturation = false, .bearing_friction = false});
