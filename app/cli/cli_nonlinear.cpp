@@ -12,6 +12,8 @@ NonlinearOptions NonlinearCliOptions::modelOptions() const {
 
 GeometryChoice NonlinearCliOptions::geometry(const CommonOptions& c) const {
   GeometryChoice g;
+  g.kind = geometry_kind == "table" ? GeometryKind::ContactTable : GeometryKind::Conical;
+  g.creep = creep_kind == "hertz-kalker" ? CreepKind::HertzKalker : CreepKind::Constant;
   if (flange_clearance != 0) {
     if (!std::isfinite(flange_clearance) || flange_clearance < 0)
       throw InputError("--flange-clearance: must be a finite length > 0");
@@ -42,7 +44,9 @@ nlohmann::ordered_json NonlinearCliOptions::describe(const NonlinearSetup& s) co
   nlohmann::ordered_json j;
   j["geometry"] = s.geometry->describe();
   j["flange_clearance_ft"] = s.geometry->maxLateral() / kMetresPerFoot;
-  j["creep_coefficients"] = "constant (parameter set's f11..f33 times creep_factor)";
+  j["creep_coefficients"] = creep_kind == "hertz-kalker"
+                                ? "Hertz/Kalker per wheel and evaluation, times creep_factor"
+                                : "constant (parameter set's f11..f33 times creep_factor)";
   j["saturation"] = !no_saturation;
   j["bearing_friction"] = !no_bearing_friction;
   j["listing_mode"] = listing_mode;
@@ -71,6 +75,17 @@ void addNonlinearOptions(CLI::App& cmd, NonlinearCliOptions& o, const std::strin
   cmd.add_option("--flange-clearance", o.flange_clearance,
                  "Conical geometry's lateral range, in --units (default 0.137 in model scale: "
                  "the contact table's flange jump, 0.685 in full size)")
+      ->group(g);
+  cmd.add_option("--geometry", o.geometry_kind,
+                 "conical: the linear model's cone (to --flange-clearance); table: the thesis's "
+                 "Appendix C contact table")
+      ->check(CLI::IsMember({"conical", "table"}))
+      ->capture_default_str()
+      ->group(g);
+  cmd.add_option("--creep", o.creep_kind,
+                 "constant: the parameter set's f11..f33; hertz-kalker: per wheel from the contact")
+      ->check(CLI::IsMember({"constant", "hertz-kalker"}))
+      ->capture_default_str()
       ->group(g);
   cmd.add_flag("--no-saturation", o.no_saturation, "Linear (unsaturated) creep forces")->group(g);
   cmd.add_flag("--no-bearing-friction", o.no_bearing_friction, "No Coulomb bearing friction")

@@ -18,6 +18,8 @@ struct NonlinearCliOptions {
   double step = 1e-4;       // RK4 step, s
   double tolerance = 1e-7;  // adaptive rtol
   double flange_clearance = 0;  // in --units lengths; 0: the default
+  std::string geometry_kind = "conical";
+  std::string creep_kind = "constant";
   bool no_saturation = false, no_bearing_friction = false;
 
   NonlinearOptions modelOptions() const;

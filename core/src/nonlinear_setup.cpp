@@ -1,31 +1,52 @@
 #include "rrw/nonlinear_setup.hpp"
 
+#include "rrw/contact_mechanics.hpp"
+#include "rrw/contact_table.hpp"
+
 namespace rrw {
 
 std::string_view geometryKindName(GeometryKind k) {
   switch (k) {
     case GeometryKind::Conical: return "conical";
+    case GeometryKind::ContactTable: return "table";
+  }
+  return "unknown";
+}
+
+std::string_view creepKindName(CreepKind k) {
+  switch (k) {
+    case CreepKind::Constant: return "constant";
+    case CreepKind::HertzKalker: return "hertz-kalker";
   }
   return "unknown";
 }
 
 std::unique_ptr<WheelRailGeometry> makeGeometry(const Parameters& p, const GeometryChoice& g,
-                                                bool /*listing_mode: no listing choices in a cone*/) {
+                                                bool listing_mode) {
   switch (g.kind) {
     case GeometryKind::Conical: return std::make_unique<ConicalGeometry>(p, g.flange_clearance);
+    case GeometryKind::ContactTable: {
+      TableGeometryOptions o;
+      o.mode = listing_mode ? ContactTableMode::ThesisListing : ContactTableMode::Corrected;
+      return std::make_unique<TableGeometry>(bundledContactTable(), p, o);
+    }
   }
   throw InputError("unknown geometry kind");
 }
 
-std::unique_ptr<CreepCoefficientSource> makeCreepSource(const Parameters& p, bool) {
-  return std::make_unique<ConstantCreepCoefficients>(p);
+std::unique_ptr<CreepCoefficientSource> makeCreepSource(const Parameters& p, CreepKind k) {
+  switch (k) {
+    case CreepKind::Constant: return std::make_unique<ConstantCreepCoefficients>(p);
+    case CreepKind::HertzKalker: return std::make_unique<HertzKalkerCreep>(p);
+  }
+  throw InputError("unknown creep coefficient source");
 }
 
 NonlinearSetup makeNonlinearSetup(const Parameters& p, const NonlinearOptions& o,
                                   const GeometryChoice& g) {
   NonlinearSetup s;
   s.geometry = makeGeometry(p, g, o.listing_mode);
-  s.creep = makeCreepSource(p, o.listing_mode);
+  s.creep = makeCreepSource(p, g.creep);
   s.model = std::make_unique<NonlinearModel>(p, *s.geometry, *s.creep, o);
   return s;
 }

@@ -16,6 +16,7 @@ std::string_view runStatusName(RunStatus s) {
     case RunStatus::FlangeClimbDerailment: return "flange-climb-derailment";
     case RunStatus::BlowUp: return "blow-up";
     case RunStatus::StepSizeUnderflow: return "step-size-underflow";
+    case RunStatus::ModelError: return "model-error";
     case RunStatus::InvalidInput: return "invalid-input";
   }
   return "unknown";
@@ -345,7 +346,15 @@ class Driver {
 
 NonlinearRunResult runNonlinear(const NonlinearModel& m, const NonlinearRunSettings& s,
                                 const NonlinearSampleSink& sink) {
-  return Driver(m, s, sink).run();
+  // Sources may throw where their tables end (Hertz and Kalker's): a status, not a crash.
+  try {
+    return Driver(m, s, sink).run();
+  } catch (const std::exception& e) {
+    NonlinearRunResult r;
+    r.status = RunStatus::ModelError;
+    r.message = e.what();
+    return r;
+  }
 }
 
 NonlinearRunResult runNonlinear(const NonlinearModel& m, const NonlinearRunSettings& s,

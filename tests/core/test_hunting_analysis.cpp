@@ -120,3 +120,21 @@ TEST(HuntingAnalysis, BadRangesAreInputErrors) {
   EXPECT_EQ(r.cls, HuntingClass::Failed);
   EXPECT_EQ(r.status, RunStatus::InvalidInput);
 }
+
+TEST(HuntingAnalysis, OnTheContactTableFlangeContactRaisesTheFrequency) {
+  // Chapter 5: the oscillation frequency rises at the onset of flange contact, above the linear
+  // natural frequency at the same speed (the flange's steep contact angles stiffen the truck).
+  const Parameters p = thesisParameterSet().values;
+  const auto setup = makeNonlinearSetup(p, {}, {.kind = GeometryKind::ContactTable});
+  const double v = 45 * kFt;
+  const HuntingRun r = classifyHunting(*setup.model, v, HuntingSettings{});
+  ASSERT_EQ(r.cls, HuntingClass::FlangeContactHunting) << r.message;
+  ASSERT_TRUE(r.first_flange_contact.has_value());
+  const ModalAnalysis m = analyseModes(p, v);
+  const Mode& lin = m.modes[static_cast<std::size_t>(m.hunting_mode)];
+  EXPECT_GT(r.frequency, 1.05 * lin.natural_frequency);
+  // Below the onset the same search finds a flange-free band first.
+  const HuntingSearch h = huntingSpeedSearch(*setup.model, 30 * kFt, 44 * kFt, 2 * kFt, {});
+  ASSERT_TRUE(h.onset_speed && h.flange_contact_speed);
+  EXPECT_LT(*h.onset_speed, *h.flange_contact_speed);
+}

@@ -14,21 +14,31 @@
 namespace rrw {
 
 enum class GeometryKind {
-  // The linear model's cone on a crowned roller, ending at a flange clearance. Until the contact
-  // table is merged, the nonlinear commands run on this.
+  // The linear model's cone on a crowned roller, ending at a flange clearance.
   Conical,
+  // The thesis's Appendix C WHRAILA1 table (TableGeometry), the bundled resource; its thesis-
+  // listing interpolation in listing mode.
+  ContactTable,
 };
 std::string_view geometryKindName(GeometryKind k);
 
+enum class CreepKind {
+  Constant,     // the parameter set's f11..f33 (what LINMOD uses)
+  HertzKalker,  // recomputed per wheel and evaluation from the contact (NLINMOD CREEP/FAST1)
+};
+std::string_view creepKindName(CreepKind k);
+
+// The defaults are what the nonlinear commands run on: the one place to change them.
 struct GeometryChoice {
   GeometryKind kind = GeometryKind::Conical;
   double flange_clearance = kDefaultFlangeClearance;  // m, model scale (Conical)
+  CreepKind creep = CreepKind::Constant;
 };
 
 // `listing_mode` is forwarded to sources that have printed-listing choices of their own.
 std::unique_ptr<WheelRailGeometry> makeGeometry(const Parameters& p, const GeometryChoice& g,
                                                 bool listing_mode);
-std::unique_ptr<CreepCoefficientSource> makeCreepSource(const Parameters& p, bool listing_mode);
+std::unique_ptr<CreepCoefficientSource> makeCreepSource(const Parameters& p, CreepKind k);
 
 // A model with the sources it refers to, owned together (movable; the model's references stay
 // valid because the sources live on the heap).

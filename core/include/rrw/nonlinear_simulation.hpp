@@ -47,6 +47,7 @@ enum class RunStatus {
   FlangeClimbDerailment,  // a wheelset left the geometry's range: stopped at that time
   BlowUp,                 // the state or its derivative became non-finite
   StepSizeUnderflow,      // the adaptive step fell below 1e-12 s
+  ModelError,             // a geometry or creep source failed (its message says why)
   InvalidInput,           // speed, duration, step, tolerance or initial state not admissible
 };
 std::string_view runStatusName(RunStatus s);
