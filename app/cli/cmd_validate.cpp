@@ -141,10 +141,9 @@ void run(const ValidateOptions& o) {
                                     {"linmod_ft_s", kLinmodSpeedTolerance}}},
                     {"nonlinear_geometry", o.skip_nonlinear ? nlohmann::ordered_json(nullptr)
                                                             : nlohmann::ordered_json(geometry)},
-                    {"nonlinear_comparable_with_nlinmod", false},
-                    {"note", "NLINMOD's hunting speeds need the Appendix C contact table; until "
-                             "it is merged the nonlinear model runs on the conical geometry, "
-                             "whose range ends at the flange clearance"}};
+                    {"nonlinear_comparable_with_nlinmod", o.nonlinear.geometry_kind == "table"},
+                    {"note", "NLINMOD's hunting speeds need the Appendix C contact table "
+                             "(--geometry table); nothing is tuned to them"}};
     printJson(j);
     return;
   }
@@ -187,10 +186,12 @@ void run(const ValidateOptions& o) {
                 num(r.value("nlinmod_difference_ft_s", nlohmann::ordered_json()), 0, true, d),
                 r["linmod_within_tolerance"].get<bool>() ? "ok" : "OUTSIDE");
   }
-  std::printf("  %d of %zu LINMOD rows within tolerance. The NLINMOD column needs the Appendix C\n"
-              "  contact table (not merged yet): on the conical geometry the nonlinear numbers are\n"
-              "  not comparable with it and are not held to a tolerance.\n\n",
-              t8pass, t8.size());
+  std::printf("  %d of %zu LINMOD rows within tolerance.\n", t8pass, t8.size());
+  if (o.nonlinear.geometry_kind != "table")
+    std::printf("  The NLINMOD column needs the Appendix C contact table (--geometry table): on the\n"
+                "  conical geometry the nonlinear numbers are not comparable with it.\n");
+  std::printf("  Nothing is tuned to NLINMOD's column; the differences are reported, not held to a\n"
+              "  tolerance.\n\n");
 
   std::printf("Experiments beside the models\n");
   std::printf("  Table 2 (initial-condition response) beside the linear model:\n");
