@@ -17,7 +17,16 @@ add_library(rrw_core STATIC
   src/recording_raw.cpp
   src/recording_csv.cpp
   src/decay_fit.cpp
+  src/oscillation_extrema.cpp
   src/recording_synth.cpp
+  src/conical_geometry.cpp
+  src/nonlinear_forces.cpp
+  src/bearing_friction.cpp
+  src/nonlinear_model.cpp
+  src/nonlinear_simulation.cpp
+  src/nonlinear_setup.cpp
+  src/hunting_analysis.cpp
+  src/nonlinear_csv.cpp
   src/resources.cpp
   src/table_interpolation.cpp
   src/contact_table.cpp
@@ -28,8 +37,9 @@ add_library(rrw_core STATIC
   src/truck_kinematics.cpp
   src/history_interpolation.cpp
 )
+find_package(Threads REQUIRED)
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rrw_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json
+target_link_libraries(rrw_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json
                       PUBLIC $<BUILD_INTERFACE:rrw_options>)
 
 # Where resources.cpp looks for data files after RRW_RESOURCE_DIR: the source tree, then the

@@ -9,6 +9,9 @@ add_executable(rrw_core_tests
   core/test_decay_fit.cpp
   core/test_recording_readers.cpp
   core/test_recording_raw.cpp
+  core/test_nonlinear_model.cpp
+  core/test_nonlinear_simulation.cpp
+  core/test_hunting_analysis.cpp
   core/test_contact_table.cpp
   core/test_contact_mechanics.cpp
   core/test_truck_kinematics.cpp
