@@ -13,17 +13,20 @@
 namespace rrw {
 
 ImportProfile syntheticRigProfile(const Parameters& p) {
+  // Strings are moved in, not assigned from literals: GCC 12 at -O3 warns (-Wrestrict, a false
+  // positive, GCC bug 105329) on assigning a literal over a default member string here.
   ImportProfile r;
-  r.name = "synthetic rig";
-  r.notes = "Calibration of the synthetic example recordings (made-up, not the 1989 rig's).";
+  r.name = std::string("synthetic rig");
+  r.notes = std::string(
+      "Calibration of the synthetic example recordings (made-up, not the 1989 rig's).");
   r.delimiter = Delimiter::Comma;
-  r.length_unit = "in";
+  r.length_unit = std::string("in");
   r.lateral_sensor_spacing = 10.0;
   // 2 d in inches, rounded as a rig drawing would give it.
   r.sideframe_separation = std::round(2.0 * p.half_sideframe_separation / 0.0254 * 1e4) / 1e4;
   r.has_time_column = true;
   r.time_column = {"time_s", 0};
-  r.time_unit = "s";
+  r.time_unit = std::string("s");
   r.sensor(Sensor::LateralFront) = {{"lat_front_V", 0}, 0.05, 5.0, 1.0};
   r.sensor(Sensor::LateralRear) = {{"lat_rear_V", 0}, 0.05, 4.87, 1.0};
   r.sensor(Sensor::LongitudinalLeft) = {{"long_left_V", 0}, 0.05, 5.12, -1.0};
@@ -123,7 +126,8 @@ std::string synthesizeRawRecording(const Parameters& p, const SyntheticRecording
 
   const ModalAnalysis modes = analyseModes(p, spec.speed);
   std::string head;
-  auto comment = [&](const std::string& text) { head += "# " + text + "\n"; };
+  // Appended piece by piece (GCC 12 -O3 -Wrestrict false positive on "# " + text).
+  auto comment = [&](const std::string& text) { head.append("# ").append(text).append("\n"); };
   comment("SYNTHETIC recording: made by rollerrig-cli synth-recording from the linear model,");
   comment("not measured on the rig. Four transducers (thesis 2.3), converter readings in volts.");
   comment(format("parameter set: %s (K_theta %.1f, K_w %.1f lbf ft/rad)",
@@ -145,8 +149,8 @@ std::string synthesizeRawRecording(const Parameters& p, const SyntheticRecording
   }
   if (clipped > 0) comment(format("%zu readings clipped at the converter's range", clipped));
   std::string header = rig.time_column.name;
-  for (Sensor s : kSensors) header += "," + rig.sensor(s).column.name;
-  return head + header + "\n" + body;
+  for (Sensor s : kSensors) header.append(",").append(rig.sensor(s).column.name);
+  return head.append(header).append("\n").append(body);
 }
 
 }  // namespace rrw

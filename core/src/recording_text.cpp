@@ -261,15 +261,17 @@ bool parseDelimiter(std::string_view text, Delimiter& out) {
 
 static std::string formatLocation(const std::string& file, std::uint64_t line, int column,
                                   const std::string& name, const std::string& message) {
+  // Appended piece by piece: GCC 12 at -O3 warns (-Wrestrict, a false positive, GCC bug
+  // 105329) on "literal" + std::to_string(...) here.
   std::string s = file;
-  if (line > 0) s += ":" + std::to_string(line);
-  s += ": ";
+  if (line > 0) s.append(":").append(std::to_string(line));
+  s.append(": ");
   if (column > 0) {
-    s += "column " + std::to_string(column);
-    if (!name.empty()) s += " (" + name + ")";
-    s += ": ";
+    s.append("column ").append(std::to_string(column));
+    if (!name.empty()) s.append(" (").append(name).append(")");
+    s.append(": ");
   }
-  return s + message;
+  return s.append(message);
 }
 
 RecordingError::RecordingError(std::string file, std::uint64_t line, int column,
