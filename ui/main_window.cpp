@@ -1,20 +1,639 @@
 #include "main_window.hpp"
 
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QScreen>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QUndoStack>
+
+#include "app_settings.hpp"
+#include "compare_dialog.hpp"
+#include "locus_view.hpp"
+#include "parameter_document.hpp"
+#include "parameter_editor.hpp"
+#include "plot/root_locus_plot.hpp"
+#include "plot/time_history_plot.hpp"
+#include "rrw/parameter_file.hpp"
+#include "rrw/presets.hpp"
+#include "run_controller.hpp"
+#include "run_export.hpp"
+#include "run_list_widget.hpp"
+#include "run_panel.hpp"
+#include "run_store.hpp"
+#include "unit_text.hpp"
+#include "whatif_panel.hpp"
 
 namespace rrw::ui {
 
+namespace {
+constexpr int kAutosaveIntervalMs = 5000;
+constexpr auto kFileFilter = "Parameter files (*.json);;All files (*)";
+
+QString qs(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
+}  // namespace
+
 MainWindow::MainWindow(ParameterSet set, QWidget* parent)
-    : QMainWindow(parent), set_(std::move(set)) {
-  auto* label = new QLabel(tr("Parameter set: %1").arg(QString::fromStdString(set_.name)), this);
-  label->setAlignment(Qt::AlignCenter);
-  setCentralWidget(label);
-  resize(1280, 800);
+    : MainWindow(std::move(set), Options{}, parent) {}
+
+MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
+    : QMainWindow(parent),
+      options_(std::move(options)),
+      units_(options_.restoreSettings ? AppSettings::units() : UnitSystem::Imperial),
+      doc_(std::make_unique<ParameterDocument>(std::move(set))),
+      runs_(new RunStore(this)),
+      controller_(new RunController(*runs_, this)),
+      autosave_(std::make_unique<AutosaveStore>(options_.autosaveDirectory.isEmpty()
+                                                    ? AutosaveStore::defaultDirectory()
+                                                    : options_.autosaveDirectory)) {
+  setObjectName(QStringLiteral("mainWindow"));
+  setDockNestingEnabled(true);
+
+  timePlot_ = new TimeHistoryPlot(units_);
+  locusPlot_ = new RootLocusPlot;
+  central_ = new QSplitter(Qt::Vertical);
+  central_->setObjectName(QStringLiteral("plotSplitter"));
+  central_->addWidget(timePlot_);
+  central_->addWidget(locusPlot_);
+  central_->setChildrenCollapsible(false);
+  central_->setStretchFactor(0, 1);
+  central_->setStretchFactor(1, 1);
+  setCentralWidget(central_);
+
+  buildDocks();
+  buildActions();
+  buildMenus();
+  connectParts();
+
+  modeLabel_ = new QLabel;
+  modeLabel_->setObjectName(QStringLiteral("modeLabel"));
+  statusBar()->addPermanentWidget(modeLabel_);
+
+  const QRect screen = QApplication::primaryScreen() ? QApplication::primaryScreen()->availableGeometry()
+                                                      : QRect(0, 0, 1280, 800);
+  resize(std::min(1280, screen.width()), std::min(800, screen.height()));
+  applyDefaultSizes();
+  defaultState_ = saveState();
+  if (options_.restoreSettings) {
+    restoreGeometry(AppSettings::windowGeometry());
+    restoreState(AppSettings::windowState());
+  }
+
+  whatIf_->setSpeed(runPanel_->speed());
+  recomputeLocus();
   updateTitle();
+
+  autosaveTimer_.setInterval(kAutosaveIntervalMs);
+  connect(&autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosaveNow);
+  autosaveTimer_.start();
+}
+
+MainWindow::~MainWindow() = default;
+
+const ParameterSet& MainWindow::parameterSet() const { return doc_->set(); }
+
+void MainWindow::buildDocks() {
+  editor_ = new ParameterEditor(*doc_, units_);
+  whatIf_ = new WhatIfPanel(*doc_, units_);
+  runPanel_ = new RunPanel(units_);
+  runList_ = new RunListWidget(*runs_, units_);
+  auto dock = [this](QWidget* w, const QString& title, const QString& name,
+                     Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(w);
+    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                   QDockWidget::DockWidgetClosable);
+    addDockWidget(area, d);
+    docks_ << d;
+    return d;
+  };
+  // Left: what the truck is (editor above, what-if sliders below); right: what it does.
+  QDockWidget* params =
+      dock(editor_, tr("Parameters"), QStringLiteral("parametersDock"), Qt::LeftDockWidgetArea);
+  QDockWidget* what = dock(whatIf_, tr("What-if"), QStringLiteral("whatIfDock"),
+                           Qt::LeftDockWidgetArea);
+  QDockWidget* run = dock(runPanel_, tr("Run"), QStringLiteral("runDock"), Qt::RightDockWidgetArea);
+  QDockWidget* list = dock(runList_, tr("Runs"), QStringLiteral("runListDock"),
+                           Qt::RightDockWidgetArea);
+  splitDockWidget(params, what, Qt::Vertical);
+  splitDockWidget(run, list, Qt::Vertical);
+}
+
+QDockWidget* MainWindow::addViewDock(QWidget* view, const QString& title,
+                                     Qt::DockWidgetArea area) {
+  auto* d = new QDockWidget(title, this);
+  QString name = title.toLower();
+  name.replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("_"));
+  d->setObjectName(QStringLiteral("viewDock_") + name);
+  d->setWidget(view);
+  addDockWidget(area, d);
+  docks_ << d;
+  if (viewMenu_) viewMenu_->addAction(d->toggleViewAction());
+  // A view added after start-up may have been saved in the layout: put it back where it was.
+  if (options_.restoreSettings) restoreState(AppSettings::windowState());
+  return d;
+}
+
+void MainWindow::buildActions() {
+  newAct_ = new QAction(tr("&New"), this);
+  newAct_->setShortcut(QKeySequence::New);
+  connect(newAct_, &QAction::triggered, this, [this] {
+    if (!maybeSave()) return;
+    ParameterSet set = thesisParameterSet();
+    set.name = "untitled";
+    doc_->reset(set);
+  });
+  openAct_ = new QAction(tr("&Open..."), this);
+  openAct_->setShortcut(QKeySequence::Open);
+  connect(openAct_, &QAction::triggered, this, [this] {
+    if (!maybeSave()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open parameter file"), {},
+                                                      tr(kFileFilter));
+    if (!path.isEmpty()) openFile(path);
+  });
+  saveAct_ = new QAction(tr("&Save"), this);
+  saveAct_->setShortcut(QKeySequence::Save);
+  connect(saveAct_, &QAction::triggered, this, &MainWindow::save);
+  saveAsAct_ = new QAction(tr("Save &As..."), this);
+  saveAsAct_->setShortcut(QKeySequence::SaveAs);
+  connect(saveAsAct_, &QAction::triggered, this, &MainWindow::saveAs);
+  revertAct_ = new QAction(tr("Re&vert to Saved"), this);
+  connect(revertAct_, &QAction::triggered, this, [this] { doc_->revert(); });
+  quitAct_ = new QAction(tr("&Quit"), this);
+  quitAct_->setShortcut(QKeySequence::Quit);
+  quitAct_->setMenuRole(QAction::QuitRole);
+  connect(quitAct_, &QAction::triggered, this, &QWidget::close);
+
+  undoAct_ = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undoAct_->setShortcut(QKeySequence::Undo);
+  redoAct_ = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redoAct_->setShortcut(QKeySequence::Redo);
+
+  runAct_ = new QAction(tr("&Run"), this);
+  runAct_->setShortcut(Qt::Key_F5);
+  connect(runAct_, &QAction::triggered, this, &MainWindow::startRun);
+  cancelAct_ = new QAction(tr("&Cancel Runs"), this);
+  cancelAct_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
+  cancelAct_->setEnabled(false);
+  connect(cancelAct_, &QAction::triggered, this, [this] { controller_->cancelAll(); });
+
+  fullScreenAct_ = new QAction(tr("&Full Screen"), this);
+  fullScreenAct_->setShortcut(QKeySequence::FullScreen);
+  fullScreenAct_->setCheckable(true);
+  connect(fullScreenAct_, &QAction::toggled, this,
+          [this](bool on) { on ? showFullScreen() : showNormal(); });
+  table2Act_ = new QAction(tr("Table 2 points (rig experiment)"), this);
+  table2Act_->setCheckable(true);
+  table2Act_->setChecked(true);
+  table6Act_ = new QAction(tr("Table 6 points (LINMOD)"), this);
+  table6Act_->setCheckable(true);
+  table6Act_->setChecked(true);
+  for (QAction* a : {table2Act_, table6Act_})
+    connect(a, &QAction::toggled, this, &MainWindow::recomputeLocus);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(newAct_);
+  file->addAction(openAct_);
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  file->addAction(saveAct_);
+  file->addAction(saveAsAct_);
+  file->addAction(revertAct_);
+  file->addSeparator();
+  file->addAction(tr("Compare with &File..."), this, [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Compare with file"), {}, tr(kFileFilter));
+    if (path.isEmpty()) return;
+    try {
+      compareWith(loadParameterFile(path.toStdString()), QFileInfo(path).fileName());
+    } catch (const InputError& e) {
+      QMessageBox::critical(this, tr("Compare"), QString::fromUtf8(e.what()));
+    }
+  });
+  QMenu* comparePreset = file->addMenu(tr("Compare with &Preset"));
+  for (const PresetInfo& p : presets())
+    comparePreset->addAction(qs(p.name), this, [this, name = p.name] {
+      compareWith(*findPreset(name), qs(name));
+    });
+  file->addSeparator();
+  file->addAction(tr("Export &Time Histories (PNG/PDF)..."), this, [this] { exportPlot(true); });
+  file->addAction(tr("Export Root &Locus (PNG/PDF)..."), this, [this] { exportPlot(false); });
+  file->addAction(tr("Export Selected R&un (CSV + JSON)..."), this,
+                  &MainWindow::exportSelectedRun);
+  file->addSeparator();
+  file->addAction(quitAct_);
+  rebuildRecentMenu();
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(undoAct_);
+  edit->addAction(redoAct_);
+
+  QMenu* presetMenu = menuBar()->addMenu(tr("&Presets"));
+  for (const PresetInfo& p : presets()) {
+    QAction* a = presetMenu->addAction(qs(p.name), this, [this, name = p.name] {
+      doc_->replaceSet(*findPreset(name), tr("Preset %1").arg(qs(name)));
+    });
+    a->setToolTip(qs(p.description));
+    a->setStatusTip(qs(p.description));
+  }
+  presetMenu->setToolTipsVisible(true);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  viewMenu_ = view;
+  QMenu* unitsMenu = view->addMenu(tr("&Units"));
+  unitsGroup_ = new QActionGroup(this);
+  for (auto [system, label] : {std::pair{UnitSystem::Imperial, tr("&Imperial (ft, lbf, slug)")},
+                               std::pair{UnitSystem::SI, tr("&SI (m, N, kg)")}}) {
+    QAction* a = unitsMenu->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(system == units_);
+    a->setData(static_cast<int>(system));
+    unitsGroup_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, system] { setUnits(system); });
+  }
+  QMenu* overlays = view->addMenu(tr("Thesis &Overlays"));
+  overlays->addAction(table2Act_);
+  overlays->addAction(table6Act_);
+  view->addAction(tr("&Reset Plot Views"), QKeySequence(Qt::CTRL | Qt::Key_0), this, [this] {
+    timePlot_->resetView();
+    locusPlot_->resetView();
+  });
+  view->addAction(fullScreenAct_);
+  view->addAction(tr("Restore &Default Layout"), this, &MainWindow::restoreDefaultLayout);
+  view->addSeparator();
+  for (QDockWidget* d : docks_) view->addAction(d->toggleViewAction());
+
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  run->addAction(runAct_);
+  run->addAction(cancelAct_);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Roller Rig Workbench"), this, &MainWindow::about);
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::connectParts() {
+  connect(doc_.get(), &ParameterDocument::changed, this, [this] {
+    recomputeLocus();
+    autosaveDirty_ = true;
+  });
+  connect(doc_.get(), &ParameterDocument::modifiedChanged, this, [this](bool modified) {
+    updateTitle();
+    // Back at the saved state (saved, reverted, undone): nothing is left to recover.
+    if (!modified) {
+      autosave_->discard();
+      autosaveDirty_ = false;
+    }
+  });
+  connect(doc_.get(), &ParameterDocument::filePathChanged, this, &MainWindow::updateTitle);
+  connect(doc_.get(), &ParameterDocument::changed, this, &MainWindow::updateTitle);
+
+  connect(whatIf_, &WhatIfPanel::speedChanged, this, [this](double v) {
+    runPanel_->setSpeed(v);
+    recomputeLocus();
+  });
+  connect(runPanel_, &RunPanel::speedChanged, whatIf_, &WhatIfPanel::setSpeed);
+  connect(runPanel_, &RunPanel::runRequested, this, &MainWindow::startRun);
+  connect(runPanel_, &RunPanel::cancelRequested, controller_, &RunController::cancelAll);
+
+  connect(runs_, &RunStore::runAdded, this, [this](int id) {
+    const RunRecord* r = runs_->find(id);
+    timePlot_->addRun(id, r->request.name, r->colour, r->request.duration);
+  });
+  connect(runs_, &RunStore::samplesAppended, timePlot_, &TimeHistoryPlot::appendSamples);
+  connect(runs_, &RunStore::runChanged, this, [this](int id) {
+    const RunRecord* r = runs_->find(id);
+    timePlot_->setRunVisible(id, r->visible);
+    timePlot_->setRunLabel(id, r->request.name);
+  });
+  connect(runs_, &RunStore::runRemoved, timePlot_, &TimeHistoryPlot::removeRun);
+  connect(runList_, &RunListWidget::selectedRunChanged, this, &MainWindow::currentRunChanged);
+  connect(runList_, &RunListWidget::exportRequested, this, &MainWindow::exportSelectedRun);
+
+  auto busyChanged = [this] {
+    const bool busy = controller_->busy();
+    runPanel_->setBusy(busy, controller_->queuedCount());
+    cancelAct_->setEnabled(busy || controller_->queuedCount() > 0);
+  };
+  connect(controller_, &RunController::runStarted, this, [this, busyChanged](int id) {
+    busyChanged();
+    statusBar()->showMessage(tr("Running %1...").arg(runs_->find(id)->request.name));
+    if (runList_->selectedRun() == 0) emit currentRunChanged(id);
+  });
+  connect(controller_, &RunController::queueChanged, this, busyChanged);
+  connect(controller_, &RunController::progressChanged, runPanel_, &RunPanel::setProgress);
+  connect(controller_, &RunController::runFinished, this,
+          [this, busyChanged](int id, RunOutcome outcome, const QString& message) {
+            busyChanged();
+            const RunRecord* r = runs_->find(id);
+            const QString name = r ? r->request.name : tr("Run %1").arg(id);
+            switch (outcome) {
+              case RunOutcome::Completed:
+                statusBar()->showMessage(tr("%1 done (%2 samples)").arg(name).arg(r ? r->samples.size() : 0), 5000);
+                break;
+              case RunOutcome::Cancelled:
+                statusBar()->showMessage(tr("%1 cancelled").arg(name), 5000);
+                break;
+              case RunOutcome::Failed:
+                statusBar()->showMessage(tr("%1 failed: %2").arg(name, message));
+                break;
+            }
+            emit runFinished(id);
+          });
+
+  connect(timePlot_, &TimeHistoryPlot::timeCursorMoved, this, &MainWindow::timeCursorMoved);
+}
+
+void MainWindow::setUnits(UnitSystem units) {
+  if (units == units_) return;
+  units_ = units;
+  if (options_.restoreSettings) AppSettings::setUnits(units);
+  for (QAction* a : unitsGroup_->actions())
+    a->setChecked(a->data().toInt() == static_cast<int>(units));
+  editor_->setUnits(units);
+  whatIf_->setUnits(units);
+  runPanel_->setUnits(units);
+  runList_->setUnits(units);
+  timePlot_->setUnits(units);
+  recomputeLocus();
 }
 
 void MainWindow::updateTitle() {
-  setWindowTitle(tr("%1 - Roller Rig Workbench").arg(QString::fromStdString(set_.name)));
+  setWindowTitle(tr("%1[*] - Roller Rig Workbench").arg(doc_->displayName()));
+  setWindowModified(doc_->isModified());
+  revertAct_->setEnabled(doc_->isModified());
+}
+
+void MainWindow::recomputeLocus() {
+  LocusView view = computeLocusView(doc_->values(), whatIf_->speed(), units_);
+  view.showTable2 = table2Act_->isChecked();
+  view.showTable6 = table6Act_->isChecked();
+  locusPlot_->setView(view);
+
+  const QString su = unitText(Dimension::Speed, units_);
+  QString text;
+  if (view.current && view.current->hunting_mode >= 0) {
+    const Mode& h = view.current->modes[static_cast<std::size_t>(view.current->hunting_mode)];
+    text = tr("V = %1 %2: hunting ζ = %3, ωₙ = %4 rad/s")
+               .arg(fromSi(view.currentSpeed, Dimension::Speed, units_), 0, 'f', 2)
+               .arg(su)
+               .arg(h.damping_ratio, 0, 'f', 4)
+               .arg(h.natural_frequency, 0, 'f', 2);
+  }
+  text += QStringLiteral("   |   ");
+  if (view.critical.speed)
+    text += tr("linear critical speed %1 %2")
+                .arg(fromSi(*view.critical.speed, Dimension::Speed, units_), 0, 'f', 2)
+                .arg(su);
+  else if (view.critical.unstable_at_start)
+    text += tr("unstable over the whole speed range");
+  else
+    text += tr("stable up to %1 %2").arg(fromSi(view.to, Dimension::Speed, units_), 0, 'f', 0).arg(su);
+  if (modeLabel_) modeLabel_->setText(text);
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList files = options_.restoreSettings ? AppSettings::recentFiles() : QStringList{};
+  for (const QString& f : files)
+    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
+      if (maybeSave()) openFile(f);
+    })->setToolTip(f);
+  recentMenu_->setToolTipsVisible(true);
+  recentMenu_->setEnabled(!files.isEmpty());
+}
+
+bool MainWindow::openFile(const QString& path) {
+  try {
+    doc_->load(path);
+  } catch (const InputError& e) {
+    QMessageBox::critical(this, tr("Open parameter file"), QString::fromUtf8(e.what()));
+    if (options_.restoreSettings && !QFileInfo::exists(path)) AppSettings::removeRecentFile(path);
+    rebuildRecentMenu();
+    return false;
+  }
+  if (options_.restoreSettings) AppSettings::addRecentFile(path);
+  rebuildRecentMenu();
+  statusBar()->showMessage(tr("Opened %1").arg(path), 4000);
+  return true;
+}
+
+bool MainWindow::saveTo(const QString& path) {
+  try {
+    doc_->saveAs(path, units_);
+  } catch (const InputError& e) {
+    QMessageBox::critical(this, tr("Save parameter file"), QString::fromUtf8(e.what()));
+    return false;
+  }
+  autosave_->discard();
+  if (options_.restoreSettings) AppSettings::addRecentFile(path);
+  rebuildRecentMenu();
+  statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+  return true;
+}
+
+bool MainWindow::save() {
+  return doc_->filePath().isEmpty() ? saveAs() : saveTo(doc_->filePath());
+}
+
+bool MainWindow::saveAs() {
+  QString suggested = doc_->filePath();
+  if (suggested.isEmpty()) suggested = QString::fromStdString(doc_->set().name) + ".json";
+  QString path = QFileDialog::getSaveFileName(this, tr("Save parameter file"), suggested,
+                                              tr(kFileFilter));
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
+  return saveTo(path);
+}
+
+bool MainWindow::maybeSave() {
+  if (!doc_->isModified()) return true;
+  const auto answer = QMessageBox::warning(
+      this, tr("Unsaved changes"),
+      tr("'%1' has unsaved changes. Save them?").arg(doc_->displayName()),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Save) return save();
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  controller_->cancelAll();
+  if (options_.restoreSettings) AppSettings::setWindowLayout(saveGeometry(), saveState());
+  autosave_->discard();
+  event->accept();
+}
+
+int MainWindow::startRun() {
+  RunRequest r = runPanel_->request();
+  r.parameters = doc_->set();
+  try {
+    return controller_->submit(std::move(r));
+  } catch (const InputError& e) {
+    QMessageBox::warning(this, tr("Run"), QString::fromUtf8(e.what()));
+    return 0;
+  }
+}
+
+std::shared_ptr<const TimeHistory> MainWindow::runSnapshot(int id) const {
+  return runs_->snapshot(id);
+}
+
+int MainWindow::currentRun() const {
+  if (int id = runList_->selectedRun()) return id;
+  if (int id = controller_->currentRun()) return id;
+  return runs_->runs().empty() ? 0 : runs_->runs().back().id();
+}
+
+void MainWindow::setTimeCursor(double t) { timePlot_->setTimeCursor(t); }
+
+void MainWindow::autosaveNow() {
+  if (!doc_->isModified() || !autosaveDirty_) return;
+  try {
+    autosave_->write(doc_->set(), doc_->filePath());
+    autosaveDirty_ = false;
+  } catch (const InputError& e) {
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromUtf8(e.what())), 8000);
+  }
+}
+
+void MainWindow::offerRecovery() {
+  for (const RecoverableSession& s : autosave_->orphans()) {
+    const QString what = s.originPath.isEmpty() ? QString::fromStdString(s.set.name)
+                                                : QFileInfo(s.originPath).fileName();
+    QMessageBox box(QMessageBox::Question, tr("Recover unsaved changes"),
+                    tr("A previous session ended without saving its changes to '%1' "
+                       "(autosaved %2). Recover them?")
+                        .arg(what, s.savedAt.toLocalTime().toString(Qt::TextDate)),
+                    QMessageBox::NoButton, this);
+    QPushButton* recoverBtn = box.addButton(tr("Recover"), QMessageBox::AcceptRole);
+    box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    QPushButton* later = box.addButton(tr("Decide Later"), QMessageBox::RejectRole);
+    box.exec();
+    if (box.clickedButton() == later) continue;
+    if (box.clickedButton() == recoverBtn) {
+      recover(s);
+      return;  // one recovered set at a time; the others are offered next start
+    }
+    AutosaveStore::removeOrphan(s);
+  }
+}
+
+void MainWindow::recover(const RecoverableSession& session) {
+  if (!session.originPath.isEmpty() && QFileInfo::exists(session.originPath)) {
+    try {
+      doc_->load(session.originPath);
+    } catch (const InputError&) {
+      // The original file is unreadable now; the recovered values still stand on their own.
+    }
+  }
+  doc_->replaceSet(session.set, tr("Recover autosave"));
+  AutosaveStore::removeOrphan(session);
+  autosaveDirty_ = true;
+  autosaveNow();  // the recovered edits are this session's unsaved edits now
+  statusBar()->showMessage(tr("Recovered unsaved changes from %1")
+                               .arg(session.savedAt.toLocalTime().toString(Qt::TextDate)),
+                           8000);
+}
+
+void MainWindow::compareWith(const ParameterSet& other, const QString& name) {
+  CompareDialog dialog(doc_->set(), other, name, units_, this);
+  dialog.exec();
+}
+
+void MainWindow::exportPlot(bool timeHistory) {
+  const QString base = timeHistory ? QStringLiteral("time-history") : QStringLiteral("root-locus");
+  QString filter;
+  QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), base + ".png",
+                                              tr("PNG image, 300 dpi (*.png);;PDF (*.pdf)"),
+                                              &filter);
+  if (path.isEmpty()) return;
+  const bool pdf = path.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive) ||
+                   (QFileInfo(path).suffix().isEmpty() && filter.contains(QLatin1String("pdf")));
+  if (QFileInfo(path).suffix().isEmpty()) path += pdf ? ".pdf" : ".png";
+  bool ok = false;
+  if (timeHistory)
+    ok = pdf ? timePlot_->exportPdf(path) : timePlot_->exportPng(path);
+  else
+    ok = pdf ? locusPlot_->exportPdf(path) : locusPlot_->exportPng(path);
+  if (ok)
+    statusBar()->showMessage(tr("Wrote %1").arg(path), 4000);
+  else
+    QMessageBox::critical(this, tr("Export plot"), tr("Could not write %1").arg(path));
+}
+
+void MainWindow::exportSelectedRun() {
+  const int id = currentRun();
+  const RunRecord* r = runs_->find(id);
+  if (!r) {
+    statusBar()->showMessage(tr("No run to export"), 4000);
+    return;
+  }
+  QString name = r->request.name;
+  name.replace(QLatin1Char(' '), QLatin1Char('-'));
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export run"), name + ".csv",
+                                                    tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  try {
+    const QStringList written = exportRun(*r, path, units_);
+    statusBar()->showMessage(tr("Wrote %1").arg(written.join(QStringLiteral(", "))), 6000);
+  } catch (const InputError& e) {
+    QMessageBox::critical(this, tr("Export run"), QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::about() {
+  QMessageBox::about(
+      this, tr("About Roller Rig Workbench"),
+      tr("<h3>Roller Rig Workbench %1</h3>"
+         "<p>Lateral dynamics (hunting) of a 1/5-scale three-piece freight truck on the "
+         "Virginia Tech roller rig.</p>"
+         "<p>The models come from the thesis <i>Analytical and Experimental Investigation of a "
+         "1/5 Scale Rail Vehicle Simulator</i> (Department of Mechanical Engineering, Virginia "
+         "Polytechnic Institute and State University, 1989): the linear model is its LINMOD "
+         "(equations 3.4.8-3.4.10); Tables 2 and 6 are its measured and computed damping "
+         "ratios and natural frequencies.</p>")
+          .arg(QApplication::applicationVersion()));
+}
+
+void MainWindow::restoreDefaultLayout() {
+  restoreState(defaultState_);
+  for (QDockWidget* d : docks_) d->show();
+  applyDefaultSizes();
+}
+
+void MainWindow::applyDefaultSizes() {
+  // Docks: the editor's names fit on one or two lines; the run panel's fields fit whole.
+  resizeDocks({docks_[0], docks_[2]}, {370, 300}, Qt::Horizontal);
+  resizeDocks({docks_[0], docks_[1]}, {height() - 300, 250}, Qt::Vertical);
+  resizeDocks({docks_[2], docks_[3]}, {360, height() - 360}, Qt::Vertical);
+  // The three stacked time panels and the root locus get the same height.
+  central_->setSizes({1, 1});
+}
+
+bool MainWindow::saveScreenshot(const QString& path) {
+  QApplication::processEvents();
+  locusPlot_->replotNow();
+  QApplication::processEvents();
+  return grab().save(path);
 }
 
 }  // namespace rrw::ui

@@ -1,15 +1,19 @@
 // rollerrig: the Roller Rig Workbench GUI.
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QScreen>
+#include <QElapsedTimer>
 #include <QTimer>
+#include <QWindow>
 #include <cstdio>
 
 #include "main_window.hpp"
+#include "responsiveness_bench.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
 
 int main(int argc, char** argv) {
+  QElapsedTimer startup;
+  startup.start();
   QApplication app(argc, argv);
   QApplication::setApplicationName("Roller Rig Workbench");
   QApplication::setOrganizationName("rollerrig");
@@ -21,8 +25,13 @@ int main(int argc, char** argv) {
   cli.addVersionOption();
   QCommandLineOption presetOpt("preset", "Built-in parameter set.", "NAME", "vt-1989");
   QCommandLineOption paramsOpt("params", "Parameter file to open.", "FILE");
-  QCommandLineOption shotOpt("screenshot", "Lay out the window, save a PNG of it and exit.", "FILE");
-  cli.addOptions({presetOpt, paramsOpt, shotOpt});
+  QCommandLineOption shotOpt("screenshot",
+                             "Lay out the default window with the root locus computed, save a PNG "
+                             "of it and exit.",
+                             "FILE");
+  QCommandLineOption benchOpt("bench-responsiveness",
+                              "Measure event-loop stalls during a long run, print them and exit.");
+  cli.addOptions({presetOpt, paramsOpt, shotOpt, benchOpt});
   cli.process(app);
 
   rrw::ParameterSet set;
@@ -42,16 +51,30 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  rrw::ui::MainWindow window(set);
+  // Screenshots and the benchmark use the default layout, never the user's saved one.
+  rrw::ui::MainWindow::Options options;
+  options.restoreSettings = !cli.isSet(shotOpt) && !cli.isSet(benchOpt);
+  rrw::ui::MainWindow window(set, options);
+  if (cli.isSet(paramsOpt)) window.openFile(cli.value(paramsOpt));
   window.show();
+
   if (cli.isSet(shotOpt)) {
     const QString file = cli.value(shotOpt);
-    QTimer::singleShot(300, &window, [&window, file] {
-      const bool ok = window.grab().save(file);
+    QTimer::singleShot(0, &window, [&window, file] {
+      const bool ok = window.saveScreenshot(file);
       std::fprintf(ok ? stdout : stderr, "%s %s\n", ok ? "wrote" : "could not write",
                    qPrintable(file));
       QApplication::exit(ok ? 0 : 1);
     });
+  } else if (cli.isSet(benchOpt)) {
+    while (!window.windowHandle() || !window.windowHandle()->isExposed())
+      QApplication::processEvents(QEventLoop::WaitForMoreEvents, 10);
+    const qint64 shown = startup.elapsed();
+    QTimer::singleShot(0, &window, [&window, shown] {
+      QApplication::exit(rrw::ui::runResponsivenessBench(window, shown));
+    });
+  } else {
+    QTimer::singleShot(0, &window, &rrw::ui::MainWindow::offerRecovery);
   }
   return QApplication::exec();
 }

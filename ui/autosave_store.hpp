@@ -1,0 +1,54 @@
+// Autosaves of unsaved edits, and finding the ones a crashed session left behind.
+//
+// Each running window owns one autosave file in `directory`, guarded by a QLockFile of the same
+// base name. A clean exit or a save removes both. An autosave whose lock can be taken belongs to a
+// session that is gone (QLockFile sees the owner's process is dead): that is a crash to recover.
+#pragma once
+
+#include <QDateTime>
+#include <QLockFile>
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "rrw/parameters.hpp"
+
+namespace rrw::ui {
+
+struct RecoverableSession {
+  QString autosavePath;
+  QString originPath;  // the file that was being edited, empty for an unsaved set
+  QDateTime savedAt;
+  ParameterSet set;
+};
+
+class AutosaveStore {
+ public:
+  // The default directory: the application's local data location, "autosave" below it.
+  static QString defaultDirectory();
+
+  explicit AutosaveStore(QString directory);
+  ~AutosaveStore();
+  AutosaveStore(const AutosaveStore&) = delete;
+  AutosaveStore& operator=(const AutosaveStore&) = delete;
+
+  QString directory() const { return dir_; }
+  QString path() const { return path_; }
+
+  // Writes the set atomically (through core). Throws InputError if it cannot.
+  void write(const ParameterSet& set, const QString& originPath);
+  // Removes this session's autosave (after a save, a revert to clean, or a clean exit).
+  void discard();
+
+  // Autosaves of dead sessions, newest first; unreadable ones are skipped.
+  std::vector<RecoverableSession> orphans() const;
+  // Removes a dead session's autosave and its lock once the user has decided about it.
+  static void removeOrphan(const RecoverableSession& session);
+
+ private:
+  QString dir_;
+  QString path_;
+  std::unique_ptr<QLockFile> lock_;
+};
+
+}  // namespace rrw::ui

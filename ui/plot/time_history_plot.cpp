@@ -1,0 +1,412 @@
+#include "time_history_plot.hpp"
+
+#include <qcustomplot.h>
+
+#include <QVBoxLayout>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "plot_palette.hpp"
+
+namespace rrw::ui {
+
+namespace {
+
+constexpr double kMilli = 1000.0;  // yaw and warp are shown in mrad: the rig's angles are ~1e-3
+
+// Value of a sample in a panel, in the panel's display unit.
+double panelValue(const Sample& s, int panel, UnitSystem units) {
+  switch (panel) {
+    case TimeHistoryPlot::LateralPanel: return fromSi(s.q[kX], Dimension::Length, units);
+    case TimeHistoryPlot::YawPanel: return s.q[kYaw] * kMilli;
+    default: return s.q[kWarp] * kMilli;
+  }
+}
+
+QString panelLabel(int panel, UnitSystem units) {
+  switch (panel) {
+    case TimeHistoryPlot::LateralPanel:
+      return QObject::tr("lateral x (%1)")
+          .arg(QString::fromUtf8(unitLabel(Dimension::Length, units).data()));
+    case TimeHistoryPlot::YawPanel: return QObject::tr("truck yaw (mrad)");
+    default: return QObject::tr("warp (mrad)");
+  }
+}
+
+struct Extent {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool valid() const { return lo <= hi; }
+};
+
+struct RunTraces {
+  std::array<QCPGraph*, TimeHistoryPlot::PanelCount> graphs{};
+  std::array<Extent, TimeHistoryPlot::PanelCount> extent;  // in display units, for fitting
+  double duration = 0;
+  double lastT = 0;
+};
+
+}  // namespace
+
+struct TimeHistoryPlot::Impl {
+  TimeHistoryPlot* owner;
+  QCustomPlot* plot;
+  UnitSystem units;
+  std::array<QCPAxisRect*, PanelCount> rects{};
+  QCPLegend* legend = nullptr;
+  QCPItemText* hint = nullptr;
+  std::array<QCPItemStraightLine*, PanelCount> hover{};
+  std::array<QCPItemStraightLine*, PanelCount> cursor{};
+  QCPItemText* readout = nullptr;
+  std::map<int, RunTraces> runs;
+  double cursorT = 0;
+  bool userView = false;  // the user zoomed or panned: live data no longer refits the view
+  bool syncing = false;
+  QPoint pressPos;
+
+  QCPAxis* timeAxis(int panel) const { return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atBottom); }
+  QCPAxis* valueAxis(int panel) const { return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atLeft); }
+
+  void build();
+  void fit();
+  void updateHover(double t, bool show);
+  void placeCursor();
+  void refreshLegendAndHint();
+};
+
+void TimeHistoryPlot::Impl::build() {
+  plot->plotLayout()->clear();
+  plot->setNoAntialiasingOnDrag(true);
+  plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  auto* margins = new QCPMarginGroup(plot);
+  QFont labelFont = plot->font();
+  labelFont.setPointSizeF(std::max(8.0, labelFont.pointSizeF()));
+  for (int p = 0; p < PanelCount; ++p) {
+    auto* rect = new QCPAxisRect(plot);
+    rects[static_cast<std::size_t>(p)] = rect;
+    plot->plotLayout()->addElement(p, 0, rect);
+    rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+    rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
+    rect->setRangeZoom(Qt::Horizontal);  // the wheel zooms time; the value axes refit or drag
+    rect->setupFullAxesBox(true);
+    QCPAxis* y = rect->axis(QCPAxis::atLeft);
+    QCPAxis* x = rect->axis(QCPAxis::atBottom);
+    y->setLabel(panelLabel(p, units));
+    y->setLabelFont(labelFont);
+    y->setRange(-1, 1);
+    x->setRange(0, 5);
+    const bool bottom = p == PanelCount - 1;
+    x->setTickLabels(bottom);
+    if (bottom) {
+      x->setLabel(QObject::tr("time t (s)"));
+      x->setLabelFont(labelFont);
+    }
+    for (QCPAxis* a : {x, y}) a->grid()->setPen(QPen(QColor(0xdd, 0xdd, 0xdd), 0, Qt::DotLine));
+    rect->setAutoMargins(QCP::msLeft | QCP::msRight | QCP::msBottom | QCP::msTop);
+    if (!bottom) rect->setMinimumMargins(QMargins(0, 4, 0, 2));
+  }
+  plot->plotLayout()->setRowSpacing(2);
+
+  // One time axis: dragging or zooming any panel moves all three.
+  for (int p = 0; p < PanelCount; ++p) {
+    QObject::connect(timeAxis(p), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), plot,
+                     [this, p](const QCPRange& r) {
+                       if (syncing) return;
+                       syncing = true;
+                       for (int q = 0; q < PanelCount; ++q)
+                         if (q != p) timeAxis(q)->setRange(r);
+                       syncing = false;
+                     });
+  }
+
+  legend = new QCPLegend;
+  rects[0]->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+  legend->setLayer(QStringLiteral("legend"));
+  legend->setBrush(QColor(255, 255, 255, 230));
+  legend->setBorderPen(QPen(QColor(0xbb, 0xbb, 0xbb)));
+  legend->setVisible(false);
+
+  hint = new QCPItemText(plot);
+  hint->setClipAxisRect(rects[1]);
+  hint->position->setType(QCPItemPosition::ptAxisRectRatio);
+  hint->position->setAxisRect(rects[1]);
+  hint->position->setCoords(0.5, 0.5);
+  hint->setText(QObject::tr("No runs yet: choose a speed and duration in the Run panel and "
+                            "press Run (F5)."));
+  hint->setColor(QColor(0x66, 0x66, 0x66));
+
+  // Hover crosshair and the time cursor live on the buffered overlay layer, so moving them
+  // repaints only that layer, never the traces.
+  QCPLayer* overlay = plot->layer(QStringLiteral("overlay"));
+  overlay->setMode(QCPLayer::lmBuffered);
+  for (int p = 0; p < PanelCount; ++p) {
+    auto make = [&](const QPen& pen) {
+      auto* line = new QCPItemStraightLine(plot);
+      line->setLayer(overlay);
+      line->setClipAxisRect(rects[static_cast<std::size_t>(p)]);
+      for (QCPItemPosition* pos : {line->point1, line->point2}) {
+        pos->setAxes(timeAxis(p), valueAxis(p));
+      }
+      line->point1->setCoords(0, 0);
+      line->point2->setCoords(0, 1);
+      line->setPen(pen);
+      line->setVisible(false);
+      return line;
+    };
+    hover[static_cast<std::size_t>(p)] = make(QPen(QColor(0x55, 0x55, 0x55), 0, Qt::DashLine));
+    cursor[static_cast<std::size_t>(p)] = make(QPen(QColor(0xd6, 0x27, 0x28), 1.5));
+  }
+  readout = new QCPItemText(plot);
+  readout->setLayer(overlay);
+  readout->setClipToAxisRect(false);
+  readout->setPositionAlignment(Qt::AlignTop | Qt::AlignLeft);
+  readout->position->setType(QCPItemPosition::ptAxisRectRatio);
+  readout->position->setAxisRect(rects[0]);
+  readout->position->setCoords(0.01, 0.03);
+  readout->setBrush(QColor(255, 255, 255, 230));
+  readout->setPen(QPen(QColor(0xbb, 0xbb, 0xbb)));
+  readout->setPadding(QMargins(4, 2, 4, 2));
+  readout->setTextAlignment(Qt::AlignLeft);
+  readout->setVisible(false);
+}
+
+void TimeHistoryPlot::Impl::fit() {
+  double tEnd = 0;
+  std::array<Extent, PanelCount> ext;
+  for (const auto& [id, r] : runs) {
+    if (!r.graphs[0]->visible()) continue;
+    tEnd = std::max({tEnd, r.duration, r.lastT});
+    for (int p = 0; p < PanelCount; ++p) {
+      const Extent& e = r.extent[static_cast<std::size_t>(p)];
+      if (e.valid()) {
+        ext[static_cast<std::size_t>(p)].add(e.lo);
+        ext[static_cast<std::size_t>(p)].add(e.hi);
+      }
+    }
+  }
+  syncing = true;
+  for (int p = 0; p < PanelCount; ++p) timeAxis(p)->setRange(0, tEnd > 0 ? tEnd : 5);
+  syncing = false;
+  for (int p = 0; p < PanelCount; ++p) {
+    const Extent& e = ext[static_cast<std::size_t>(p)];
+    if (!e.valid()) continue;
+    const double span = std::max(e.hi - e.lo, 1e-9 + 1e-6 * std::abs(e.hi));
+    valueAxis(p)->setRange(e.lo - 0.06 * span, e.hi + 0.06 * span);
+  }
+}
+
+void TimeHistoryPlot::Impl::updateHover(double t, bool show) {
+  for (int p = 0; p < PanelCount; ++p) {
+    auto* line = hover[static_cast<std::size_t>(p)];
+    line->setVisible(show);
+    line->point1->setCoords(t, 0);
+    line->point2->setCoords(t, 1);
+  }
+  QStringList lines;
+  if (show) {
+    lines << QObject::tr("t = %1 s").arg(t, 0, 'f', 3);
+    for (const auto& [id, r] : runs) {
+      if (!r.graphs[0]->visible() || r.graphs[0]->dataCount() == 0) continue;
+      QStringList values;
+      for (int p = 0; p < PanelCount; ++p) {
+        auto points = r.graphs[static_cast<std::size_t>(p)]->data();
+        auto it = points->findBegin(t, false);
+        if (it == points->constEnd()) it = points->constEnd() - 1;
+        values << QString::number(it->value, 'g', 4);
+      }
+      lines << QStringLiteral("%1:  x %2   yaw %3   warp %4")
+                   .arg(r.graphs[0]->name(), values[0], values[1], values[2]);
+    }
+  }
+  readout->setText(lines.join(QLatin1Char('\n')));
+  readout->setVisible(show && lines.size() > 1);
+  plot->layer(QStringLiteral("overlay"))->replot();
+}
+
+void TimeHistoryPlot::Impl::placeCursor() {
+  for (int p = 0; p < PanelCount; ++p) {
+    auto* line = cursor[static_cast<std::size_t>(p)];
+    line->setVisible(!runs.empty());
+    line->point1->setCoords(cursorT, 0);
+    line->point2->setCoords(cursorT, 1);
+  }
+  plot->layer(QStringLiteral("overlay"))->replot();
+}
+
+void TimeHistoryPlot::Impl::refreshLegendAndHint() {
+  bool anyVisible = false;
+  for (const auto& [id, r] : runs) anyVisible = anyVisible || r.graphs[0]->visible();
+  legend->setVisible(anyVisible);
+  hint->setVisible(runs.empty());
+}
+
+TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
+    : QWidget(parent), d_(std::make_unique<Impl>()) {
+  d_->owner = this;
+  d_->units = units;
+  d_->plot = new QCustomPlot(this);
+  d_->plot->setObjectName(QStringLiteral("timeHistoryCanvas"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(d_->plot);
+  d_->build();
+
+  QCustomPlot* plot = d_->plot;
+  connect(plot, &QCustomPlot::mousePress, this,
+          [this](QMouseEvent* e) { d_->pressPos = e->pos(); });
+  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->userView = true; });
+  connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
+    if ((e->buttons() & Qt::LeftButton) && (e->pos() - d_->pressPos).manhattanLength() > 3)
+      d_->userView = true;  // a pan: live data stop refitting the view until Reset
+    const bool inside = std::any_of(d_->rects.begin(), d_->rects.end(), [&](QCPAxisRect* r) {
+      return r->rect().contains(e->pos());
+    });
+    d_->updateHover(d_->timeAxis(0)->pixelToCoord(e->pos().x()), inside);
+  });
+  connect(plot, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
+    // A click (no drag) places the time cursor; a drag was a pan.
+    if ((e->pos() - d_->pressPos).manhattanLength() > 3 || e->button() != Qt::LeftButton) return;
+    const double t = d_->timeAxis(0)->pixelToCoord(e->pos().x());
+    setTimeCursor(t);
+    emit timeCursorMoved(t);
+  });
+  connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { resetView(); });
+}
+
+TimeHistoryPlot::~TimeHistoryPlot() = default;
+
+void TimeHistoryPlot::addRun(int id, const QString& label, const QColor& colour, double duration) {
+  RunTraces r;
+  r.duration = duration;
+  for (int p = 0; p < PanelCount; ++p) {
+    QCPGraph* g = d_->plot->addGraph(d_->timeAxis(p), d_->valueAxis(p));
+    g->setName(label);
+    g->setPen(QPen(colour, 1.5));
+    g->setAdaptiveSampling(true);
+    g->removeFromLegend();
+    r.graphs[static_cast<std::size_t>(p)] = g;
+  }
+  r.graphs[0]->addToLegend(d_->legend);
+  d_->runs[id] = r;
+  d_->refreshLegendAndHint();
+  if (!d_->userView) d_->fit();
+  d_->placeCursor();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TimeHistoryPlot::appendSamples(int id, const TimeHistory& chunk) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end() || chunk.empty()) return;
+  RunTraces& r = it->second;
+  QVector<double> keys(static_cast<qsizetype>(chunk.size()));
+  QVector<double> values(static_cast<qsizetype>(chunk.size()));
+  for (std::size_t i = 0; i < chunk.size(); ++i) keys[static_cast<qsizetype>(i)] = chunk[i].t;
+  for (int p = 0; p < PanelCount; ++p) {
+    Extent& e = r.extent[static_cast<std::size_t>(p)];
+    for (std::size_t i = 0; i < chunk.size(); ++i) {
+      const double v = panelValue(chunk[i], p, d_->units);
+      values[static_cast<qsizetype>(i)] = v;
+      e.add(v);
+    }
+    r.graphs[static_cast<std::size_t>(p)]->addData(keys, values, true);
+  }
+  r.lastT = chunk.back().t;
+  if (!d_->userView) d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TimeHistoryPlot::setRunLabel(int id, const QString& label) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end()) return;
+  for (QCPGraph* g : it->second.graphs) g->setName(label);
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TimeHistoryPlot::setRunVisible(int id, bool visible) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end()) return;
+  for (QCPGraph* g : it->second.graphs) g->setVisible(visible);
+  if (visible)
+    it->second.graphs[0]->addToLegend(d_->legend);
+  else
+    it->second.graphs[0]->removeFromLegend(d_->legend);
+  d_->refreshLegendAndHint();
+  if (!d_->userView) d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TimeHistoryPlot::removeRun(int id) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end()) return;
+  for (QCPGraph* g : it->second.graphs) d_->plot->removeGraph(g);
+  d_->runs.erase(it);
+  d_->refreshLegendAndHint();
+  if (!d_->userView) d_->fit();
+  d_->placeCursor();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TimeHistoryPlot::setUnits(UnitSystem units) {
+  if (units == d_->units) return;
+  // Only the lateral panel depends on the unit system; its data are rescaled in place.
+  const double factor = fromSi(1.0, Dimension::Length, units) /
+                        fromSi(1.0, Dimension::Length, d_->units);
+  d_->units = units;
+  for (auto& [id, r] : d_->runs) {
+    auto points = r.graphs[LateralPanel]->data();
+    for (auto it = points->begin(); it != points->end(); ++it) it->value *= factor;
+    Extent& e = r.extent[LateralPanel];
+    if (e.valid()) e = Extent{e.lo * factor, e.hi * factor};
+  }
+  d_->valueAxis(LateralPanel)->setLabel(panelLabel(LateralPanel, units));
+  d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TimeHistoryPlot::resetView() {
+  d_->userView = false;
+  d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool TimeHistoryPlot::exportPng(const QString& path, double widthMm, double heightMm, int dpi) {
+  const double pxPerMm = dpi / 25.4;
+  const double scale = dpi / 96.0;
+  // Lay out at screen size (96 dpi) and scale, so fonts keep their printed size.
+  return d_->plot->savePng(path, static_cast<int>(widthMm * pxPerMm / scale),
+                           static_cast<int>(heightMm * pxPerMm / scale), scale, -1, dpi);
+}
+
+bool TimeHistoryPlot::exportPdf(const QString& path, double widthMm, double heightMm) {
+  const double ptPerMm = 72.0 / 25.4;
+  return d_->plot->savePdf(path, static_cast<int>(widthMm * ptPerMm * 96.0 / 72.0),
+                           static_cast<int>(heightMm * ptPerMm * 96.0 / 72.0));
+}
+
+int TimeHistoryPlot::pointCount(int id) const {
+  auto it = d_->runs.find(id);
+  return it == d_->runs.end() ? 0 : it->second.graphs[0]->dataCount();
+}
+
+QList<QRect> TimeHistoryPlot::panelAreas() const {
+  QList<QRect> out;
+  for (QCPAxisRect* r : d_->rects)
+    out << QRect(d_->plot->mapTo(this, r->rect().topLeft()), r->rect().size());
+  return out;
+}
+
+double TimeHistoryPlot::timeCursor() const { return d_->cursorT; }
+
+void TimeHistoryPlot::setTimeCursor(double t) {
+  d_->cursorT = t;
+  d_->placeCursor();
+}
+
+}  // namespace rrw::ui

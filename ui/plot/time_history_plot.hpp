@@ -1,0 +1,59 @@
+// Stacked time histories (lateral displacement, truck yaw, warp) against one shared time axis,
+// one trace per run in each panel. A plain-Qt interface over the plotting library: only the .cpp
+// knows QCustomPlot, so another backend (Qwt) could replace it without touching callers.
+#pragma once
+
+#include <QColor>
+#include <QList>
+#include <QRect>
+#include <QWidget>
+#include <memory>
+
+#include "rrw/state.hpp"
+#include "rrw/units.hpp"
+
+namespace rrw::ui {
+
+class TimeHistoryPlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum Panel { LateralPanel = 0, YawPanel = 1, WarpPanel = 2, PanelCount = 3 };
+
+  explicit TimeHistoryPlot(UnitSystem units, QWidget* parent = nullptr);
+  ~TimeHistoryPlot() override;
+
+  // A run's traces; `duration` (s) widens the time axis so a live run grows into a fixed frame.
+  void addRun(int id, const QString& label, const QColor& colour, double duration);
+  void appendSamples(int id, const TimeHistory& chunk);  // SI samples, in time order
+  void setRunLabel(int id, const QString& label);
+  void setRunVisible(int id, bool visible);
+  void removeRun(int id);
+  void setUnits(UnitSystem units);
+
+  // Back to the view that fits every visible run; also drops the user's zoom and pan.
+  void resetView();
+  // Publication export: PNG at `dpi` for a `widthMm` x `heightMm` figure, or vector PDF.
+  bool exportPng(const QString& path, double widthMm = 160, double heightMm = 120, int dpi = 300);
+  bool exportPdf(const QString& path, double widthMm = 160, double heightMm = 120);
+
+  // For tests and overlays: points drawn for a run (per panel) and each panel's plot area in
+  // this widget's coordinates.
+  int pointCount(int id) const;
+  QList<QRect> panelAreas() const;
+  double timeCursor() const;
+
+ public slots:
+  // Moves the time cursor (a playback position) without emitting timeCursorMoved.
+  void setTimeCursor(double t);
+
+ signals:
+  // The user put the time cursor somewhere (a click on a panel).
+  void timeCursorMoved(double t);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> d_;
+};
+
+}  // namespace rrw::ui

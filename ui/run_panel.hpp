@@ -1,0 +1,58 @@
+// The run panel: model, speed, duration, initial condition and integrator settings, with Run and
+// Cancel, the progress of the running run and the length of the queue.
+#pragma once
+
+#include <QWidget>
+
+#include "run_request.hpp"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace rrw::ui {
+
+class RunPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  RunPanel(UnitSystem units, QWidget* parent = nullptr);
+
+  // The request the panel describes; the caller adds the parameter set and a name.
+  RunRequest request() const;
+  double speed() const;  // m/s
+  void setSpeed(double speed_si);
+  void setDuration(double seconds);
+  void setPace(double pace);
+  void setUnits(UnitSystem units);
+
+  void setBusy(bool busy, int queued);
+  void setProgress(double fraction);
+
+ signals:
+  void runRequested();
+  void cancelRequested();
+  void speedChanged(double speed_si);
+
+ private:
+  UnitSystem units_;
+  QComboBox* model_;
+  QDoubleSpinBox* speed_;
+  QDoubleSpinBox* duration_;
+  QDoubleSpinBox* step_;
+  QDoubleSpinBox* x0_;
+  QDoubleSpinBox* yaw0_;
+  QDoubleSpinBox* warp0_;
+  QComboBox* method_;
+  QComboBox* pace_;
+  QPushButton* run_;
+  QPushButton* cancel_;
+  QProgressBar* progress_;
+  QLabel* queue_;
+  QLabel* speedUnit_;
+  QLabel* x0Unit_;
+};
+
+}  // namespace rrw::ui

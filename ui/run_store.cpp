@@ -1,0 +1,83 @@
+#include "run_store.hpp"
+
+#include <algorithm>
+
+#include "plot/plot_palette.hpp"
+
+namespace rrw::ui {
+
+QString statusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::Queued: return QObject::tr("queued");
+    case RunStatus::Running: return QObject::tr("running");
+    case RunStatus::Completed: return QObject::tr("done");
+    case RunStatus::Cancelled: return QObject::tr("cancelled");
+    case RunStatus::Failed: return QObject::tr("failed");
+  }
+  return {};
+}
+
+int RunStore::add(RunRequest request) {
+  const int id = nextId_++;
+  request.id = id;
+  if (request.name.isEmpty()) request.name = tr("Run %1").arg(id);
+  RunRecord record;
+  record.request = std::move(request);
+  record.colour = runColour(id - 1);
+  runs_.push_back(std::move(record));
+  emit runAdded(id);
+  return id;
+}
+
+const RunRecord* RunStore::find(int id) const {
+  auto it = std::find_if(runs_.begin(), runs_.end(), [id](const auto& r) { return r.id() == id; });
+  return it == runs_.end() ? nullptr : &*it;
+}
+
+RunRecord* RunStore::findMutable(int id) { return const_cast<RunRecord*>(std::as_const(*this).find(id)); }
+
+std::shared_ptr<const TimeHistory> RunStore::snapshot(int id) const {
+  const RunRecord* r = find(id);
+  if (!r) return nullptr;
+  if (!r->snapshot) r->snapshot = std::make_shared<const TimeHistory>(r->samples);
+  return r->snapshot;
+}
+
+void RunStore::setName(int id, const QString& name) {
+  RunRecord* r = findMutable(id);
+  if (!r || name.isEmpty() || r->request.name == name) return;
+  r->request.name = name;
+  emit runChanged(id);
+}
+
+void RunStore::setVisible(int id, bool visible) {
+  RunRecord* r = findMutable(id);
+  if (!r || r->visible == visible) return;
+  r->visible = visible;
+  emit runChanged(id);
+}
+
+void RunStore::remove(int id) {
+  auto it = std::find_if(runs_.begin(), runs_.end(), [id](const auto& r) { return r.id() == id; });
+  if (it == runs_.end()) return;
+  runs_.erase(it);
+  emit runRemoved(id);
+}
+
+void RunStore::setStatus(int id, RunStatus status, const QString& message) {
+  RunRecord* r = findMutable(id);
+  if (!r) return;
+  r->status = status;
+  r->message = message;
+  emit runChanged(id);
+}
+
+void RunStore::append(int id, const TimeHistory& chunk) {
+  RunRecord* r = findMutable(id);
+  if (!r || chunk.empty()) return;
+  r->samples.insert(r->samples.end(), chunk.begin(), chunk.end());
+  r->snapshot.reset();
+  emit samplesAppended(id, chunk);
+}
+
+}  // namespace rrw::ui

@@ -1,0 +1,23 @@
+// Text for values, units and thesis symbols as the widgets show them.
+#pragma once
+
+#include <QString>
+
+#include "rrw/parameters.hpp"
+#include "rrw/units.hpp"
+
+namespace rrw::ui {
+
+// A thesis symbol in plain text ("K_theta") as rich text with Greek letters and a subscript.
+QString symbolHtml(std::string_view symbol);
+// "half_sideframe_separation" -> "half sideframe separation".
+QString keyTitle(std::string_view key);
+QString unitText(Dimension d, UnitSystem units);
+// Enough significant digits that editing a displayed value and not changing it is a no-op.
+QString formatValue(double value);
+// Parses a number typed by the user (C locale, or the system locale's decimal separator).
+bool parseValue(const QString& text, double& out);
+// "meaning<br>Source: ..." for a parameter's tooltip.
+QString parameterTooltip(const ParameterInfo& info);
+
+}  // namespace rrw::ui
