@@ -82,9 +82,12 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
   modeLabel_->setObjectName(QStringLiteral("modeLabel"));
   statusBar()->addPermanentWidget(modeLabel_);
 
-  const QRect screen = QApplication::primaryScreen() ? QApplication::primaryScreen()->availableGeometry()
-                                                      : QRect(0, 0, 1280, 800);
-  resize(std::min(1280, screen.width()), std::min(800, screen.height()));
+  // The default layout is designed for 1280x800; screenshots and tests get exactly that, a real
+  // session no more than its screen.
+  QSize size(1280, 800);
+  if (options_.restoreSettings && QApplication::primaryScreen())
+    size = size.boundedTo(QApplication::primaryScreen()->availableGeometry().size());
+  resize(size);
   applyDefaultSizes();
   defaultState_ = saveState();
   if (options_.restoreSettings) {
@@ -101,7 +104,10 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
   autosaveTimer_.start();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The members go before the child widgets: nothing may react to the document's last signals.
+  doc_->disconnect(this);
+}
 
 const ParameterSet& MainWindow::parameterSet() const { return doc_->set(); }
 
@@ -625,8 +631,8 @@ void MainWindow::applyDefaultSizes() {
   resizeDocks({docks_[0], docks_[2]}, {370, 300}, Qt::Horizontal);
   resizeDocks({docks_[0], docks_[1]}, {height() - 300, 250}, Qt::Vertical);
   resizeDocks({docks_[2], docks_[3]}, {360, height() - 360}, Qt::Vertical);
-  // The three stacked time panels and the root locus get the same height.
-  central_->setSizes({1, 1});
+  // The root locus gets a little more: its three panels hold more detail than the empty traces.
+  central_->setSizes({45, 55});
 }
 
 bool MainWindow::saveScreenshot(const QString& path) {

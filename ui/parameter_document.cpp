@@ -59,6 +59,11 @@ ParameterDocument::ParameterDocument(ParameterSet set, QObject* parent)
           [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
+ParameterDocument::~ParameterDocument() {
+  // QUndoStack's destructor emits cleanChanged; this object is half gone by then.
+  disconnect(&undo_, nullptr, this, nullptr);
+}
+
 QString ParameterDocument::displayName() const {
   if (!path_.isEmpty()) return QFileInfo(path_).fileName();
   return QString::fromStdString(set_.name);

@@ -15,6 +15,7 @@ class ParameterDocument : public QObject {
 
  public:
   explicit ParameterDocument(ParameterSet set, QObject* parent = nullptr);
+  ~ParameterDocument() override;
 
   const ParameterSet& set() const { return set_; }
   const Parameters& values() const { return set_.values; }

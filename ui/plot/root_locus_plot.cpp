@@ -142,7 +142,9 @@ void RootLocusPlot::Impl::build() {
   }
 
   huntingTrace = new QCPCurve(complex->axis(QCPAxis::atBottom), complex->axis(QCPAxis::atLeft));
-  huntingTrace->setPen(QPen(huntingColour(), 2.5));
+  // Drawn under the speed-coloured dots and wider than them: a halo that marks the hunting mode
+  // without hiding its speed colours.
+  huntingTrace->setPen(QPen(huntingColour(), 9, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
   huntingTrace->setName(QObject::tr("hunting mode"));
 
   QCPColorGradient gradient;
@@ -187,9 +189,9 @@ void RootLocusPlot::Impl::build() {
                               Qt::NoBrush, 9);
   }
   legend = new QCPLegend;
-  // Top left of the frequency panel: the hunting frequency rises with speed, so that corner is
-  // the one place of the two speed panels that no curve crosses.
-  rect(FrequencyPanel)->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignLeft);
+  // Bottom right of the frequency panel: the hunting frequency rises with speed and the thesis
+  // measured only at low speeds, so no curve or point ever sits there.
+  rect(FrequencyPanel)->insetLayout()->addElement(legend, Qt::AlignBottom | Qt::AlignRight);
   legend->setLayer(QStringLiteral("legend"));
   legend->setBrush(QColor(255, 255, 255, 220));
   legend->setBorderPen(QPen(QColor(0xbb, 0xbb, 0xbb)));

@@ -1,0 +1,98 @@
+// Screenshots of the main window in its main states, saved to $RRW_TEST_ARTIFACTS, with checks
+// that the curves are really drawn: the curve colours inside each plot's axis rectangle, and a
+// change between two states.
+#include <QSlider>
+
+#include "plot/plot_palette.hpp"
+#include "plot/root_locus_plot.hpp"
+#include "plot/time_history_plot.hpp"
+#include "run_panel.hpp"
+#include "ui_test_support.hpp"
+#include "whatif_panel.hpp"
+
+using namespace rrw;
+
+namespace {
+QRect inWindow(const QWidget* window, const QWidget* plot, const QRect& r) {
+  return QRect(plot->mapTo(window, r.topLeft()), r.size());
+}
+
+QImage shoot(ui::MainWindow& w, const QString& name) {
+  const QString path = QDir(test::artifactsDir()).filePath(name);
+  if (!w.saveScreenshot(path)) return {};
+  qInfo("wrote %s", qPrintable(path));
+  return QImage(path).convertToFormat(QImage::Format_RGB32);
+}
+}  // namespace
+
+class TestScreenshots : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+
+ private slots:
+  void initTestCase() { test::useTestPaths(); }
+
+  void mainStates() {
+    auto w = test::makeWindow(dir_.path());
+    QVERIFY(w);
+    QCOMPARE(w->size(), QSize(1280, 800));
+    const ui::RootLocusPlot* locus = w->rootLocusPlot();
+    const ui::TimeHistoryPlot* time = w->timeHistoryPlot();
+
+    // 1. Default: the root locus computed, no runs yet.
+    const QImage start = shoot(*w, "main-default.png");
+    QVERIFY(!start.isNull());
+    const QList<QRect> lp = locus->panelAreas();
+    QCOMPARE(lp.size(), 3);
+    const QRect plane = inWindow(w.get(), locus, lp[ui::RootLocusPlot::ComplexPlane]);
+    const QRect damping = inWindow(w.get(), locus, lp[ui::RootLocusPlot::DampingPanel]);
+    const QRect frequency = inWindow(w.get(), locus, lp[ui::RootLocusPlot::FrequencyPanel]);
+    QVERIFY(plane.width() > 150 && plane.height() > 150);
+    // Hunting trace and speed-coloured eigenvalues (both ends of the colour scale).
+    QVERIFY(test::countColour(start, plane, ui::huntingColour()) > 50);
+    QVERIFY(test::countColour(start, plane, ui::speedColour(0.02), 20) > 10);
+    QVERIFY(test::countColour(start, plane, ui::speedColour(0.98), 20) > 10);
+    QVERIFY(test::countColour(start, plane, ui::criticalColour()) > 10);
+    // Damping ratio and natural frequency against speed with Table 2 and Table 6 points.
+    for (const QRect& r : {damping, frequency}) {
+      QVERIFY(test::countColour(start, r, ui::huntingColour()) > 50);
+      QVERIFY(test::countColour(start, r, ui::table2Colour()) > 20);
+      QVERIFY(test::countColour(start, r, ui::table6Colour()) > 10);
+    }
+    for (const QRect& r : time->panelAreas())
+      QCOMPARE(test::countColour(start, inWindow(w.get(), time, r), ui::runColour(0)), 0);
+
+    // 2. After a run: the run's colour in all three time panels.
+    w->runPanel()->setDuration(5);
+    w->runPanel()->setPace(0);
+    const int first = w->startRun();
+    QVERIFY(test::waitForRun(*w, first));
+    const QImage afterRun = shoot(*w, "main-after-run.png");
+    for (const QRect& r : time->panelAreas())
+      QVERIFY(test::countColour(afterRun, inWindow(w.get(), time, r), ui::runColour(0)) > 100);
+
+    // 3. What-if: a softer yaw bar moves the locus; the plane's pixels change.
+    QSlider* yaw = w->whatIfPanel()->slider("yaw_stiffness");
+    yaw->setValue(yaw->value() / 3);
+    const QImage whatIf = shoot(*w, "main-whatif-yaw.png");
+    const int changed = test::countDifferent(afterRun, whatIf, plane);
+    QVERIFY2(changed > 500, qPrintable(QStringLiteral("%1 pixels changed").arg(changed)));
+    QVERIFY(test::countColour(whatIf, plane, ui::huntingColour()) > 50);
+
+    // 4. Two runs overlaid, in SI units.
+    w->setUnits(UnitSystem::SI);
+    w->runPanel()->setSpeed(toSi(35.0, Dimension::Speed, UnitSystem::Imperial));
+    const int second = w->startRun();
+    QVERIFY(test::waitForRun(*w, second));
+    const QImage two = shoot(*w, "main-two-runs-si.png");
+    for (const QRect& r : time->panelAreas()) {
+      const QRect area = inWindow(w.get(), time, r);
+      QVERIFY(test::countColour(two, area, ui::runColour(0)) > 50);
+      QVERIFY(test::countColour(two, area, ui::runColour(1)) > 50);
+    }
+  }
+};
+
+QTEST_MAIN(TestScreenshots)
+#include "test_screenshots.moc"

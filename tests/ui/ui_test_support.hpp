@@ -1,0 +1,85 @@
+// Helpers shared by the widget tests: a window with throw-away settings and autosaves, waiting
+// for runs, and looking for a colour inside a plot's area.
+#pragma once
+
+#include <QColor>
+#include <QDir>
+#include <QImage>
+#include <QRect>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <memory>
+
+#include "main_window.hpp"
+#include "run_store.hpp"
+#include "rrw/presets.hpp"
+
+namespace rrw::test {
+
+// Settings and data go to the test locations, never the user's.
+inline void useTestPaths() {
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setOrganizationName(QStringLiteral("rollerrig-tests"));
+  QCoreApplication::setApplicationName(QStringLiteral("rollerrig-tests"));
+}
+
+inline std::unique_ptr<ui::MainWindow> makeWindow(const QString& autosaveDir,
+                                                  ParameterSet set = thesisParameterSet()) {
+  ui::MainWindow::Options options;
+  options.restoreSettings = false;
+  options.autosaveDirectory = autosaveDir;
+  auto w = std::make_unique<ui::MainWindow>(std::move(set), options);
+  w->show();
+  if (!QTest::qWaitForWindowExposed(w.get())) return nullptr;
+  return w;
+}
+
+// Pixels within `tolerance` (per channel) of `colour` inside `area` of `image`.
+inline int countColour(const QImage& image, const QRect& area, const QColor& colour,
+                       int tolerance = 12) {
+  int n = 0;
+  const QRect r = area.intersected(image.rect());
+  for (int y = r.top(); y <= r.bottom(); ++y)
+    for (int x = r.left(); x <= r.right(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - colour.red()) <= tolerance &&
+          std::abs(c.green() - colour.green()) <= tolerance &&
+          std::abs(c.blue() - colour.blue()) <= tolerance)
+        ++n;
+    }
+  return n;
+}
+
+// Pixels that differ between two images of the same size inside `area`.
+inline int countDifferent(const QImage& a, const QImage& b, const QRect& area) {
+  int n = 0;
+  const QRect r = area.intersected(a.rect()).intersected(b.rect());
+  for (int y = r.top(); y <= r.bottom(); ++y)
+    for (int x = r.left(); x <= r.right(); ++x)
+      if (a.pixel(x, y) != b.pixel(x, y)) ++n;
+  return n;
+}
+
+inline QString artifactsDir() {
+  QString dir = qEnvironmentVariable("RRW_TEST_ARTIFACTS");
+  if (dir.isEmpty()) dir = QDir::temp().filePath(QStringLiteral("rrw-test-artifacts"));
+  QDir().mkpath(dir);
+  return dir;
+}
+
+// Waits for run `id` to leave the queued and running states; false on timeout.
+inline bool waitForRun(ui::MainWindow& w, int id, int timeoutMs = 20000) {
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < timeoutMs) {
+    const ui::RunRecord* r = w.runStore().find(id);
+    if (!r) return false;
+    if (r->status != ui::RunStatus::Queued && r->status != ui::RunStatus::Running) return true;
+    QTest::qWait(5);
+  }
+  return false;
+}
+
+}  // namespace rrw::test
