@@ -319,7 +319,7 @@ void MainWindow::connectParts() {
 
   connect(runs_, &RunStore::runAdded, this, [this](int id) {
     const RunRecord* r = runs_->find(id);
-    timePlot_->addRun(id, r->request.name, r->colour, r->request.duration);
+    timePlot_->addRun(id, r->request.name, r->colour, r->request.duration, r->request.step);
   });
   connect(runs_, &RunStore::samplesAppended, timePlot_, &TimeHistoryPlot::appendSamples);
   connect(runs_, &RunStore::runChanged, this, [this](int id) {
@@ -346,6 +346,7 @@ void MainWindow::connectParts() {
   connect(controller_, &RunController::runFinished, this,
           [this, busyChanged](int id, RunOutcome outcome, const QString& message) {
             busyChanged();
+            timePlot_->finishRun(id);
             const RunRecord* r = runs_->find(id);
             const QString name = r ? r->request.name : tr("Run %1").arg(id);
             switch (outcome) {

@@ -11,7 +11,6 @@
 
 #include "main_window.hpp"
 #include "locus_view.hpp"
-#include "plot/root_locus_plot.hpp"
 #include "rrw/units.hpp"
 #include "run_controller.hpp"
 #include "run_panel.hpp"
@@ -38,6 +37,8 @@ class StallProbe {
     QObject::connect(&timer_, &QTimer::timeout, [this] {
       const double now = static_cast<double>(clock_.nsecsElapsed()) / 1e6;
       stalls_.push_back(std::max(0.0, now - last_ - 1.0));
+      if (now - last_ > 50 && qEnvironmentVariableIsSet("RRW_BENCH_TRACE"))
+        std::printf("    stall of %.0f ms ending at %.0f ms\n", now - last_, now);
       last_ = now;
     });
   }
@@ -59,22 +60,22 @@ class StallProbe {
 }  // namespace
 
 int runResponsivenessBench(MainWindow& window, qint64 startupMs, const ResponsivenessGoals& goals) {
-  // What-if latency: one slider step, the linear model re-solved over the speed range, the
-  // root locus drawn, all synchronously as a drag does it.
+  // What-if latency: one slider step, the linear model re-solved over the speed range and the
+  // root locus redrawn by the event-loop pass that follows, as a drag does it.
   QSlider* yaw = window.whatIfPanel()->slider("yaw_stiffness");
   std::vector<double> whatIf;
   QElapsedTimer t;
   for (int i = 0; i < 200; ++i) {
     t.start();
     yaw->setValue(200 + (i % 400));
-    window.rootLocusPlot()->replotNow();
+    QCoreApplication::processEvents();
     whatIf.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
   }
 
-  // The load: a 1000 s run at a 1 ms step (1e6 samples) streaming as fast as the worker goes,
-  // while a slider is dragged at 60 Hz.
+  // The load: a 999 s run at a 1 ms step (just under the 1e6 samples a run may keep) streaming
+  // as fast as the worker goes, while a slider is dragged at 60 Hz.
   RunPanel* panel = window.runPanel();
-  panel->setDuration(1000);
+  panel->setDuration(999);
   panel->setPace(0);
   StallProbe probe;
   QTimer drag;
@@ -88,7 +89,15 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
   drag.start();
   QElapsedTimer runClock;
   runClock.start();
+  QElapsedTimer submit;
+  submit.start();
   const int id = window.startRun();
+  if (qEnvironmentVariableIsSet("RRW_BENCH_TRACE"))
+    std::printf("    submitting the run took %lld ms\n", static_cast<long long>(submit.elapsed()));
+  if (id == 0) {
+    std::fprintf(stderr, "the benchmark's run was rejected\n");
+    return 2;
+  }
   loop.exec();
   const double runMs = static_cast<double>(runClock.elapsed());
   drag.stop();

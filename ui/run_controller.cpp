@@ -21,6 +21,7 @@ RunController::RunController(RunStore& store, QObject* parent)
   connect(worker_, &RunWorker::finished, this, &RunController::onFinished);
   connect(&store_, &RunStore::runRemoved, this, &RunController::onRemoved);
   thread_.start();
+  QMetaObject::invokeMethod(worker_, &RunWorker::lowerPriority, Qt::QueuedConnection);
 }
 
 RunController::~RunController() {
@@ -61,6 +62,7 @@ void RunController::startNext() {
   // Reset here, on the GUI thread, before the worker sees the request: a cancel issued from now
   // on is never lost to a reset that runs later on the worker.
   worker_->buffer().reset();
+  store_.reserve(current_, static_cast<std::size_t>(next.duration / next.step) + 2);
   store_.setStatus(current_, RunStatus::Running);
   emit runStarted(current_);
   emit progressChanged(0);

@@ -37,8 +37,12 @@ RunListWidget::RunListWidget(RunStore& store, UnitSystem units, QWidget* parent)
   tree_->setUniformRowHeights(true);
   tree_->setHeaderLabels({tr("Run"), tr("Parameters"), tr("Model"), tr("Speed"), tr("Status")});
   tree_->header()->setStretchLastSection(false);
+  tree_->header()->setMinimumSectionSize(30);
   tree_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // The name takes what is left; the narrow dock never scrolls sideways.
   tree_->header()->setSectionResizeMode(kName, QHeaderView::Stretch);
+  tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  tree_->setTextElideMode(Qt::ElideMiddle);
   tree_->setSelectionMode(QAbstractItemView::SingleSelection);
   tree_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
   tree_->setContextMenuPolicy(Qt::ActionsContextMenu);
@@ -125,7 +129,8 @@ void RunListWidget::updateRow(int id) {
   it->setIcon(kName, swatch(r->colour));
   it->setCheckState(kName, r->visible ? Qt::Checked : Qt::Unchecked);
   it->setText(kSet, QString::fromStdString(r->request.parameters.name));
-  it->setText(kModel, modelName(r->request.model));
+  it->setText(kModel, modelShortName(r->request.model));
+  it->setToolTip(kModel, modelName(r->request.model));
   it->setText(kSpeed, QStringLiteral("%1 %2")
                           .arg(fromSi(r->request.speed, Dimension::Speed, units_), 0, 'f', 2)
                           .arg(unitText(Dimension::Speed, units_)));

@@ -29,6 +29,13 @@ QString modelName(ModelKind model) {
   return {};
 }
 
+QString modelShortName(ModelKind model) {
+  switch (model) {
+    case ModelKind::Linear: return QObject::tr("linear");
+  }
+  return {};
+}
+
 void validate(const RunRequest& r) {
   switch (r.model) {
     case ModelKind::Linear: validate(linearSettings(r)); break;

@@ -19,6 +19,7 @@ enum class ModelKind { Linear };
 
 std::span<const ModelKind> availableModels();
 QString modelName(ModelKind model);
+QString modelShortName(ModelKind model);  // for narrow columns
 
 struct RunRequest {
   int id = 0;  // assigned by the run store

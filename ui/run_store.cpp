@@ -72,6 +72,10 @@ void RunStore::setStatus(int id, RunStatus status, const QString& message) {
   emit runChanged(id);
 }
 
+void RunStore::reserve(int id, std::size_t samples) {
+  if (RunRecord* r = findMutable(id)) r->samples.reserve(samples);
+}
+
 void RunStore::append(int id, const TimeHistory& chunk) {
   RunRecord* r = findMutable(id);
   if (!r || chunk.empty()) return;

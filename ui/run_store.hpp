@@ -52,6 +52,9 @@ class RunStore : public QObject {
   // Used by the run controller.
   void setStatus(int id, RunStatus status, const QString& message = {});
   void append(int id, const TimeHistory& chunk);
+  // Room for a run's samples up front: growing a vector of a million samples by doubling stalls
+  // the GUI thread on each copy.
+  void reserve(int id, std::size_t samples);
 
  signals:
   void runAdded(int id);

@@ -2,7 +2,21 @@
 
 #include <chrono>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 namespace rrw::ui {
+
+void RunWorker::lowerPriority() {
+#ifdef __linux__
+  // On Linux a nice value is per thread. QThread::setPriority maps to SCHED_OTHER priorities,
+  // which are all 0 there, so it cannot make the GUI thread win a busy core; this can.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+#endif
+}
 
 void RunWorker::execute(const RunRequest& request) {
   using Clock = std::chrono::steady_clock;

@@ -24,6 +24,10 @@ class RunWorker : public QObject {
   // Thread-safe: the UI drains and cancels through the buffer.
   StagingBuffer& buffer() { return buffer_; }
 
+  // Call on the worker thread once: a run as fast as possible must never starve the GUI thread
+  // of a shared core.
+  static void lowerPriority();
+
   // Runs on the worker thread (invoke it queued). The buffer must have been reset by the caller.
   void execute(const RunRequest& request);
 

@@ -33,7 +33,7 @@ QString unitText(Dimension d, UnitSystem units) {
   return QString::fromUtf8(label.data(), static_cast<qsizetype>(label.size()));
 }
 
-QString formatValue(double value) { return QString::number(value, 'g', 10); }
+QString formatValue(double value) { return QString::number(value, 'g', 7); }
 
 bool parseValue(const QString& text, double& out) {
   bool ok = false;

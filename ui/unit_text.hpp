@@ -13,7 +13,8 @@ QString symbolHtml(std::string_view symbol);
 // "half_sideframe_separation" -> "half sideframe separation".
 QString keyTitle(std::string_view key);
 QString unitText(Dimension d, UnitSystem units);
-// Enough significant digits that editing a displayed value and not changing it is a no-op.
+// Seven significant digits: every thesis value in either unit system, in a field that fits.
+// Leaving a field without changing its text never changes the value (see ParameterEditor).
 QString formatValue(double value);
 // Parses a number typed by the user (C locale, or the system locale's decimal separator).
 bool parseValue(const QString& text, double& out);

@@ -90,9 +90,9 @@ class TestRuns : public QObject {
     QVERIFY(!w->runController().busy());
     QCOMPARE(w->runController().queuedCount(), 0);
     // What was produced before the cancel is kept and drawn.
-    const int kept = w->timeHistoryPlot()->pointCount(first);
-    QVERIFY(kept > 0);
-    QCOMPARE(static_cast<std::size_t>(kept), w->runSnapshot(first)->size());
+    QVERIFY(w->timeHistoryPlot()->pointCount(first) > 0);
+    QVERIFY(!w->runSnapshot(first)->empty());
+    QCOMPARE(w->runSnapshot(first)->size(), w->runStore().find(first)->samples.size());
 
     // The window is consistent: the next run starts from scratch and completes.
     w->runPanel()->setDuration(0.2);
@@ -101,6 +101,19 @@ class TestRuns : public QObject {
     QVERIFY(test::waitForRun(*w, next));
     QCOMPARE(w->runStore().find(next)->status, ui::RunStatus::Completed);
     QCOMPARE(w->timeHistoryPlot()->pointCount(next), 201);
+  }
+
+  void longRunsAreDrawnAsAnEnvelope() {
+    auto w = test::makeWindow(dir_.filePath("autosave"));
+    QVERIFY(w);
+    w->runPanel()->setDuration(100);  // 100001 samples
+    w->runPanel()->setPace(0);
+    const int id = w->startRun();
+    QVERIFY(test::waitForRun(*w, id, 60000));
+    QCOMPARE(w->runSnapshot(id)->size(), std::size_t{100001});
+    const int drawn = w->timeHistoryPlot()->pointCount(id);
+    QVERIFY2(drawn <= 2 * ui::TimeHistoryPlot::kEnvelopeBuckets + 2, qPrintable(QString::number(drawn)));
+    QVERIFY(drawn >= ui::TimeHistoryPlot::kEnvelopeBuckets);
   }
 
   void queuedRunsRunInOrder() {

@@ -144,7 +144,7 @@ void RootLocusPlot::Impl::build() {
   huntingTrace = new QCPCurve(complex->axis(QCPAxis::atBottom), complex->axis(QCPAxis::atLeft));
   // Drawn under the speed-coloured dots and wider than them: a halo that marks the hunting mode
   // without hiding its speed colours.
-  huntingTrace->setPen(QPen(huntingColour(), 9, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+  huntingTrace->setPen(QPen(huntingColour(), 9, Qt::SolidLine, Qt::FlatCap, Qt::BevelJoin));
   huntingTrace->setName(QObject::tr("hunting mode"));
 
   QCPColorGradient gradient;
@@ -163,7 +163,8 @@ void RootLocusPlot::Impl::build() {
   criticalPoint = scatterGraph(plot, complex, QCPScatterStyle::ssDiamond, criticalColour(),
                                criticalColour(), 11);
   criticalText = label(plot, complex, criticalColour());
-  criticalText->setPositionAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+  // Below and to the right of the crossing: the hunting trace leaves it upwards.
+  criticalText->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
   offscreenNote = new QCPItemText(plot);
   offscreenNote->setClipAxisRect(complex);
   offscreenNote->position->setType(QCPItemPosition::ptAxisRectRatio);

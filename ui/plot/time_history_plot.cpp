@@ -46,8 +46,31 @@ struct Extent {
   bool valid() const { return lo <= hi; }
 };
 
+// Min and max of one time bucket of one panel, kept in time order when flushed.
+struct Bucket {
+  long long index = -1;
+  double tMin = 0, vMin = 0, tMax = 0, vMax = 0;
+  void start(long long i, double t, double v) {
+    index = i;
+    tMin = tMax = t;
+    vMin = vMax = v;
+  }
+  void add(double t, double v) {
+    if (v < vMin) { vMin = v; tMin = t; }
+    if (v > vMax) { vMax = v; tMax = t; }
+  }
+  void flushTo(QVector<double>& keys, QVector<double>& values) const {
+    if (index < 0) return;
+    const bool minFirst = tMin <= tMax;
+    keys << (minFirst ? tMin : tMax) << (minFirst ? tMax : tMin);
+    values << (minFirst ? vMin : vMax) << (minFirst ? vMax : vMin);
+  }
+};
+
 struct RunTraces {
   std::array<QCPGraph*, TimeHistoryPlot::PanelCount> graphs{};
+  std::array<Bucket, TimeHistoryPlot::PanelCount> buckets;
+  double bucketWidth = 0;  // 0: every sample is drawn
   std::array<Extent, TimeHistoryPlot::PanelCount> extent;  // in display units, for fitting
   double duration = 0;
   double lastT = 0;
@@ -129,7 +152,11 @@ void TimeHistoryPlot::Impl::build() {
   legend = new QCPLegend;
   rects[0]->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
   legend->setLayer(QStringLiteral("legend"));
-  legend->setBrush(QColor(255, 255, 255, 230));
+  legend->setBrush(QColor(255, 255, 255, 170));  // traces stay visible through it
+  QFont legendFont = plot->font();
+  legendFont.setPointSizeF(std::max(7.0, legendFont.pointSizeF() - 1));
+  legend->setFont(legendFont);
+  legend->setRowSpacing(0);
   legend->setBorderPen(QPen(QColor(0xbb, 0xbb, 0xbb)));
   legend->setVisible(false);
 
@@ -282,9 +309,11 @@ TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
 
 TimeHistoryPlot::~TimeHistoryPlot() = default;
 
-void TimeHistoryPlot::addRun(int id, const QString& label, const QColor& colour, double duration) {
+void TimeHistoryPlot::addRun(int id, const QString& label, const QColor& colour, double duration,
+                             double step) {
   RunTraces r;
   r.duration = duration;
+  if (step > 0 && duration / step > kFullResolutionSamples) r.bucketWidth = duration / kEnvelopeBuckets;
   for (int p = 0; p < PanelCount; ++p) {
     QCPGraph* g = d_->plot->addGraph(d_->timeAxis(p), d_->valueAxis(p));
     g->setName(label);
@@ -305,20 +334,53 @@ void TimeHistoryPlot::appendSamples(int id, const TimeHistory& chunk) {
   auto it = d_->runs.find(id);
   if (it == d_->runs.end() || chunk.empty()) return;
   RunTraces& r = it->second;
-  QVector<double> keys(static_cast<qsizetype>(chunk.size()));
-  QVector<double> values(static_cast<qsizetype>(chunk.size()));
-  for (std::size_t i = 0; i < chunk.size(); ++i) keys[static_cast<qsizetype>(i)] = chunk[i].t;
-  for (int p = 0; p < PanelCount; ++p) {
-    Extent& e = r.extent[static_cast<std::size_t>(p)];
-    for (std::size_t i = 0; i < chunk.size(); ++i) {
-      const double v = panelValue(chunk[i], p, d_->units);
-      values[static_cast<qsizetype>(i)] = v;
-      e.add(v);
+  if (r.bucketWidth > 0) {
+    for (int p = 0; p < PanelCount; ++p) {
+      QVector<double> keys, values;
+      Bucket& b = r.buckets[static_cast<std::size_t>(p)];
+      Extent& e = r.extent[static_cast<std::size_t>(p)];
+      for (const Sample& sample : chunk) {
+        const double v = panelValue(sample, p, d_->units);
+        e.add(v);
+        const auto index = static_cast<long long>(sample.t / r.bucketWidth);
+        if (index != b.index) {
+          b.flushTo(keys, values);
+          b.start(index, sample.t, v);
+        } else {
+          b.add(sample.t, v);
+        }
+      }
+      r.graphs[static_cast<std::size_t>(p)]->addData(keys, values, true);
     }
-    r.graphs[static_cast<std::size_t>(p)]->addData(keys, values, true);
+  } else {
+    QVector<double> keys(static_cast<qsizetype>(chunk.size()));
+    QVector<double> values(static_cast<qsizetype>(chunk.size()));
+    for (std::size_t i = 0; i < chunk.size(); ++i) keys[static_cast<qsizetype>(i)] = chunk[i].t;
+    for (int p = 0; p < PanelCount; ++p) {
+      Extent& e = r.extent[static_cast<std::size_t>(p)];
+      for (std::size_t i = 0; i < chunk.size(); ++i) {
+        const double v = panelValue(chunk[i], p, d_->units);
+        values[static_cast<qsizetype>(i)] = v;
+        e.add(v);
+      }
+      r.graphs[static_cast<std::size_t>(p)]->addData(keys, values, true);
+    }
   }
   r.lastT = chunk.back().t;
   if (!d_->userView) d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TimeHistoryPlot::finishRun(int id) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end() || it->second.bucketWidth == 0) return;
+  for (int p = 0; p < PanelCount; ++p) {
+    QVector<double> keys, values;
+    Bucket& b = it->second.buckets[static_cast<std::size_t>(p)];
+    b.flushTo(keys, values);
+    b.index = -1;
+    it->second.graphs[static_cast<std::size_t>(p)]->addData(keys, values, true);
+  }
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -364,6 +426,9 @@ void TimeHistoryPlot::setUnits(UnitSystem units) {
     for (auto it = points->begin(); it != points->end(); ++it) it->value *= factor;
     Extent& e = r.extent[LateralPanel];
     if (e.valid()) e = Extent{e.lo * factor, e.hi * factor};
+    Bucket& b = r.buckets[LateralPanel];
+    b.vMin *= factor;
+    b.vMax *= factor;
   }
   d_->valueAxis(LateralPanel)->setLabel(panelLabel(LateralPanel, units));
   d_->fit();

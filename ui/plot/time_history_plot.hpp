@@ -23,9 +23,17 @@ class TimeHistoryPlot : public QWidget {
   explicit TimeHistoryPlot(UnitSystem units, QWidget* parent = nullptr);
   ~TimeHistoryPlot() override;
 
+  // Runs longer than this many samples are drawn as a min/max envelope of kEnvelopeBuckets
+  // time buckets, so drawing costs the same for a 5 s run and a 1000 s one (the run store keeps
+  // every sample; export the run for full resolution).
+  static constexpr double kFullResolutionSamples = 20000;
+  static constexpr int kEnvelopeBuckets = 4000;
+
   // A run's traces; `duration` (s) widens the time axis so a live run grows into a fixed frame.
-  void addRun(int id, const QString& label, const QColor& colour, double duration);
+  void addRun(int id, const QString& label, const QColor& colour, double duration, double step);
   void appendSamples(int id, const TimeHistory& chunk);  // SI samples, in time order
+  // The run produces no more samples: the envelope's last, partial bucket is drawn.
+  void finishRun(int id);
   void setRunLabel(int id, const QString& label);
   void setRunVisible(int id, bool visible);
   void removeRun(int id);
