@@ -351,7 +351,7 @@ void MainWindow::connectParts() {
             const QString name = r ? r->request.name : tr("Run %1").arg(id);
             switch (outcome) {
               case RunOutcome::Completed:
-                statusBar()->showMessage(tr("%1 done (%2 samples)").arg(name).arg(r ? r->samples.size() : 0), 5000);
+                statusBar()->showMessage(tr("%1 done (%2 samples)").arg(name).arg(r ? r->sampleCount : 0), 5000);
                 break;
               case RunOutcome::Cancelled:
                 statusBar()->showMessage(tr("%1 cancelled").arg(name), 5000);
@@ -600,7 +600,7 @@ void MainWindow::exportSelectedRun() {
                                                     tr("CSV (*.csv)"));
   if (path.isEmpty()) return;
   try {
-    const QStringList written = exportRun(*r, path, units_);
+    const QStringList written = exportRun(*r, *runs_->snapshot(id), path, units_);
     statusBar()->showMessage(tr("Wrote %1").arg(written.join(QStringLiteral(", "))), 6000);
   } catch (const InputError& e) {
     QMessageBox::critical(this, tr("Export run"), QString::fromUtf8(e.what()));

@@ -11,6 +11,7 @@
 
 #include "main_window.hpp"
 #include "locus_view.hpp"
+#include "rrw/modal_analysis.hpp"
 #include "rrw/units.hpp"
 #include "run_controller.hpp"
 #include "run_panel.hpp"
@@ -72,6 +73,16 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
     whatIf.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
   }
 
+  // The linear analysis alone: one mode analysis, and the whole what-if re-solve.
+  const Parameters& params = window.parameterSet().values;
+  const double v = toSi(19.85, Dimension::Speed, UnitSystem::Imperial);
+  t.start();
+  for (int i = 0; i < 1000; ++i) analyseModes(params, v);
+  const double oneAnalysisUs = static_cast<double>(t.nsecsElapsed()) / 1e3 / 1000;
+  t.start();
+  for (int i = 0; i < 20; ++i) computeLocusView(params, v, UnitSystem::Imperial);
+  const double resolveMs = static_cast<double>(t.nsecsElapsed()) / 1e6 / 20;
+
   // The load: a 999 s run at a 1 ms step (just under the 1e6 samples a run may keep) streaming
   // as fast as the worker goes, while a slider is dragged at 60 Hz.
   RunPanel* panel = window.runPanel();
@@ -103,7 +114,7 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
   drag.stop();
   probe.stop();
   const RunRecord* run = window.runStore().find(id);
-  const double samples = run ? static_cast<double>(run->samples.size()) : 0;
+  const double samples = run ? static_cast<double>(run->sampleCount) : 0;
 
   const auto& s = probe.stalls();
   const double p50 = percentile(s, 0.50), p99 = percentile(s, 0.99);
@@ -127,6 +138,9 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
   std::printf("  what-if slider step (re-solve %d speeds + critical speed + redraw): "
               "p50 %.2f ms, max %.2f ms\n",
               kLocusSteps, percentile(whatIf, 0.5), *std::max_element(whatIf.begin(), whatIf.end()));
+  std::printf("  linear analysis: %.1f us at one speed; what-if re-solve (locus + critical speed) "
+              "%.2f ms\n",
+              oneAnalysisUs, resolveMs);
   std::printf("  %s\n", ok ? "all goals met" : "GOALS MISSED");
   return ok ? 0 : 1;
 }

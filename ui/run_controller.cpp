@@ -62,7 +62,6 @@ void RunController::startNext() {
   // Reset here, on the GUI thread, before the worker sees the request: a cancel issued from now
   // on is never lost to a reset that runs later on the worker.
   worker_->buffer().reset();
-  store_.reserve(current_, static_cast<std::size_t>(next.duration / next.step) + 2);
   store_.setStatus(current_, RunStatus::Running);
   emit runStarted(current_);
   emit progressChanged(0);
@@ -72,11 +71,12 @@ void RunController::startNext() {
 }
 
 void RunController::drain() {
-  scratch_.clear();
-  if (worker_->buffer().takeAll(scratch_) == 0 || current_ == 0) return;
-  store_.append(current_, scratch_);
+  TimeHistory chunk = worker_->buffer().takeAll();
+  if (chunk.empty() || current_ == 0) return;
+  const double lastT = chunk.back().t;
+  store_.append(current_, std::move(chunk));
   if (currentDuration_ > 0) {
-    progress_ = std::clamp(scratch_.back().t / currentDuration_, 0.0, 1.0);
+    progress_ = std::clamp(lastT / currentDuration_, 0.0, 1.0);
     emit progressChanged(progress_);
   }
 }

@@ -57,7 +57,6 @@ class RunController : public QObject {
   int current_ = 0;
   double currentDuration_ = 0;
   double progress_ = 0;
-  TimeHistory scratch_;
 };
 
 }  // namespace rrw::ui

@@ -8,13 +8,14 @@
 
 namespace rrw::ui {
 
-QStringList exportRun(const RunRecord& run, const QString& base, UnitSystem units) {
+QStringList exportRun(const RunRecord& run, const TimeHistory& samples, const QString& base,
+                      UnitSystem units) {
   QString stem = base;
   if (stem.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive)) stem.chop(4);
   const QString csvPath = stem + QStringLiteral(".csv");
   const QString jsonPath = stem + QStringLiteral(".parameters.json");
   std::ostringstream csv;
-  writeTimeHistoryCsv(csv, run.samples, units);
+  writeTimeHistoryCsv(csv, samples, units);
   writeFileAtomically(csvPath.toStdString(), csv.str());
   saveParameterFile(jsonPath.toStdString(), run.request.parameters, units);
   return {csvPath, jsonPath};

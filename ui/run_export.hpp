@@ -3,14 +3,17 @@
 
 #include <QString>
 
+#include "rrw/state.hpp"
 #include "rrw/units.hpp"
 
 namespace rrw::ui {
 
 struct RunRecord;
 
-// Writes `<base>.csv` and `<base>.parameters.json` (both atomically, through core); `base` may
-// end in ".csv". Returns the two paths written. Throws InputError if a file cannot be written.
-QStringList exportRun(const RunRecord& run, const QString& base, UnitSystem units);
+// Writes `<base>.csv` (the samples) and `<base>.parameters.json` (the run's parameter set), both
+// atomically through core; `base` may end in ".csv". Returns the two paths written. Throws
+// InputError if a file cannot be written.
+QStringList exportRun(const RunRecord& run, const TimeHistory& samples, const QString& base,
+                      UnitSystem units);
 
 }  // namespace rrw::ui

@@ -39,7 +39,12 @@ RunRecord* RunStore::findMutable(int id) { return const_cast<RunRecord*>(std::as
 std::shared_ptr<const TimeHistory> RunStore::snapshot(int id) const {
   const RunRecord* r = find(id);
   if (!r) return nullptr;
-  if (!r->snapshot) r->snapshot = std::make_shared<const TimeHistory>(r->samples);
+  if (!r->snapshot) {
+    TimeHistory joined;
+    joined.reserve(r->sampleCount);
+    for (const TimeHistory& c : r->chunks) joined.insert(joined.end(), c.begin(), c.end());
+    r->snapshot = std::make_shared<const TimeHistory>(std::move(joined));
+  }
   return r->snapshot;
 }
 
@@ -72,16 +77,13 @@ void RunStore::setStatus(int id, RunStatus status, const QString& message) {
   emit runChanged(id);
 }
 
-void RunStore::reserve(int id, std::size_t samples) {
-  if (RunRecord* r = findMutable(id)) r->samples.reserve(samples);
-}
-
-void RunStore::append(int id, const TimeHistory& chunk) {
+void RunStore::append(int id, TimeHistory&& chunk) {
   RunRecord* r = findMutable(id);
   if (!r || chunk.empty()) return;
-  r->samples.insert(r->samples.end(), chunk.begin(), chunk.end());
+  r->sampleCount += chunk.size();
+  r->chunks.push_back(std::move(chunk));
   r->snapshot.reset();
-  emit samplesAppended(id, chunk);
+  emit samplesAppended(id, r->chunks.back());
 }
 
 }  // namespace rrw::ui

@@ -2,9 +2,9 @@
 // model, speed, colour, visibility and samples. Lives on the GUI thread.
 //
 // Samples are handed out as immutable snapshots (std::shared_ptr<const TimeHistory>), so another
-// view (the 3D animation, a playback cursor) can hold a run while the list changes. A finished run
-// has one snapshot for good; a running run's snapshot is a copy made on request and kept until the
-// next chunk arrives.
+// view (the 3D animation, a playback cursor) can hold a run while the list changes. A snapshot is
+// joined from the run's chunks on request and kept until the next chunk arrives, so a finished
+// run is joined once.
 #pragma once
 
 #include <QColor>
@@ -26,8 +26,11 @@ struct RunRecord {
   bool visible = true;
   RunStatus status = RunStatus::Queued;
   QString message;  // why it failed
-  TimeHistory samples;
-  mutable std::shared_ptr<const TimeHistory> snapshot;  // cache; reset when samples grow
+  // The samples as the worker staged them: each drained chunk is moved in whole, so the GUI
+  // thread never copies (or page-faults) a long run's history while it streams.
+  std::vector<TimeHistory> chunks;
+  std::size_t sampleCount = 0;
+  mutable std::shared_ptr<const TimeHistory> snapshot;  // cache; reset when a chunk arrives
 
   int id() const { return request.id; }
 };
@@ -51,10 +54,7 @@ class RunStore : public QObject {
 
   // Used by the run controller.
   void setStatus(int id, RunStatus status, const QString& message = {});
-  void append(int id, const TimeHistory& chunk);
-  // Room for a run's samples up front: growing a vector of a million samples by doubling stalls
-  // the GUI thread on each copy.
-  void reserve(int id, std::size_t samples);
+  void append(int id, TimeHistory&& chunk);
 
  signals:
   void runAdded(int id);

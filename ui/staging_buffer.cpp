@@ -17,7 +17,7 @@ bool StagingBuffer::sleepUntil(std::chrono::steady_clock::time_point deadline) {
   return !wake_.wait_until(lock, deadline, [this] { return cancelled_; });
 }
 
-std::size_t StagingBuffer::takeAll(TimeHistory& out) {
+TimeHistory StagingBuffer::takeAll() {
   TimeHistory taken;
   {
     std::lock_guard lock(mutex_);
@@ -25,8 +25,7 @@ std::size_t StagingBuffer::takeAll(TimeHistory& out) {
     notified_ = false;
   }
   wake_.notify_all();
-  out.insert(out.end(), taken.begin(), taken.end());
-  return taken.size();
+  return taken;
 }
 
 void StagingBuffer::cancel() {

@@ -22,8 +22,8 @@ class StagingBuffer {
   Push push(const Sample& s);
   // Waits until `deadline` unless cancelled first; false when cancelled (the producer paces).
   bool sleepUntil(std::chrono::steady_clock::time_point deadline);
-  // Moves everything staged into `out` (appended) and returns the number of samples taken.
-  std::size_t takeAll(TimeHistory& out);
+  // Everything staged, moved out whole (the producer refills a fresh vector).
+  TimeHistory takeAll();
 
   void cancel();
   void reset();  // clears the data and the cancel flag, for the next run

@@ -92,7 +92,7 @@ class TestRuns : public QObject {
     // What was produced before the cancel is kept and drawn.
     QVERIFY(w->timeHistoryPlot()->pointCount(first) > 0);
     QVERIFY(!w->runSnapshot(first)->empty());
-    QCOMPARE(w->runSnapshot(first)->size(), w->runStore().find(first)->samples.size());
+    QCOMPARE(w->runSnapshot(first)->size(), w->runStore().find(first)->sampleCount);
 
     // The window is consistent: the next run starts from scratch and completes.
     w->runPanel()->setDuration(0.2);
@@ -133,7 +133,7 @@ class TestRuns : public QObject {
       QCOMPARE(started.at(i).at(0).toInt(), ids[static_cast<std::size_t>(i)]);
       const ui::RunRecord* r = w->runStore().find(ids[static_cast<std::size_t>(i)]);
       QCOMPARE(r->status, ui::RunStatus::Completed);
-      QCOMPARE(r->samples.size(), std::size_t{501});
+      QCOMPARE(r->sampleCount, std::size_t{501});
     }
     // Different speeds, different responses.
     QVERIFY(w->runSnapshot(ids[0])->back().q[kX] != w->runSnapshot(ids[2])->back().q[kX]);
@@ -159,8 +159,8 @@ class TestRuns : public QObject {
     w->runPanel()->setPace(0);
     const int id = w->startRun();
     QVERIFY(test::waitForRun(*w, id));
-    const QStringList files = ui::exportRun(*w->runStore().find(id), dir_.filePath("run.csv"),
-                                            UnitSystem::Imperial);
+    const QStringList files = ui::exportRun(*w->runStore().find(id), *w->runSnapshot(id),
+                                            dir_.filePath("run.csv"), UnitSystem::Imperial);
     QCOMPARE(files.size(), 2);
     QFile csv(files[0]);
     QVERIFY(csv.open(QIODevice::ReadOnly));

@@ -29,6 +29,17 @@ QCPGraph* scatterGraph(QCustomPlot* plot, QCPAxisRect* rect, QCPScatterStyle::Sc
   return g;
 }
 
+QPixmap discPixmap(const QColor& colour, int diameter) {
+  QPixmap pm(diameter, diameter);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(Qt::NoPen);
+  p.setBrush(colour);
+  p.drawEllipse(QRectF(0, 0, diameter, diameter));
+  return pm;
+}
+
 QCPItemStraightLine* verticalLine(QCustomPlot* plot, QCPAxisRect* rect, const QPen& pen) {
   auto* line = new QCPItemStraightLine(plot);
   line->setClipAxisRect(rect);
@@ -155,8 +166,12 @@ void RootLocusPlot::Impl::build() {
   scale->setBarWidth(10);
   for (int b = 0; b < kSpeedBins; ++b) {
     const QColor c = speedColour((b + 0.5) / kSpeedBins);
-    bins[static_cast<std::size_t>(b)] =
-        scatterGraph(plot, complex, QCPScatterStyle::ssDisc, c, c, 5);
+    QCPGraph* g = plot->addGraph(complex->axis(QCPAxis::atBottom), complex->axis(QCPAxis::atLeft));
+    g->setLineStyle(QCPGraph::lsNone);
+    // A pre-rendered disc: blitting a pixmap per eigenvalue is several times cheaper than
+    // filling an antialiased ellipse path, and a what-if drag redraws a thousand of them.
+    g->setScatterStyle(QCPScatterStyle(discPixmap(c, 6)));
+    bins[static_cast<std::size_t>(b)] = g;
   }
   currentModes = scatterGraph(plot, complex, QCPScatterStyle::ssCircle, QColor(0x20, 0x20, 0x20),
                               Qt::NoBrush, 11);
