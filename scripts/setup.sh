@@ -40,10 +40,10 @@ case "$mode" in
     cmake --build "$here/build/release" -j "$jobs"
     if [ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
       echo "No display: starting the workbench under xvfb-run (a screenshot goes to build/release/rollerrig.png)."
-      xvfb-run -a -s '-screen 0 1280x800x24' "$here/build/release/app/rollerrig" --preset vt-1989 \
+      xvfb-run -a -s '-screen 0 1280x800x24' "$here/build/release/app/gui/rollerrig" --preset vt-1989 \
         --screenshot "$here/build/release/rollerrig.png"
     else
-      exec "$here/build/release/app/rollerrig" --preset vt-1989
+      exec "$here/build/release/app/gui/rollerrig" --preset vt-1989
     fi
     ;;
   test)

@@ -85,6 +85,7 @@ struct RootLocusPlot::Impl {
   void build();
   void fill();
   void fitComplexPlane();
+  void enlargeToHuntingTrace();
   void placeZetaLabels();
 };
 
@@ -371,6 +372,22 @@ void RootLocusPlot::Impl::fitComplexPlane() {
   rect(FrequencyPanel)->axis(QCPAxis::atLeft)->setRange(0, wHi * 1.08);
 }
 
+void RootLocusPlot::Impl::enlargeToHuntingTrace() {
+  auto* x = rect(ComplexPlane)->axis(QCPAxis::atBottom);
+  auto* y = rect(ComplexPlane)->axis(QCPAxis::atLeft);
+  QCPRange rx = x->range(), ry = y->range();
+  for (const ModalAnalysis& m : view.locus) {
+    if (m.hunting_mode < 0) continue;
+    const auto s = m.modes[static_cast<std::size_t>(m.hunting_mode)].eigenvalue;
+    rx.lower = std::min(rx.lower, s.real() - 0.05 * rx.size());
+    rx.upper = std::max(rx.upper, s.real() + 0.05 * rx.size());
+    ry.upper = std::max(ry.upper, s.imag() * 1.05);
+  }
+  if (rx != x->range()) x->setRange(rx);
+  if (ry != y->range()) y->setRange(ry);
+  placeZetaLabels();
+}
+
 void RootLocusPlot::Impl::placeZetaLabels() {
   auto* x = rect(ComplexPlane)->axis(QCPAxis::atBottom);
   auto* y = rect(ComplexPlane)->axis(QCPAxis::atLeft);
@@ -414,7 +431,12 @@ void RootLocusPlot::setView(const LocusView& view) {
                             view.units != d_->view.units;
   d_->view = view;
   d_->fill();
-  if (first || rangeChanged) d_->fitComplexPlane();
+  // A what-if drag keeps the frame still so the motion is visible, widening it only when the
+  // hunting trace would leave it.
+  if (first || rangeChanged)
+    d_->fitComplexPlane();
+  else
+    d_->enlargeToHuntingTrace();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 

@@ -90,6 +90,7 @@ struct TimeHistoryPlot::Impl {
   QCPItemText* readout = nullptr;
   std::map<int, RunTraces> runs;
   double cursorT = 0;
+  bool cursorSet = false;  // no cursor line until someone (user, playback) places it
   bool userView = false;  // the user zoomed or panned: live data no longer refits the view
   bool syncing = false;
   QPoint pressPos;
@@ -260,7 +261,7 @@ void TimeHistoryPlot::Impl::updateHover(double t, bool show) {
 void TimeHistoryPlot::Impl::placeCursor() {
   for (int p = 0; p < PanelCount; ++p) {
     auto* line = cursor[static_cast<std::size_t>(p)];
-    line->setVisible(!runs.empty());
+    line->setVisible(cursorSet && !runs.empty());
     line->point1->setCoords(cursorT, 0);
     line->point2->setCoords(cursorT, 1);
   }
@@ -471,6 +472,7 @@ double TimeHistoryPlot::timeCursor() const { return d_->cursorT; }
 
 void TimeHistoryPlot::setTimeCursor(double t) {
   d_->cursorT = t;
+  d_->cursorSet = true;
   d_->placeCursor();
 }
 
