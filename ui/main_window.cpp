@@ -105,8 +105,14 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-  // The members go before the child widgets: nothing may react to the document's last signals.
+  // The members go before the child widgets would: nothing here may react to the document's
+  // last signals, and the widgets that hold the document or the run store go first, while both
+  // exist (a field that loses focus on the way out still commits its edit).
   doc_->disconnect(this);
+  delete controller_;  // joins the worker thread
+  qDeleteAll(docks_);
+  docks_.clear();
+  delete takeCentralWidget();
 }
 
 const ParameterSet& MainWindow::parameterSet() const { return doc_->set(); }

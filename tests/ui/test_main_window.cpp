@@ -7,6 +7,8 @@ class TestMainWindow : public QObject {
   Q_OBJECT
 
  private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
   void titleNamesTheParameterSet() {
     rrw::ui::MainWindow w(rrw::thesisParameterSet());
     w.show();

@@ -1,5 +1,7 @@
 // Parameter files through the window: save and load round trip (both unit systems), the title,
 // revert, and "Compare with..." differences.
+#include <QMessageBox>
+#include <QPushButton>
 #include <QUndoStack>
 
 #include "compare_dialog.hpp"
@@ -84,6 +86,28 @@ class TestParameterFiles : public QObject {
     QVERIFY(!w->openFile(path));
     QCOMPARE(w->document().set(), thesisParameterSet());
     QVERIFY(w->document().filePath().isEmpty());
+  }
+
+  void quittingWithUnsavedChangesAsks() {
+    auto w = test::makeWindow(dir_.filePath("autosave"));
+    QVERIFY(w);
+    QVERIFY(w->close());  // nothing unsaved: no question
+    w->show();
+    QVERIFY(w->document().setValue(*findParameter("conicity"), 0.07));
+    auto answer = [](QMessageBox::StandardButton button) {
+      QTimer::singleShot(100, [button] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        QVERIFY(box);
+        QVERIFY(box->text().contains("unsaved changes"));
+        box->button(button)->click();
+      });
+    };
+    answer(QMessageBox::Cancel);
+    QVERIFY(!w->close());
+    QVERIFY(w->isVisible());
+    QCOMPARE(w->document().values().conicity, 0.07);
+    answer(QMessageBox::Discard);
+    QVERIFY(w->close());
   }
 
   void compareListsTheDifferences() {
