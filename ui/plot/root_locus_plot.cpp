@@ -205,13 +205,17 @@ void RootLocusPlot::Impl::build() {
     current[k] = scatterGraph(plot, r, QCPScatterStyle::ssCircle, QColor(0x20, 0x20, 0x20),
                               Qt::NoBrush, 9);
   }
+  // The legend gets its own row under the speed panels: they are too small to give up a corner
+  // without hiding the thesis's points or the critical-speed line.
   legend = new QCPLegend;
-  // Bottom right of the frequency panel: the hunting frequency rises with speed and the thesis
-  // measured only at low speeds, so no curve or point ever sits there.
-  rect(FrequencyPanel)->insetLayout()->addElement(legend, Qt::AlignBottom | Qt::AlignRight);
+  auto* legendGrid = qobject_cast<QCPLayoutGrid*>(rect(FrequencyPanel)->layout());
+  legendGrid->addElement(2, 0, legend);
+  legendGrid->setRowStretchFactors({1.0, 1.0, 0.001});
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  legend->setWrap(2);
+  legend->setBorderPen(Qt::NoPen);
+  legend->setMargins(QMargins(0, 0, 0, 0));
   legend->setLayer(QStringLiteral("legend"));
-  legend->setBrush(QColor(255, 255, 255, 220));
-  legend->setBorderPen(QPen(QColor(0xbb, 0xbb, 0xbb)));
   QFont small = plot->font();
   small.setPointSizeF(std::max(7.0, small.pointSizeF() - 1));
   legend->setFont(small);
