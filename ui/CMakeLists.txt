@@ -1,6 +1,29 @@
-# rrw_ui: Qt widgets, plots, the 3D view and the worker thread. The only library that sees Qt.
+# rrw_ui: Qt widgets, plots, the 3D view and the run worker. The only library that sees Qt; the
+# only files that include qcustomplot.h are in plot/ (a translation unit including it costs
+# ~17 s), and the only files that include OpenSceneGraph are in view3d/.
 add_library(rrw_ui STATIC
   main_window.cpp main_window.hpp
+  app_settings.cpp app_settings.hpp
+  unit_text.cpp unit_text.hpp
+  parameter_document.cpp parameter_document.hpp
+  parameter_editor.cpp parameter_editor.hpp
+  parameter_diff.cpp parameter_diff.hpp
+  compare_dialog.cpp compare_dialog.hpp
+  autosave_store.cpp autosave_store.hpp
+  run_request.cpp run_request.hpp
+  staging_buffer.cpp staging_buffer.hpp
+  run_worker.cpp run_worker.hpp
+  run_store.cpp run_store.hpp
+  run_controller.cpp run_controller.hpp
+  run_panel.cpp run_panel.hpp
+  run_list_widget.cpp run_list_widget.hpp
+  run_export.cpp run_export.hpp
+  locus_view.cpp locus_view.hpp
+  whatif_panel.cpp whatif_panel.hpp
+  responsiveness_bench.cpp responsiveness_bench.hpp
+  plot/time_history_plot.cpp plot/time_history_plot.hpp
+  plot/root_locus_plot.cpp plot/root_locus_plot.hpp
+  plot/plot_palette.cpp plot/plot_palette.hpp
   # The 3D view: osg_widget is the one Qt/OSG adapter; the scene files build the OSG graph.
   view3d/osg_widget.cpp view3d/osg_widget.hpp
   view3d/scene_shapes.cpp view3d/scene_shapes.hpp
@@ -8,10 +31,13 @@ add_library(rrw_ui STATIC
   view3d/truck_hud.cpp view3d/truck_hud.hpp
   view3d/truck_scene.cpp view3d/truck_scene.hpp
   view3d/truck_view.cpp view3d/truck_view.hpp
+  view3d/truck_view_dock.cpp view3d/truck_view_dock.hpp
 )
 target_include_directories(rrw_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # OSG's headers are not warning-clean under the project's flags; none of the public headers
 # include them, so SYSTEM stays private.
 target_include_directories(rrw_ui SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
-target_link_libraries(rrw_ui PUBLIC rrw_core Qt6::Widgets Qt6::OpenGLWidgets
-                      PRIVATE Qt6::OpenGL ${OPENSCENEGRAPH_LIBRARIES} rrw_options)
+target_link_libraries(rrw_ui
+  PUBLIC rrw_core Qt6::Widgets Qt6::OpenGLWidgets
+  PRIVATE Qt6::OpenGL Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
+          ${OPENSCENEGRAPH_LIBRARIES} rrw_options)

@@ -1,15 +1,21 @@
 // rollerrig: the Roller Rig Workbench GUI.
 #include <QApplication>
+#include <QGuiApplication>
 #include <QCommandLineParser>
-#include <QScreen>
+#include <QElapsedTimer>
 #include <QTimer>
+#include <QWindow>
 #include <cstdio>
 
 #include "main_window.hpp"
+#include "responsiveness_bench.hpp"
+#include "view3d/truck_view_dock.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
 
 int main(int argc, char** argv) {
+  QElapsedTimer startup;
+  startup.start();
   QApplication app(argc, argv);
   QApplication::setApplicationName("Roller Rig Workbench");
   QApplication::setOrganizationName("rollerrig");
@@ -21,14 +27,24 @@ int main(int argc, char** argv) {
   cli.addVersionOption();
   QCommandLineOption presetOpt("preset", "Built-in parameter set.", "NAME", "vt-1989");
   QCommandLineOption paramsOpt("params", "Parameter file to open.", "FILE");
-  QCommandLineOption shotOpt("screenshot", "Lay out the window, save a PNG of it and exit.", "FILE");
-  cli.addOptions({presetOpt, paramsOpt, shotOpt});
+  QCommandLineOption shotOpt("screenshot",
+                             "Lay out the default window with the root locus computed, save a PNG "
+                             "of it and exit.",
+                             "FILE");
+  QCommandLineOption benchOpt("bench-responsiveness",
+                              "Measure event-loop stalls during a long run, print them and exit.");
+  cli.addOptions({presetOpt, paramsOpt, shotOpt, benchOpt});
+  // A parameter file given bare, as the desktop entry's "rollerrig %f" does on a double-click.
+  cli.addPositionalArgument("file", "Parameter file to open (*.rrp.json).", "[file]");
   cli.process(app);
+  const QString paramsPath = cli.isSet(paramsOpt)                   ? cli.value(paramsOpt)
+                             : cli.positionalArguments().isEmpty() ? QString()
+                                                                    : cli.positionalArguments().first();
 
   rrw::ParameterSet set;
   try {
-    if (cli.isSet(paramsOpt)) {
-      set = rrw::loadParameterFile(cli.value(paramsOpt).toStdString());
+    if (!paramsPath.isEmpty()) {
+      set = rrw::loadParameterFile(paramsPath.toStdString());
     } else {
       auto found = rrw::findPreset(cli.value(presetOpt).toStdString());
       if (!found) {
@@ -42,16 +58,32 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  rrw::ui::MainWindow window(set);
+  // Screenshots and the benchmark use the default layout, never the user's saved one.
+  rrw::ui::MainWindow::Options options;
+  options.restoreSettings = !cli.isSet(shotOpt) && !cli.isSet(benchOpt);
+  rrw::ui::MainWindow window(set, options);
+  if (!paramsPath.isEmpty()) window.openFile(paramsPath);
+  // The 3D view needs OpenGL, which the offscreen platform (headless widget tests) lacks.
+  if (QGuiApplication::platformName() != QLatin1String("offscreen")) rrw::ui::attachTruckView(window);
   window.show();
+
   if (cli.isSet(shotOpt)) {
     const QString file = cli.value(shotOpt);
-    QTimer::singleShot(300, &window, [&window, file] {
-      const bool ok = window.grab().save(file);
+    QTimer::singleShot(0, &window, [&window, file] {
+      const bool ok = window.saveScreenshot(file);
       std::fprintf(ok ? stdout : stderr, "%s %s\n", ok ? "wrote" : "could not write",
                    qPrintable(file));
       QApplication::exit(ok ? 0 : 1);
     });
+  } else if (cli.isSet(benchOpt)) {
+    while (!window.windowHandle() || !window.windowHandle()->isExposed())
+      QApplication::processEvents(QEventLoop::WaitForMoreEvents, 10);
+    const qint64 shown = startup.elapsed();
+    QTimer::singleShot(0, &window, [&window, shown] {
+      QApplication::exit(rrw::ui::runResponsivenessBench(window, shown));
+    });
+  } else {
+    QTimer::singleShot(0, &window, &rrw::ui::MainWindow::offerRecovery);
   }
   return QApplication::exec();
 }

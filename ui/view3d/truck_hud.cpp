@@ -104,7 +104,10 @@ osg::ref_ptr<osgText::Text> TruckHud::makeText(float size, const osg::Vec4& colo
 void TruckHud::resize(int width, int height, double scale) {
   width_ = std::max(1, width);
   height_ = std::max(1, height);
-  scale_ = scale > 0 ? scale : 1.0;
+  // The overlay is laid out for a view at least 900 device-independent pixels wide; a narrower
+  // view (the docked view beside the plots) shrinks the text rather than clipping the status.
+  const double dpr = scale > 0 ? scale : 1.0;
+  scale_ = dpr * std::clamp(width_ / (900.0 * dpr), 0.6, 1.0);
   camera_->setProjectionMatrixAsOrtho2D(0, width_, 0, height_);
   statusRight_ = 0;
   layout();

@@ -136,14 +136,18 @@ void TruckView::buildControls() {
   options->addSpacing(8);
   options->addWidget(new QLabel(tr("Exaggeration")));
   options->addWidget(d_->exaggerationBox);
-  options->addSpacing(8);
+  options->addStretch(1);
+  layout->addLayout(options);
+  // Camera and export on a row of their own, so the view fits a narrow dock.
+  auto* views = new QHBoxLayout;
+  views->addWidget(new QLabel(tr("Camera")));
   auto addButton = [&](const QString& text, const QString& tip, auto slot) {
     auto* b = new QToolButton;
     b->setText(text);
     b->setToolTip(tip);
     b->setAutoRaise(true);
     connect(b, &QToolButton::clicked, this, slot);
-    options->addWidget(b);
+    views->addWidget(b);
     return b;
   };
   addButton(tr("Iso"), tr("Isometric view"), [this] { setCameraPreset(CameraPreset::Isometric); });
@@ -153,12 +157,12 @@ void TruckView::buildControls() {
   addButton(tr("Side"), tr("View from the side"), [this] { setCameraPreset(CameraPreset::Side); });
   addButton(tr("Reset"), tr("Back to the starting view (or double-click the view)"),
             [this] { resetCamera(); });
-  options->addStretch(1);
+  views->addStretch(1);
   addButton(tr("PNG\u2026"), tr("Save the view as a PNG image"),
             [this] { exportImageInteractively(); });
   addButton(tr("Sequence\u2026"), tr("Save the whole run as numbered PNG frames"),
             [this] { exportSequenceInteractively(); });
-  layout->addLayout(options);
+  layout->addLayout(views);
 }
 
 void TruckView::setParameters(const Parameters& p) {
