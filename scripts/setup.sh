@@ -36,7 +36,7 @@ case "$mode" in
     ;;
   run)
     install_deps
-    cmake -S "$here" -B "$here/build/release" -G Ninja -DCMAKE_BUILD_TYPE=Release
+    cmake -S "$here" -B "$here/build/release" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRRW_BUILD_TESTS=OFF
     cmake --build "$here/build/release" -j "$jobs"
     if [ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
       echo "No display: starting the workbench under xvfb-run (a screenshot goes to build/release/rollerrig.png)."
