@@ -41,7 +41,9 @@ QWidget* withUnit(QWidget* field, QLabel* unit) {
 RunPanel::RunPanel(UnitSystem units, QWidget* parent) : QWidget(parent), units_(units) {
   model_ = new QComboBox;
   for (ModelKind m : availableModels()) model_->addItem(modelName(m), static_cast<int>(m));
-  model_->setToolTip(tr("The nonlinear model (NLINMOD) appears here when core provides it."));
+  model_->setToolTip(tr("Linear: constant contact angles, no saturation or bearing friction "
+                        "(3.4.8-3.4.10). Nonlinear: contact geometry, creep saturation and "
+                        "Coulomb bearing friction (3.4.5-3.4.7)."));
   speed_ = spin(0.01, 1000, 2, 0.5);
   speed_->setObjectName(QStringLiteral("runSpeed"));
   duration_ = spin(0.01, 10000, 2, 1);
@@ -54,8 +56,8 @@ RunPanel::RunPanel(UnitSystem units, QWidget* parent) : QWidget(parent), units_(
   yaw0_ = spin(-100, 100, 3, 0.1);
   warp0_ = spin(-100, 100, 3, 0.1);
   method_ = new QComboBox;
-  method_->addItem(tr("Exact (matrix exponential)"), static_cast<int>(LinearMethod::Exact));
-  method_->addItem(tr("RK4, fixed step (as LINMOD)"), static_cast<int>(LinearMethod::Rk4));
+  fillMethods();
+  connect(model_, &QComboBox::currentIndexChanged, this, &RunPanel::fillMethods);
   pace_ = new QComboBox;
   pace_->setObjectName(QStringLiteral("runPace"));
   pace_->addItem(tr("Real time"), 1.0);
@@ -126,9 +128,30 @@ RunRequest RunPanel::request() const {
   r.initial[kX] = toSi(x0_->value(), Dimension::Length, units_);
   r.initial[kYaw] = yaw0_->value() / kMilli;
   r.initial[kWarp] = warp0_->value() / kMilli;
-  r.linearMethod = static_cast<LinearMethod>(method_->currentData().toInt());
+  if (r.model == ModelKind::Linear)
+    r.linearMethod = static_cast<LinearMethod>(method_->currentData().toInt());
+  else
+    r.nonlinearIntegrator = static_cast<IntegratorKind>(method_->currentData().toInt());
   r.pace = pace_->currentData().toDouble();
   return r;
+}
+
+void RunPanel::setModel(ModelKind model) {
+  model_->setCurrentIndex(model_->findData(static_cast<int>(model)));
+}
+
+void RunPanel::fillMethods() {
+  // The integrator choices belong to the model: each model has its own in RunRequest.
+  const auto model = static_cast<ModelKind>(model_->currentData().toInt());
+  method_->clear();
+  if (model == ModelKind::Linear) {
+    method_->addItem(tr("Exact (matrix exponential)"), static_cast<int>(LinearMethod::Exact));
+    method_->addItem(tr("RK4, fixed step (as LINMOD)"), static_cast<int>(LinearMethod::Rk4));
+  } else {
+    method_->addItem(tr("Dormand-Prince 5(4), adaptive"),
+                     static_cast<int>(IntegratorKind::DormandPrince));
+    method_->addItem(tr("RK4, fixed step (as NLINMOD)"), static_cast<int>(IntegratorKind::Rk4));
+  }
 }
 
 double RunPanel::speed() const { return toSi(speed_->value(), Dimension::Speed, units_); }

@@ -25,6 +25,7 @@ class RunPanel : public QWidget {
   double speed() const;  // m/s
   void setSpeed(double speed_si);
   void setDuration(double seconds);
+  void setModel(ModelKind model);
   void setPace(double pace);
   void setUnits(UnitSystem units);
 
@@ -37,6 +38,7 @@ class RunPanel : public QWidget {
   void speedChanged(double speed_si);
 
  private:
+  void fillMethods();
   UnitSystem units_;
   QComboBox* model_;
   QDoubleSpinBox* speed_;

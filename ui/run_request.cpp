@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 
+#include "rrw/nonlinear_setup.hpp"
+
 namespace rrw::ui {
 
 namespace {
-constexpr std::array<ModelKind, 1> kModels{ModelKind::Linear};
+constexpr std::array<ModelKind, 2> kModels{ModelKind::Linear, ModelKind::Nonlinear};
 
 LinearRunSettings linearSettings(const RunRequest& r) {
   LinearRunSettings s;
@@ -18,6 +20,26 @@ LinearRunSettings linearSettings(const RunRequest& r) {
   s.method = r.linearMethod;
   return s;
 }
+
+NonlinearRunSettings nonlinearSettings(const RunRequest& r) {
+  NonlinearRunSettings s;
+  s.speed = r.speed;
+  s.duration = r.duration;
+  s.initial = r.initial;
+  s.integrator = r.nonlinearIntegrator;
+  s.step = r.step;
+  s.output_interval = r.step;
+  return s;
+}
+
+void validateNonlinear(const RunRequest& r) {
+  requirePositiveSpeed(r.speed);
+  if (!std::isfinite(r.duration) || r.duration <= 0)
+    throw InputError("duration must be a finite number of seconds greater than zero");
+  if (!std::isfinite(r.step) || r.step <= 0)
+    throw InputError("step must be a finite number of seconds greater than zero");
+  if (!r.initial.allFinite()) throw InputError("initial state must be finite");
+}
 }  // namespace
 
 std::span<const ModelKind> availableModels() { return kModels; }
@@ -25,6 +47,7 @@ std::span<const ModelKind> availableModels() { return kModels; }
 QString modelName(ModelKind model) {
   switch (model) {
     case ModelKind::Linear: return QObject::tr("Linear (LINMOD)");
+    case ModelKind::Nonlinear: return QObject::tr("Nonlinear (NLINMOD)");
   }
   return {};
 }
@@ -32,6 +55,7 @@ QString modelName(ModelKind model) {
 QString modelShortName(ModelKind model) {
   switch (model) {
     case ModelKind::Linear: return QObject::tr("linear");
+    case ModelKind::Nonlinear: return QObject::tr("nonlinear");
   }
   return {};
 }
@@ -39,6 +63,7 @@ QString modelShortName(ModelKind model) {
 void validate(const RunRequest& r) {
   switch (r.model) {
     case ModelKind::Linear: validate(linearSettings(r)); break;
+    case ModelKind::Nonlinear: validateNonlinear(r); break;
   }
   if (r.duration / r.step + 1 > kMaxSamplesPerRun)
     throw InputError("duration/step gives more than 1e6 samples, the most a run keeps; "
@@ -52,6 +77,23 @@ void validate(const RunRequest& r) {
 bool runModel(const RunRequest& r, const SampleSink& sink) {
   switch (r.model) {
     case ModelKind::Linear: return runLinear(r.parameters.values, linearSettings(r), sink);
+    case ModelKind::Nonlinear: {
+      const NonlinearSetup setup = makeNonlinearSetup(r.parameters.values, NonlinearOptions{});
+      const NonlinearRunResult res = runNonlinear(*setup.model, nonlinearSettings(r), sink);
+      switch (res.status) {
+        case rrw::RunStatus::Cancelled: return false;
+        case rrw::RunStatus::Completed:
+        case rrw::RunStatus::FlangeContact:
+        // A derailment is a result, not a failure: the samples end where the wheelset left the
+        // contact geometry.
+        case rrw::RunStatus::FlangeClimbDerailment: return true;
+        case rrw::RunStatus::BlowUp:
+        case rrw::RunStatus::StepSizeUnderflow:
+        case rrw::RunStatus::ModelError:
+        case rrw::RunStatus::InvalidInput: throw InputError(res.message);
+      }
+      return true;
+    }
   }
   return false;
 }

@@ -1,8 +1,8 @@
 // What a run is asked to do, as a value that crosses to the worker thread by copy.
 //
 // The model is a choice of ModelKind; each kind maps to one core function with the streaming
-// SampleSink shape (runLinear today). The nonlinear model plugs in as a second kind with its own
-// integrator settings in `Integrator` and its own case in runModel(); nothing else changes.
+// SampleSink shape: runLinear, and runNonlinear on the geometry and creep sources that the CLI's
+// nonlinear commands use by default (rrw::GeometryChoice{}).
 #pragma once
 
 #include <QString>
@@ -10,12 +10,13 @@
 #include <string_view>
 
 #include "rrw/linear_response.hpp"
+#include "rrw/nonlinear_simulation.hpp"
 #include "rrw/parameters.hpp"
 #include "rrw/state.hpp"
 
 namespace rrw::ui {
 
-enum class ModelKind { Linear };
+enum class ModelKind { Linear, Nonlinear };
 
 std::span<const ModelKind> availableModels();
 QString modelName(ModelKind model);
@@ -31,6 +32,8 @@ struct RunRequest {
   double step = 1e-3;   // s, output step (and the fixed step of a fixed-step integrator)
   State initial = thesisInitialState();
   LinearMethod linearMethod = LinearMethod::Exact;
+  // Nonlinear model: adaptive Dormand-Prince (output every `step`) or RK4 at `step` (NLINMOD).
+  IntegratorKind nonlinearIntegrator = IntegratorKind::DormandPrince;
   // Wall-clock pacing: simulated seconds per wall second (1 = real time, as the rig ran);
   // 0 runs as fast as the machine goes.
   double pace = 0;

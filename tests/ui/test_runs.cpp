@@ -116,6 +116,31 @@ class TestRuns : public QObject {
     QVERIFY(drawn >= ui::TimeHistoryPlot::kEnvelopeBuckets);
   }
 
+  void aNonlinearRunStreamsAndDecaysBelowTheHuntingSpeed() {
+    auto w = test::makeWindow(dir_.filePath("autosave"));
+    QVERIFY(w);
+    w->runPanel()->setModel(ui::ModelKind::Nonlinear);
+    w->runPanel()->setDuration(3.0);
+    w->runPanel()->setPace(0);
+    const ui::RunRequest r = w->runPanel()->request();
+    QCOMPARE(r.model, ui::ModelKind::Nonlinear);
+    QCOMPARE(r.nonlinearIntegrator, IntegratorKind::DormandPrince);
+    const int id = w->startRun();
+    QVERIFY(id > 0);
+    QVERIFY(test::waitForRun(*w, id));
+    const ui::RunRecord* rec = w->runStore().find(id);
+    QCOMPARE(rec->status, ui::RunStatus::Completed);
+    QCOMPARE(rec->sampleCount, std::size_t{3001});
+    const auto h = w->runSnapshot(id);
+    QCOMPARE(h->front().q[kX], thesisInitialState()[kX]);
+    // 19.85 ft/s is far below hunting: the released truck comes back towards the centre.
+    double late = 0;
+    for (const Sample& s : *h)
+      if (s.t > 2.0) late = std::max(late, std::abs(s.q[kX]));
+    QVERIFY2(late < 0.5 * std::abs(thesisInitialState()[kX]), qPrintable(QString::number(late)));
+    QCOMPARE(w->timeHistoryPlot()->pointCount(id), 3001);
+  }
+
   void queuedRunsRunInOrder() {
     auto w = test::makeWindow(dir_.filePath("autosave"));
     QVERIFY(w);
