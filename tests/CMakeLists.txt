@@ -22,7 +22,7 @@ gtest_discover_tests(rrw_core_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1")
 
 # The CLI as scripts use it: run the real binary, parse its JSON and CSV.
-add_executable(rrw_cli_tests core/test_cli.cpp core/test_cli_recordings.cpp)
+add_executable(rrw_cli_tests core/cli_runner.cpp core/test_cli.cpp core/test_cli_recordings.cpp)
 target_link_libraries(rrw_cli_tests PRIVATE rrw_core GTest::gtest_main nlohmann_json::nlohmann_json
                       rrw_options)
 target_compile_definitions(rrw_cli_tests PRIVATE RRW_CLI_PATH="$<TARGET_FILE:rollerrig-cli>"

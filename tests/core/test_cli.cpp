@@ -1,6 +1,8 @@
 // rollerrig-cli as scripts use it: the real binary, its exit codes, JSON and CSV.
 #include <gtest/gtest.h>
 
+#include "cli_runner.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -11,45 +13,11 @@
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
-
-namespace {
-
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch(const char* purpose = "files") {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::temp_directory_path() / (std::string("rrw-cli-") + info->name() + "-" +
-                                              purpose + "-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-Result cli(const std::string& args) {
-  const fs::path dir = scratch("stdio");
-  const std::string cmd = std::string(RRW_CLI_PATH) + " " + args + " >" + (dir / "out").string() +
-                          " 2>" + (dir / "err").string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
-  fs::remove_all(dir);
-  return r;
-}
-
-nlohmann::json json(const Result& r) {
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return nlohmann::json::parse(r.out);
-}
-
-}  // namespace
+using rrw::test::cli;
+using rrw::test::json;
+using rrw::test::scratch;
+using rrw::test::slurp;
+using Result = rrw::test::CliResult;
 
 TEST(Cli, EigAtTheThesisExampleSpeed) {
   const auto j = json(cli("eig --speed 19.85 --json"));

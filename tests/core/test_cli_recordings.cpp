@@ -11,51 +11,21 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "cli_runner.hpp"
 #include "rrw/decay_fit.hpp"
 #include "rrw/modal_analysis.hpp"
 #include "rrw/presets.hpp"
 #include "rrw/recording_readers.hpp"
 
 namespace fs = std::filesystem;
+using rrw::test::cli;
+using rrw::test::json;
+using rrw::test::runCommand;
+using rrw::test::scratch;
+using rrw::test::slurp;
+using Result = rrw::test::CliResult;
 
 namespace {
-
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch(const char* purpose = "files") {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::temp_directory_path() / (std::string("rrw-clirec-") + info->name() + "-" +
-                                              purpose + "-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-Result run(const std::string& command) {
-  const fs::path dir = scratch("stdio");
-  const std::string cmd = command + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
-  fs::remove_all(dir);
-  return r;
-}
-
-Result cli(const std::string& args) { return run(std::string(RRW_CLI_PATH) + " " + args); }
-
-nlohmann::json json(const Result& r) {
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return nlohmann::json::parse(r.out);
-}
 
 const fs::path kExamples = fs::path(RRW_SOURCE_DIR) / "resources" / "recordings";
 std::string example(const std::string& name) { return (kExamples / name).string(); }
@@ -122,7 +92,7 @@ TEST(CliRecordings, EveryExampleFitsToItsSpeedsHuntingMode) {
 
 TEST(CliRecordings, BundledExamplesAreWhatTheGeneratorMakes) {
   const fs::path dir = scratch();
-  const Result r = run("bash " + example("regenerate.sh") + " " + RRW_CLI_PATH + " " +
+  const Result r = runCommand("bash " + example("regenerate.sh") + " " + RRW_CLI_PATH + " " +
                        dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   int files = 0;
