@@ -142,10 +142,7 @@ std::optional<Recording> readWithPlan(std::istream& in, std::string_view origin,
   };
   TextReadResult res = readDelimitedText(in, origin, size_hint, o.text, onLayout, onRow, o.progress);
   if (res.cancelled) return std::nullopt;
-  r.comments = std::move(res.layout.comments);
-  r.delimiter = res.layout.delimiter;
-  r.had_header = res.layout.has_header;
-  r.skipped = std::move(res.skipped);
+  detail::takeTextLayout(r, std::move(res));
   return r;
 }
 

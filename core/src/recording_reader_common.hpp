@@ -7,6 +7,7 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "rrw/recording_data.hpp"
 
@@ -29,6 +30,15 @@ inline void reserveColumns(Recording& r, const TextLayout& layout, bool channels
   r.t.reserve(rows);
   for (int c = 0; c < 3; ++c)
     if (channels[c]) r.channels[static_cast<std::size_t>(c)].reserve(rows);
+}
+
+// Moves what the text reader learned about the file (comments, delimiter, header, skipped lines)
+// into the recording: the same for every reader.
+inline void takeTextLayout(Recording& r, TextReadResult&& res) {
+  r.comments = std::move(res.layout.comments);
+  r.delimiter = res.layout.delimiter;
+  r.had_header = res.layout.has_header;
+  r.skipped = std::move(res.skipped);
 }
 
 // The problem with time `t` after the last of `times` (none when it increases).
