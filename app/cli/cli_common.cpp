@@ -1,7 +1,6 @@
 #include "cli_common.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 
 #include "rrw/parameter_file.hpp"
@@ -17,11 +16,8 @@ ParameterSet CommonOptions::resolveParameters() const {
   ParameterSet set;
   UnitSystem setUnits = UnitSystem::Imperial;  // presets are stated in the thesis's units
   if (!params_file.empty()) {
-    set = loadParameterFile(params_file);
     // --set values are in the units the file is written in.
-    std::ifstream in(params_file);
-    nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
-    if (doc.is_object() && doc.value("units", "imperial") == "si") setUnits = UnitSystem::SI;
+    set = loadParameterFile(params_file, &setUnits);
   } else {
     auto found = findPreset(preset);
     if (!found) {

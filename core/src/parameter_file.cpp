@@ -40,7 +40,8 @@ std::string stringMember(const Json& obj, const char* key, std::string_view orig
 
 }  // namespace
 
-ParameterSet parseParameterJson(std::string_view text, std::string_view origin) {
+ParameterSet parseParameterJson(std::string_view text, std::string_view origin,
+                                UnitSystem* written_in) {
   Json doc;
   try {
     doc = Json::parse(text.begin(), text.end());
@@ -89,6 +90,7 @@ ParameterSet parseParameterJson(std::string_view text, std::string_view origin) 
     if (auto why = checkValue(info, si)) fail(origin, "values." + *why);
     set.values.*info.member = si;
   }
+  if (written_in) *written_in = units;
   return set;
 }
 
@@ -106,7 +108,7 @@ std::string toParameterJson(const ParameterSet& set, UnitSystem units) {
   return doc.dump(2) + "\n";
 }
 
-ParameterSet loadParameterFile(const std::filesystem::path& path) {
+ParameterSet loadParameterFile(const std::filesystem::path& path, UnitSystem* written_in) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open (" + std::strerror(errno) + ")");
   // Parameter files are a few kB; refuse anything absurd instead of reading it into memory.
@@ -118,7 +120,7 @@ ParameterSet loadParameterFile(const std::filesystem::path& path) {
                      " bytes is too large for a parameter file (limit 4 MiB)");
   std::ostringstream text;
   text << in.rdbuf();
-  return parseParameterJson(text.str(), path.string());
+  return parseParameterJson(text.str(), path.string(), written_in);
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {

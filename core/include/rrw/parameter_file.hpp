@@ -22,10 +22,12 @@ inline constexpr int kParameterFormatVersion = 1;
 // Parses a parameter file's text. `origin` (a file name) prefixes every message. Throws
 // InputError on malformed JSON (with line and column), a wrong format or version, an unknown or
 // missing key, a value of the wrong type, a non-finite or physically impossible value.
-ParameterSet parseParameterJson(std::string_view text, std::string_view origin);
+// `written_in`, when given, receives the unit system the file states its values in.
+ParameterSet parseParameterJson(std::string_view text, std::string_view origin,
+                                UnitSystem* written_in = nullptr);
 std::string toParameterJson(const ParameterSet& set, UnitSystem units);
 
-ParameterSet loadParameterFile(const std::filesystem::path& path);
+ParameterSet loadParameterFile(const std::filesystem::path& path, UnitSystem* written_in = nullptr);
 // Writes atomically: a temporary file in the same directory, flushed to disk, then renamed over
 // `path`, so a crash leaves either the old file or the new one. Throws InputError on failure.
 void saveParameterFile(const std::filesystem::path& path, const ParameterSet& set,
