@@ -18,6 +18,7 @@ add_library(rrw_ui STATIC
   run_panel.cpp run_panel.hpp
   run_list_widget.cpp run_list_widget.hpp
   run_export.cpp run_export.hpp
+  startup_run.cpp startup_run.hpp
   locus_view.cpp locus_view.hpp
   whatif_panel.cpp whatif_panel.hpp
   responsiveness_bench.cpp responsiveness_bench.hpp

@@ -6,8 +6,10 @@
 #include <QTimer>
 #include <QWindow>
 #include <cstdio>
+#include <optional>
 
 #include "main_window.hpp"
+#include "startup_run.hpp"
 #include "responsiveness_bench.hpp"
 #include "view3d/truck_view_dock.hpp"
 #include "rrw/parameter_file.hpp"
@@ -33,13 +35,36 @@ int main(int argc, char** argv) {
                              "FILE");
   QCommandLineOption benchOpt("bench-responsiveness",
                               "Measure event-loop stalls during a long run, print them and exit.");
-  cli.addOptions({presetOpt, paramsOpt, shotOpt, benchOpt});
+  QCommandLineOption runOpt("run",
+                            "Start a run of MODEL (linear or nonlinear) once the window is shown; "
+                            "with --screenshot the picture is taken when it has finished.",
+                            "MODEL");
+  QCommandLineOption speedOpt("speed", "Roller speed of the --run, in ft/s (the thesis's unit).",
+                              "FT_PER_S");
+  QCommandLineOption durationOpt("duration", "Simulated time of the --run, in s.", "S");
+  QCommandLineOption cursorOpt("cursor",
+                               "Put the plots' time cursor (and the 3D view) at this time, in s, "
+                               "once the --run has finished.",
+                               "S");
+  cli.addOptions({presetOpt, paramsOpt, shotOpt, benchOpt, runOpt, speedOpt, durationOpt,
+                  cursorOpt});
   // A parameter file given bare, as the desktop entry's "rollerrig %f" does on a double-click.
   cli.addPositionalArgument("file", "Parameter file to open (*.rrp.json).", "[file]");
   cli.process(app);
   const QString paramsPath = cli.isSet(paramsOpt)                   ? cli.value(paramsOpt)
                              : cli.positionalArguments().isEmpty() ? QString()
                                                                     : cli.positionalArguments().first();
+
+  std::optional<rrw::ui::StartupRun> startupRun;
+  if (cli.isSet(runOpt)) {
+    const auto parsed = rrw::ui::parseStartupRun(cli.value(runOpt), cli.value(speedOpt),
+                                                 cli.value(durationOpt), cli.value(cursorOpt));
+    if (!parsed.run) {
+      std::fprintf(stderr, "rollerrig: %s\n", qPrintable(parsed.error));
+      return 2;
+    }
+    startupRun = parsed.run;
+  }
 
   rrw::ParameterSet set;
   try {
@@ -69,11 +94,22 @@ int main(int argc, char** argv) {
 
   if (cli.isSet(shotOpt)) {
     const QString file = cli.value(shotOpt);
-    QTimer::singleShot(0, &window, [&window, file] {
+    auto shoot = [&window, file] {
       const bool ok = window.saveScreenshot(file);
       std::fprintf(ok ? stdout : stderr, "%s %s\n", ok ? "wrote" : "could not write",
                    qPrintable(file));
       QApplication::exit(ok ? 0 : 1);
+    };
+    if (startupRun) {
+      QTimer::singleShot(0, &window, [&window, startupRun, shoot] {
+        if (!rrw::ui::startStartupRun(window, *startupRun, shoot)) QApplication::exit(1);
+      });
+    } else {
+      QTimer::singleShot(0, &window, shoot);
+    }
+  } else if (startupRun) {
+    QTimer::singleShot(0, &window, [&window, startupRun] {
+      rrw::ui::startStartupRun(window, *startupRun, [] {});
     });
   } else if (cli.isSet(benchOpt)) {
     while (!window.windowHandle() || !window.windowHandle()->isExposed())

@@ -6,6 +6,8 @@
 
 #include "plot/time_history_plot.hpp"
 #include "run_panel.hpp"
+#include "run_store.hpp"
+#include "startup_run.hpp"
 #include "ui_test_support.hpp"
 
 using namespace rrw;
@@ -75,6 +77,50 @@ class TestIntegrationApi : public QObject {
     QCOMPARE(w->runSnapshot(id).get(), snap.get());  // a finished run is joined once
     w.reset();
     QCOMPARE(snap->back().t, 0.5);
+  }
+
+  // The GUI's --run/--speed/--duration/--cursor (the docs' screenshots of runs use them).
+  void startupRunArgumentsAreParsedWithTheirUnits() {
+    auto ok = ui::parseStartupRun(QStringLiteral("Nonlinear"), QStringLiteral("30"),
+                                  QStringLiteral("4"), QStringLiteral("2.5"));
+    QVERIFY(ok.run);
+    QCOMPARE(ok.run->model, ui::ModelKind::Nonlinear);
+    QCOMPARE(*ok.run->speed, 30 * 0.3048);  // ft/s in, m/s out
+    QCOMPARE(*ok.run->duration, 4.0);
+    QCOMPARE(*ok.run->cursor, 2.5);
+    auto defaults = ui::parseStartupRun(QStringLiteral("linear"), {}, {}, {});
+    QVERIFY(defaults.run && !defaults.run->speed && !defaults.run->duration);
+
+    const struct {
+      const char *model, *speed, *duration, *cursor, *names;
+    } bad[] = {{"quadratic", "", "", "", "--run"},      {"linear", "0", "", "", "--speed"},
+               {"linear", "-3", "", "", "--speed"},     {"linear", "fast", "", "", "--speed"},
+               {"linear", "nan", "", "", "--speed"},    {"linear", "", "0", "", "--duration"},
+               {"linear", "", "inf", "", "--duration"}, {"linear", "", "", "-1", "--cursor"}};
+    for (const auto& b : bad) {
+      auto r = ui::parseStartupRun(QString::fromLatin1(b.model), QString::fromLatin1(b.speed),
+                                   QString::fromLatin1(b.duration), QString::fromLatin1(b.cursor));
+      QVERIFY2(!r.run, b.names);
+      QVERIFY2(r.error.startsWith(QLatin1String(b.names)), qPrintable(r.error));
+    }
+  }
+
+  void aStartupRunRunsAndMovesTheCursorWhenDone() {
+    auto w = test::makeWindow(dir_.path());
+    QVERIFY(w);
+    auto run = ui::parseStartupRun(QStringLiteral("linear"), QStringLiteral("25"),
+                                   QStringLiteral("1"), QStringLiteral("0.75"))
+                   .run;
+    QVERIFY(run);
+    bool finished = false;
+    QVERIFY(ui::startStartupRun(*w, *run, [&finished] { finished = true; }));
+    QTRY_VERIFY_WITH_TIMEOUT(finished, 20000);
+    const ui::RunRecord& r = w->runStore().runs().back();
+    QCOMPARE(r.status, ui::RunStatus::Completed);
+    QCOMPARE(r.request.model, ui::ModelKind::Linear);
+    QCOMPARE(r.request.speed, 25 * 0.3048);
+    QCOMPARE(r.sampleCount, std::size_t{1001});  // 1 s at the panel's 1 ms step
+    QCOMPARE(w->timeHistoryPlot()->timeCursor(), 0.75);
   }
 };
 
