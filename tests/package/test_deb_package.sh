@@ -37,4 +37,33 @@ export ASAN_OPTIONS=detect_leaks=0 RRW_RESOURCE_DIR="$root/usr/share/rollerrig"
 grep -q '"hunting_mode"' "$work/eig.json"
 QT_QPA_PLATFORM=offscreen "$root/usr/bin/rollerrig" --preset vt-1989 --screenshot "$work/shot.png"
 test -s "$work/shot.png"
+
+# Desktop integration as a file manager sees it (GLib's gio reads the same shared-mime-info and
+# desktop-file databases): the package's MIME glob names a .rrp.json file, the desktop entry is
+# its default application, and opening the file starts the installed GUI with it (`rollerrig %f`).
+update-mime-database "$root/usr/share/mime" > /dev/null
+update-desktop-database "$root/usr/share/applications"
+export XDG_DATA_DIRS="$root/usr/share:/usr/share" XDG_DATA_HOME="$work/xdg-data"
+export XDG_CONFIG_HOME="$work/xdg-config" XDG_RUNTIME_DIR="$work/xdg-runtime"
+# GLib lists only entries whose Exec program is on PATH, as it is after a real install.
+export PATH="$root/usr/bin:$PATH"
+mkdir -p "$XDG_DATA_HOME" "$XDG_CONFIG_HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+"$root/usr/bin/rollerrig-cli" params --preset vt-1989-yaw0-warp227.6 --save "$work/setup.rrp.json" > /dev/null
+type="$(gio info -a standard::content-type "$work/setup.rrp.json" | sed -n 's/.*content-type: //p')"
+echo "content type of setup.rrp.json: $type"
+[ "$type" = "application/x-rollerrig-params+json" ] || { echo "the MIME glob does not match"; exit 1; }
+gio mime application/x-rollerrig-params+json | grep -q "Default application.*rollerrig.desktop" ||
+  { gio mime application/x-rollerrig-params+json; echo "rollerrig.desktop is not the default"; exit 1; }
+if [ -n "${DISPLAY:-}" ]; then
+  # The double-click: gio launches the entry's Exec line.
+  gio open "$work/setup.rrp.json"
+  for _ in $(seq 1 100); do
+    pgrep -f "rollerrig $work/setup.rrp.json" > /dev/null && break
+    sleep 0.1
+  done
+  pgrep -af "rollerrig $work/setup.rrp.json" || { echo "opening the file did not start rollerrig"; exit 1; }
+  pkill -f "rollerrig $work/setup.rrp.json"
+else
+  echo "no DISPLAY: the double-click launch was not tried"
+fi
 echo "installed CLI and GUI ran from $root"
