@@ -35,6 +35,10 @@ if(RRW_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 
+# The user guide: links, pictures and the screenshot commands it shows agree with the tree.
+add_test(NAME docs_current
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs_current.sh ${PROJECT_SOURCE_DIR})
+
 # The Debian package: build it, unpack it, run what it installed.
 if(RRW_BUILD_GUI)
   add_test(NAME deb_package

@@ -15,6 +15,16 @@ build="${1:-$top/build/release}"
   "$build/app/cli/rollerrig-cli" params --markdown
 } > "$top/docs/parameters.md"
 mkdir -p "$top/docs/images"
-xvfb-run -a -s '-screen 0 1280x800x24' "$build/app/gui/rollerrig" --preset vt-1989 \
-  --screenshot "$top/docs/images/main-window.png"
+# One picture per step of docs/getting-started.md; the arguments are the ones that page shows
+# (tests/docs/test_docs_current.sh checks that they agree).
+shoot() {
+  local name="$1"
+  shift
+  xvfb-run -a -s '-screen 0 1280x800x24' "$build/app/gui/rollerrig" --preset vt-1989 "$@" \
+    --screenshot "$top/docs/images/$name.png"
+}
+shoot main-window
+shoot linear-run --run linear --speed 19.85 --duration 5
+shoot linear-unstable --run linear --speed 45 --duration 5
+shoot nonlinear-run --run nonlinear --speed 45 --duration 10 --cursor 9.5
 echo "docs regenerated from $build"
