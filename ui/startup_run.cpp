@@ -81,7 +81,11 @@ bool startStartupRun(MainWindow& window, const StartupRun& run, std::function<vo
       [&window, id, cursor = run.cursor, finished = std::move(finished), connection](int done) {
         if (done != id) return;
         QObject::disconnect(*connection);
-        if (cursor) window.setTimeCursor(*cursor);
+        if (cursor) {
+          // As a click on a plot does: the plots take the cursor, the other views (3D) follow.
+          window.setTimeCursor(*cursor);
+          emit window.timeCursorMoved(*cursor);
+        }
         finished();
       });
   return true;

@@ -113,6 +113,7 @@ class TestIntegrationApi : public QObject {
                    .run;
     QVERIFY(run);
     bool finished = false;
+    QSignalSpy moved(w.get(), &ui::MainWindow::timeCursorMoved);  // the other views follow
     QVERIFY(ui::startStartupRun(*w, *run, [&finished] { finished = true; }));
     QTRY_VERIFY_WITH_TIMEOUT(finished, 20000);
     const ui::RunRecord& r = w->runStore().runs().back();
@@ -121,6 +122,8 @@ class TestIntegrationApi : public QObject {
     QCOMPARE(r.request.speed, 25 * 0.3048);
     QCOMPARE(r.sampleCount, std::size_t{1001});  // 1 s at the panel's 1 ms step
     QCOMPARE(w->timeHistoryPlot()->timeCursor(), 0.75);
+    QCOMPARE(moved.count(), 1);
+    QCOMPARE(moved.first().at(0).toDouble(), 0.75);
   }
 };
 
