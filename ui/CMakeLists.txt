@@ -18,12 +18,15 @@ add_library(rrw_ui STATIC
   run_panel.cpp run_panel.hpp
   run_list_widget.cpp run_list_widget.hpp
   run_export.cpp run_export.hpp
+  wheel_sample.cpp wheel_sample.hpp
+  wheel_panels_link.cpp wheel_panels_link.hpp
   locus_view.cpp locus_view.hpp
   whatif_panel.cpp whatif_panel.hpp
   responsiveness_bench.cpp responsiveness_bench.hpp
   plot/time_history_plot.cpp plot/time_history_plot.hpp
   plot/root_locus_plot.cpp plot/root_locus_plot.hpp
   plot/plot_palette.cpp plot/plot_palette.hpp
+  plot/wheel_history_plot.cpp plot/wheel_history_plot.hpp
   # The 3D view: osg_widget is the one Qt/OSG adapter; the scene files build the OSG graph.
   view3d/osg_widget.cpp view3d/osg_widget.hpp
   view3d/scene_shapes.cpp view3d/scene_shapes.hpp

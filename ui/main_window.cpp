@@ -25,6 +25,7 @@
 #include "parameter_editor.hpp"
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
+#include "plot/wheel_history_plot.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
 #include "run_controller.hpp"
@@ -34,6 +35,7 @@
 #include "run_store.hpp"
 #include "unit_text.hpp"
 #include "whatif_panel.hpp"
+#include "wheel_panels_link.hpp"
 
 namespace rrw::ui {
 
@@ -66,11 +68,16 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
   locusPlot_ = new RootLocusPlot;
   central_ = new QSplitter(Qt::Vertical);
   central_->setObjectName(QStringLiteral("plotSplitter"));
+  wheelPlot_ = new WheelHistoryPlot(units_);
+  wheelPlot_->setObjectName(QStringLiteral("wheelHistoryPlot"));
+  wheelPlot_->hide();  // until a nonlinear run with wheel values exists
   central_->addWidget(timePlot_);
+  central_->addWidget(wheelPlot_);
   central_->addWidget(locusPlot_);
   central_->setChildrenCollapsible(false);
   central_->setStretchFactor(0, 1);
   central_->setStretchFactor(1, 1);
+  central_->setStretchFactor(2, 1);
   setCentralWidget(central_);
 
   buildDocks();
@@ -225,6 +232,11 @@ void MainWindow::buildActions() {
   table6Act_->setChecked(true);
   for (QAction* a : {table2Act_, table6Act_})
     connect(a, &QAction::toggled, this, &MainWindow::recomputeLocus);
+  wheelPanelsAct_ = new QAction(tr("&Wheel Panels (nonlinear runs)"), this);
+  wheelPanelsAct_->setCheckable(true);
+  wheelPanelsAct_->setChecked(true);
+  wheelPanelsAct_->setToolTip(tr("Per-wheel lateral forces, creepages, saturation and contact "
+                                 "angles of the nonlinear runs"));
 }
 
 void MainWindow::buildMenus() {
@@ -290,8 +302,10 @@ void MainWindow::buildMenus() {
   QMenu* overlays = view->addMenu(tr("Thesis &Overlays"));
   overlays->addAction(table2Act_);
   overlays->addAction(table6Act_);
+  view->addAction(wheelPanelsAct_);
   view->addAction(tr("&Reset Plot Views"), QKeySequence(Qt::CTRL | Qt::Key_0), this, [this] {
     timePlot_->resetView();
+    wheelPlot_->resetView();
     locusPlot_->resetView();
   });
   view->addAction(fullScreenAct_);
@@ -379,6 +393,15 @@ void MainWindow::connectParts() {
           });
 
   connect(timePlot_, &TimeHistoryPlot::timeCursorMoved, this, &MainWindow::timeCursorMoved);
+
+  wheelLink_ = new WheelPanelsLink(*runs_, wheelPlot_, central_, wheelPanelsAct_, this);
+  // A click in the wheel panels places the one time cursor, in every plot and view.
+  connect(wheelPlot_, &WheelHistoryPlot::timeCursorMoved, this, [this](double t) {
+    timePlot_->setTimeCursor(t);
+    emit timeCursorMoved(t);
+  });
+  connect(timePlot_, &TimeHistoryPlot::timeCursorMoved, wheelPlot_,
+          &WheelHistoryPlot::setTimeCursor);
 }
 
 void MainWindow::setUnits(UnitSystem units) {
@@ -392,6 +415,7 @@ void MainWindow::setUnits(UnitSystem units) {
   runPanel_->setUnits(units);
   runList_->setUnits(units);
   timePlot_->setUnits(units);
+  wheelPlot_->setUnits(units);
   recomputeLocus();
 }
 
@@ -525,7 +549,10 @@ int MainWindow::currentRun() const {
   return runs_->runs().empty() ? 0 : runs_->runs().back().id();
 }
 
-void MainWindow::setTimeCursor(double t) { timePlot_->setTimeCursor(t); }
+void MainWindow::setTimeCursor(double t) {
+  timePlot_->setTimeCursor(t);
+  wheelPlot_->setTimeCursor(t);
+}
 
 void MainWindow::autosaveNow() {
   if (!doc_->isModified() || !autosaveDirty_) return;
@@ -615,7 +642,8 @@ void MainWindow::exportSelectedRun() {
                                                     tr("CSV (*.csv)"));
   if (path.isEmpty()) return;
   try {
-    const QStringList written = exportRun(*r, *runs_->snapshot(id), path, units_);
+    const QStringList written = exportRun(*r, *runs_->snapshot(id), path, units_,
+                                               *runs_->wheelSnapshot(id));
     statusBar()->showMessage(tr("Wrote %1").arg(written.join(QStringLiteral(", "))), 6000);
   } catch (const InputError& e) {
     QMessageBox::critical(this, tr("Export run"), QString::fromUtf8(e.what()));
@@ -644,11 +672,16 @@ void MainWindow::restoreDefaultLayout() {
 
 void MainWindow::applyDefaultSizes() {
   // Docks: the editor's names fit on one or two lines; the run panel's fields fit whole.
-  resizeDocks({docks_[0], docks_[2]}, {370, 300}, Qt::Horizontal);
+  // The left column as narrow as the editor reads well (long names wrap), so the central plots
+  // get the width; the right column is held at its content's minimum (the 3D view's buttons).
+  resizeDocks({docks_[0], docks_[2]}, {340, 300}, Qt::Horizontal);
   resizeDocks({docks_[0], docks_[1]}, {height() - 300, 250}, Qt::Vertical);
   resizeDocks({docks_[2], docks_[3]}, {360, height() - 360}, Qt::Vertical);
   // The root locus gets a little more: its three panels hold more detail than the empty traces.
-  central_->setSizes({45, 55});
+  if (wheelPlot_->isHidden())
+    central_->setSizes({45, 0, 55});
+  else  // a nonlinear run's wheel panels are up: they need the most height (six panels)
+    central_->setSizes({30, 45, 25});
 }
 
 bool MainWindow::saveScreenshot(const QString& path) {

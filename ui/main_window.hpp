@@ -33,6 +33,8 @@ class RunListWidget;
 class RunPanel;
 class RunStore;
 class TimeHistoryPlot;
+class WheelHistoryPlot;
+class WheelPanelsLink;
 class WhatIfPanel;
 
 class MainWindow : public QMainWindow {
@@ -69,6 +71,10 @@ class MainWindow : public QMainWindow {
   RunStore& runStore() { return *runs_; }
   RunController& runController() { return *controller_; }
   TimeHistoryPlot* timeHistoryPlot() const { return timePlot_; }
+  // The nonlinear runs' per-wheel panels (hidden while no run has wheel values) and their
+  // View-menu toggle.
+  WheelHistoryPlot* wheelHistoryPlot() const { return wheelPlot_; }
+  QAction* wheelPanelsAction() const { return wheelPanelsAct_; }
   RootLocusPlot* rootLocusPlot() const { return locusPlot_; }
   ParameterEditor* parameterEditor() const { return editor_; }
   WhatIfPanel* whatIfPanel() const { return whatIf_; }
@@ -130,6 +136,9 @@ class MainWindow : public QMainWindow {
 
   QSplitter* central_ = nullptr;
   TimeHistoryPlot* timePlot_ = nullptr;
+  WheelHistoryPlot* wheelPlot_ = nullptr;
+  WheelPanelsLink* wheelLink_ = nullptr;
+  QAction* wheelPanelsAct_ = nullptr;
   RootLocusPlot* locusPlot_ = nullptr;
   ParameterEditor* editor_ = nullptr;
   WhatIfPanel* whatIf_ = nullptr;

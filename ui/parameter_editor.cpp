@@ -37,12 +37,12 @@ ParameterEditor::ParameterEditor(ParameterDocument& doc, UnitSystem units, QWidg
       const QString tip = parameterTooltip(info);
       auto* symbol = new QLabel(symbolHtml(info.symbol));
       symbol->setTextFormat(Qt::RichText);
-      symbol->setMinimumWidth(44);
+      symbol->setMinimumWidth(36);
       auto* name = new QLabel(keyTitle(info.key));
       name->setWordWrap(true);
       auto* edit = new QLineEdit;
       edit->setObjectName(QStringLiteral("param_") + QString::fromUtf8(info.key.data()));
-      edit->setMaximumWidth(90);
+      edit->setMaximumWidth(78);  // six significant digits; the names get the rest
       edit->setAlignment(Qt::AlignRight);
       auto* unit = new QLabel;
       unit->setMinimumWidth(64);

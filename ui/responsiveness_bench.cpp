@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QFile>
 #include <QSlider>
 #include <QTimer>
 #include <algorithm>
@@ -38,6 +39,7 @@ class StallProbe {
     QObject::connect(&timer_, &QTimer::timeout, [this] {
       const double now = static_cast<double>(clock_.nsecsElapsed()) / 1e6;
       stalls_.push_back(std::max(0.0, now - last_ - 1.0));
+      times_.push_back(now);
       if (now - last_ > 50 && qEnvironmentVariableIsSet("RRW_BENCH_TRACE"))
         std::printf("    stall of %.0f ms ending at %.0f ms\n", now - last_, now);
       last_ = now;
@@ -50,13 +52,31 @@ class StallProbe {
   }
   void stop() { timer_.stop(); }
   const std::vector<double>& stalls() const { return stalls_; }
+  double now() const { return static_cast<double>(clock_.nsecsElapsed()) / 1e6; }
+  // The stalls of the ticks that ended in [from, to) ms after start().
+  std::vector<double> between(double from, double to) const {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < stalls_.size(); ++i)
+      if (times_[i] >= from && times_[i] < to) out.push_back(stalls_[i]);
+    return out;
+  }
 
  private:
   QTimer timer_;
   QElapsedTimer clock_;
   double last_ = 0;
   std::vector<double> stalls_;
+  std::vector<double> times_;
 };
+
+struct StallFigures {
+  std::size_t ticks = 0;
+  double p50 = 0, p99 = 0, max = 0;
+};
+StallFigures figures(const std::vector<double>& s) {
+  if (s.empty()) return {};
+  return {s.size(), percentile(s, 0.50), percentile(s, 0.99), *std::max_element(s.begin(), s.end())};
+}
 
 }  // namespace
 
@@ -83,43 +103,62 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
   for (int i = 0; i < 20; ++i) computeLocusView(params, v, UnitSystem::Imperial);
   const double resolveMs = static_cast<double>(t.nsecsElapsed()) / 1e6 / 20;
 
-  // The load: a 999 s run at a 1 ms step (just under the 1e6 samples a run may keep) streaming
-  // as fast as the worker goes, while a slider is dragged at 60 Hz.
+  // The load, two runs queued back to back while a slider is dragged at 60 Hz:
+  //  1. a nonlinear run with per-wheel diagnostics at 45 ft/s (above the linear critical speed:
+  //     it grows into hunting and flange contact), paced at real time for 12 s, so all nine
+  //     truck and wheel panels grow live for as long as a class would watch one;
+  //  2. a linear 999 s run at a 1 ms step (just under the 1e6 samples a run may keep) streaming
+  //     as fast as the worker goes.
+  constexpr double kNonlinearSeconds = 12;
   RunPanel* panel = window.runPanel();
-  panel->setDuration(999);
-  panel->setPace(0);
+  panel->setModel(ModelKind::Nonlinear);
+  panel->setWheelDiagnostics(true);
+  panel->setSpeed(toSi(45, Dimension::Speed, UnitSystem::Imperial));
+  panel->setDuration(kNonlinearSeconds);
+  panel->setPace(1.0);
   StallProbe probe;
   QTimer drag;
   drag.setInterval(16);
   int step = 0;
   QObject::connect(&drag, &QTimer::timeout, [&] { yaw->setValue(300 + (step++ % 300)); });
   QEventLoop loop;
-  QObject::connect(&window, &MainWindow::runFinished, &loop, &QEventLoop::quit);
-  QTimer::singleShot(30000, &loop, &QEventLoop::quit);
+  int finishedRuns = 0;
+  double firstEndMs = 0;
+  QObject::connect(&window, &MainWindow::runFinished, &loop, [&] {
+    if (++finishedRuns == 1) firstEndMs = probe.now();
+    if (finishedRuns == 2) loop.quit();
+  });
+  QTimer::singleShot(90000, &loop, &QEventLoop::quit);
   probe.start();
   drag.start();
-  QElapsedTimer runClock;
-  runClock.start();
   QElapsedTimer submit;
   submit.start();
-  const int id = window.startRun();
+  const int nonlinearId = window.startRun();
+  panel->setModel(ModelKind::Linear);
+  panel->setDuration(999);
+  panel->setPace(0);
+  const int linearId = window.startRun();
   if (qEnvironmentVariableIsSet("RRW_BENCH_TRACE"))
-    std::printf("    submitting the run took %lld ms\n", static_cast<long long>(submit.elapsed()));
-  if (id == 0) {
-    std::fprintf(stderr, "the benchmark's run was rejected\n");
+    std::printf("    submitting the runs took %lld ms\n", static_cast<long long>(submit.elapsed()));
+  if (nonlinearId == 0 || linearId == 0) {
+    std::fprintf(stderr, "the benchmark's runs were rejected\n");
     return 2;
   }
   loop.exec();
-  const double runMs = static_cast<double>(runClock.elapsed());
+  const double endMs = probe.now();
   drag.stop();
   probe.stop();
-  const RunRecord* run = window.runStore().find(id);
-  const double samples = run ? static_cast<double>(run->sampleCount) : 0;
+  const RunRecord* nl = window.runStore().find(nonlinearId);
+  const RunRecord* lin = window.runStore().find(linearId);
+  const double nlSamples = nl ? static_cast<double>(nl->sampleCount) : 0;
+  const double nlWheelSamples = nl ? static_cast<double>(nl->wheelSampleCount) : 0;
+  const double linSamples = lin ? static_cast<double>(lin->sampleCount) : 0;
 
   const auto& s = probe.stalls();
-  const double p50 = percentile(s, 0.50), p99 = percentile(s, 0.99);
-  const double worst = s.empty() ? 0 : *std::max_element(s.begin(), s.end());
-  const bool ok = p99 < goals.p99StallMs && worst < goals.maxStallMs &&
+  const StallFigures all = figures(s);
+  const StallFigures nlPhase = figures(probe.between(0, firstEndMs));
+  const StallFigures linPhase = figures(probe.between(firstEndMs, endMs + 1));
+  const bool ok = all.p99 < goals.p99StallMs && all.max < goals.maxStallMs &&
                   static_cast<double>(startupMs) < goals.startupMs;
   std::printf("responsiveness (%s build)\n",
 #ifdef NDEBUG
@@ -128,13 +167,26 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
               "debug"
 #endif
   );
+  // The machine's load while measuring: on a shared machine it explains much of the stall.
+  if (QFile f(QStringLiteral("/proc/loadavg")); f.open(QIODevice::ReadOnly))
+    std::printf("  load average (1, 5, 15 min) at the end: %s\n",
+                f.readLine().split(' ').mid(0, 3).join(' ').constData());
   std::printf("  start-up to shown window   %6lld ms    (goal < %.0f ms)\n",
               static_cast<long long>(startupMs), goals.startupMs);
-  std::printf("  load: %.0f samples streamed in %.0f ms (%.2f M samples/s), %d slider moves\n",
-              samples, runMs, samples / runMs / 1e3, step);
-  std::printf("  event-loop stall over %zu ticks: p50 %.2f ms, p99 %.2f ms (goal < %.0f), "
-              "max %.2f ms (goal < %.0f)\n",
-              s.size(), p50, p99, goals.p99StallMs, worst, goals.maxStallMs);
+  std::printf("  load 1: nonlinear 45 ft/s, real time, %.0f samples + %.0f wheel samples in "
+              "%.0f ms wall\n",
+              nlSamples, nlWheelSamples, firstEndMs);
+  std::printf("  load 2: linear, as fast as possible, %.0f samples in %.0f ms (%.2f M samples/s)\n",
+              linSamples, endMs - firstEndMs, linSamples / std::max(1.0, endMs - firstEndMs) / 1e3);
+  std::printf("  %d slider moves at 60 Hz throughout\n", step);
+  auto line = [&](const char* what, const StallFigures& f) {
+    std::printf("  stall %-22s over %6zu ticks: p50 %.2f ms, p99 %.2f ms, max %.2f ms\n", what,
+                f.ticks, f.p50, f.p99, f.max);
+  };
+  line("(nonlinear, paced)", nlPhase);
+  line("(linear, unpaced)", linPhase);
+  line("(whole load)", all);
+  std::printf("  goals: p99 < %.0f ms, max < %.0f ms\n", goals.p99StallMs, goals.maxStallMs);
   std::printf("  what-if slider step (re-solve %d speeds + critical speed + redraw): "
               "p50 %.2f ms, max %.2f ms\n",
               kLocusSteps, percentile(whatIf, 0.5), *std::max_element(whatIf.begin(), whatIf.end()));

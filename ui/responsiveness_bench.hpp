@@ -1,5 +1,6 @@
-// `rollerrig --bench-responsiveness`: how long the GUI event loop stalls while a long run streams
-// into the plots and a what-if slider is dragged, measured with a 1 ms timer and QElapsedTimer.
+// `rollerrig --bench-responsiveness`: how long the GUI event loop stalls while a 12 s real-time
+// nonlinear run with its wheel panels, then a 1e6-sample linear run, stream into the plots and a
+// what-if slider is dragged, measured with a 1 ms timer and QElapsedTimer.
 #pragma once
 
 #include <QtGlobal>

@@ -71,9 +71,9 @@ void RunController::startNext() {
 }
 
 void RunController::drain() {
-  TimeHistory chunk = worker_->buffer().takeAll();
-  if (chunk.empty() || current_ == 0) return;
-  const double lastT = chunk.back().t;
+  StagedChunk chunk = worker_->buffer().takeAll();
+  if (chunk.samples.empty() || current_ == 0) return;
+  const double lastT = chunk.samples.back().t;
   store_.append(current_, std::move(chunk));
   if (currentDuration_ > 0) {
     progress_ = std::clamp(lastT / currentDuration_, 0.0, 1.0);

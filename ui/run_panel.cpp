@@ -1,5 +1,6 @@
 #include "run_panel.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -57,7 +58,31 @@ RunPanel::RunPanel(UnitSystem units, QWidget* parent) : QWidget(parent), units_(
   warp0_ = spin(-100, 100, 3, 0.1);
   method_ = new QComboBox;
   fillMethods();
-  connect(model_, &QComboBox::currentIndexChanged, this, &RunPanel::fillMethods);
+  connect(model_, &QComboBox::currentIndexChanged, this, &RunPanel::modelChanged);
+  // The nonlinear model's sources; the defaults are core's (GeometryChoice{}), as the CLI's.
+  const GeometryChoice defaults{};
+  geometry_ = new QComboBox;
+  geometry_->setObjectName(QStringLiteral("runGeometry"));
+  geometry_->addItem(tr("Cone (conicity, flange clearance)"),
+                     static_cast<int>(GeometryKind::Conical));
+  geometry_->addItem(tr("Appendix C contact table"), static_cast<int>(GeometryKind::ContactTable));
+  geometry_->setCurrentIndex(geometry_->findData(static_cast<int>(defaults.kind)));
+  geometry_->setToolTip(tr("Nonlinear model's wheel/roller contact: the linear model's cone on a "
+                           "crowned roller up to the flange clearance, or the thesis's "
+                           "Appendix C WHRAILA1 table (radii and contact angles with flange "
+                           "contact)."));
+  creep_ = new QComboBox;
+  creep_->setObjectName(QStringLiteral("runCreep"));
+  creep_->addItem(tr("Constant (f11..f33 of the set)"), static_cast<int>(CreepKind::Constant));
+  creep_->addItem(tr("Hertz/Kalker per wheel"), static_cast<int>(CreepKind::HertzKalker));
+  creep_->setCurrentIndex(creep_->findData(static_cast<int>(defaults.creep)));
+  creep_->setToolTip(tr("Creep coefficients: the parameter set's constants (what LINMOD uses), "
+                        "or recomputed for each wheel from its contact (NLINMOD's CREEP)."));
+  wheels_ = new QCheckBox(tr("Per-wheel panels"));
+  wheels_->setObjectName(QStringLiteral("runWheelDiagnostics"));
+  wheels_->setChecked(RunRequest{}.wheelDiagnostics);
+  wheels_->setToolTip(tr("Stream each wheel's lateral force, creepages, saturation ratio and "
+                         "contact angle with the run (View > Wheel Panels), and export them."));
   pace_ = new QComboBox;
   pace_->setObjectName(QStringLiteral("runPace"));
   pace_->addItem(tr("Real time"), 1.0);
@@ -78,6 +103,9 @@ RunPanel::RunPanel(UnitSystem units, QWidget* parent) : QWidget(parent), units_(
   form->addRow(tr("Initial yaw"), withUnit(yaw0_, new QLabel(QStringLiteral("mrad"))));
   form->addRow(tr("Initial warp"), withUnit(warp0_, new QLabel(QStringLiteral("mrad"))));
   form->addRow(tr("Integrator"), method_);
+  form->addRow(tr("Geometry"), geometry_);
+  form->addRow(tr("Creep"), creep_);
+  form->addRow(QString(), wheels_);
   form->addRow(tr("Step"), withUnit(step_, new QLabel(QStringLiteral("s"))));
   form->addRow(tr("Pace"), pace_);
 
@@ -116,6 +144,7 @@ RunPanel::RunPanel(UnitSystem units, QWidget* parent) : QWidget(parent), units_(
   setSpeed(toSi(19.85, Dimension::Speed, UnitSystem::Imperial));  // Figure 15's speed
   x0_->setValue(fromSi(thesisInitialState()[kX], Dimension::Length, units_));
   setBusy(false, 0);
+  modelChanged();
 }
 
 RunRequest RunPanel::request() const {
@@ -133,11 +162,30 @@ RunRequest RunPanel::request() const {
   else
     r.nonlinearIntegrator = static_cast<IntegratorKind>(method_->currentData().toInt());
   r.pace = pace_->currentData().toDouble();
+  r.geometry.kind = static_cast<GeometryKind>(geometry_->currentData().toInt());
+  r.geometry.creep = static_cast<CreepKind>(creep_->currentData().toInt());
+  r.wheelDiagnostics = wheels_->isChecked();
   return r;
 }
 
 void RunPanel::setModel(ModelKind model) {
   model_->setCurrentIndex(model_->findData(static_cast<int>(model)));
+}
+
+void RunPanel::setGeometry(GeometryKind kind, CreepKind creep) {
+  geometry_->setCurrentIndex(geometry_->findData(static_cast<int>(kind)));
+  creep_->setCurrentIndex(creep_->findData(static_cast<int>(creep)));
+}
+
+void RunPanel::setWheelDiagnostics(bool on) { wheels_->setChecked(on); }
+
+void RunPanel::modelChanged() {
+  fillMethods();
+  // The sources and the wheel values exist only in the nonlinear model.
+  const bool nonlinear = static_cast<ModelKind>(model_->currentData().toInt()) == ModelKind::Nonlinear;
+  for (QWidget* w : {static_cast<QWidget*>(geometry_), static_cast<QWidget*>(creep_),
+                     static_cast<QWidget*>(wheels_)})
+    w->setEnabled(nonlinear);
 }
 
 void RunPanel::fillMethods() {

@@ -6,6 +6,7 @@
 
 #include "run_request.hpp"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -27,6 +28,9 @@ class RunPanel : public QWidget {
   void setDuration(double seconds);
   void setModel(ModelKind model);
   void setPace(double pace);
+  // Nonlinear model: the contact geometry and creep source (core's GeometryChoice kinds).
+  void setGeometry(GeometryKind kind, CreepKind creep);
+  void setWheelDiagnostics(bool on);
   void setUnits(UnitSystem units);
 
   void setBusy(bool busy, int queued);
@@ -39,6 +43,7 @@ class RunPanel : public QWidget {
 
  private:
   void fillMethods();
+  void modelChanged();
   UnitSystem units_;
   QComboBox* model_;
   QDoubleSpinBox* speed_;
@@ -49,6 +54,9 @@ class RunPanel : public QWidget {
   QDoubleSpinBox* warp0_;
   QComboBox* method_;
   QComboBox* pace_;
+  QComboBox* geometry_;
+  QComboBox* creep_;
+  QCheckBox* wheels_;
   QPushButton* run_;
   QPushButton* cancel_;
   QProgressBar* progress_;

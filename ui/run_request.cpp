@@ -4,8 +4,6 @@
 #include <array>
 #include <cmath>
 
-#include "rrw/nonlinear_setup.hpp"
-
 namespace rrw::ui {
 
 namespace {
@@ -29,6 +27,7 @@ NonlinearRunSettings nonlinearSettings(const RunRequest& r) {
   s.integrator = r.nonlinearIntegrator;
   s.step = r.step;
   s.output_interval = r.step;
+  s.diagnostics = hasWheelValues(r);
   return s;
 }
 
@@ -74,12 +73,34 @@ void validate(const RunRequest& r) {
     throw InputError(issues.front().message);
 }
 
-bool runModel(const RunRequest& r, const SampleSink& sink) {
+bool hasWheelValues(const RunRequest& r) {
+  return r.model == ModelKind::Nonlinear && r.wheelDiagnostics;
+}
+
+bool runModel(const RunRequest& r, const SampleSink& sink) { return runModel(r, sink, {}); }
+
+bool runModel(const RunRequest& r, const SampleSink& sink, const WheelSampleSink& withWheels) {
   switch (r.model) {
     case ModelKind::Linear: return runLinear(r.parameters.values, linearSettings(r), sink);
     case ModelKind::Nonlinear: {
-      const NonlinearSetup setup = makeNonlinearSetup(r.parameters.values, NonlinearOptions{});
-      const NonlinearRunResult res = runNonlinear(*setup.model, nonlinearSettings(r), sink);
+      NonlinearSetup setup;
+      try {
+        setup = makeNonlinearSetup(r.parameters.values, r.nonlinearOptions, r.geometry);
+      } catch (const std::exception& e) {
+        // A source that cannot be built (the table resource missing or unreadable) is the
+        // request's problem, reported as such, never a crash on the worker.
+        throw InputError(std::string("nonlinear model: ") + e.what());
+      }
+      NonlinearRunSettings settings = nonlinearSettings(r);
+      NonlinearRunResult res;
+      if (settings.diagnostics && withWheels) {
+        res = runNonlinear(*setup.model, settings, [&](const NonlinearSample& s) {
+          return withWheels(Sample{s.t, s.q}, wheelSample(s));
+        });
+      } else {
+        settings.diagnostics = false;
+        res = runNonlinear(*setup.model, settings, sink);
+      }
       switch (res.status) {
         case rrw::RunStatus::Cancelled: return false;
         case rrw::RunStatus::Completed:

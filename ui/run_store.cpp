@@ -48,6 +48,22 @@ std::shared_ptr<const TimeHistory> RunStore::snapshot(int id) const {
   return r->snapshot;
 }
 
+std::shared_ptr<const WheelHistory> RunStore::wheelSnapshot(int id) const {
+  const RunRecord* r = find(id);
+  if (!r) return nullptr;
+  if (!r->wheelSnapshot) {
+    WheelHistory joined;
+    joined.reserve(r->wheelSampleCount);
+    for (const WheelHistory& c : r->wheelChunks) joined.insert(joined.end(), c.begin(), c.end());
+    r->wheelSnapshot = std::make_shared<const WheelHistory>(std::move(joined));
+  }
+  return r->wheelSnapshot;
+}
+
+bool RunStore::anyWheelValues() const {
+  return std::any_of(runs_.begin(), runs_.end(), [](const auto& r) { return r.hasWheelValues(); });
+}
+
 void RunStore::setName(int id, const QString& name) {
   RunRecord* r = findMutable(id);
   if (!r || name.isEmpty() || r->request.name == name) return;
@@ -84,6 +100,16 @@ void RunStore::append(int id, TimeHistory&& chunk) {
   r->chunks.push_back(std::move(chunk));
   r->snapshot.reset();
   emit samplesAppended(id, r->chunks.back());
+}
+
+void RunStore::append(int id, StagedChunk&& chunk) {
+  append(id, std::move(chunk.samples));
+  RunRecord* r = findMutable(id);
+  if (!r || chunk.wheels.empty()) return;
+  r->wheelSampleCount += chunk.wheels.size();
+  r->wheelChunks.push_back(std::move(chunk.wheels));
+  r->wheelSnapshot.reset();
+  emit wheelSamplesAppended(id, r->wheelChunks.back());
 }
 
 }  // namespace rrw::ui

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "run_request.hpp"
+#include "staging_buffer.hpp"
 
 namespace rrw::ui {
 
@@ -31,6 +32,13 @@ struct RunRecord {
   std::vector<TimeHistory> chunks;
   std::size_t sampleCount = 0;
   mutable std::shared_ptr<const TimeHistory> snapshot;  // cache; reset when a chunk arrives
+  // A nonlinear run with diagnostics: the wheel values of the same instants, chunk by chunk
+  // (one per sample); empty for every other run.
+  std::vector<WheelHistory> wheelChunks;
+  std::size_t wheelSampleCount = 0;
+  mutable std::shared_ptr<const WheelHistory> wheelSnapshot;
+
+  bool hasWheelValues() const { return ui::hasWheelValues(request); }
 
   int id() const { return request.id; }
 };
@@ -47,6 +55,10 @@ class RunStore : public QObject {
   const std::vector<RunRecord>& runs() const { return runs_; }
 
   std::shared_ptr<const TimeHistory> snapshot(int id) const;
+  // The run's wheel values (empty for a run without them), joined and cached as snapshot().
+  std::shared_ptr<const WheelHistory> wheelSnapshot(int id) const;
+  // Some run in the list has (or is streaming) wheel values.
+  bool anyWheelValues() const;
 
   void setName(int id, const QString& name);
   void setVisible(int id, bool visible);
@@ -55,12 +67,15 @@ class RunStore : public QObject {
   // Used by the run controller.
   void setStatus(int id, RunStatus status, const QString& message = {});
   void append(int id, TimeHistory&& chunk);
+  void append(int id, StagedChunk&& chunk);
 
  signals:
   void runAdded(int id);
   void runChanged(int id);  // name, visibility or status
   void runRemoved(int id);
   void samplesAppended(int id, const rrw::TimeHistory& chunk);
+  // After samplesAppended, for the same chunk's wheel values.
+  void wheelSamplesAppended(int id, const rrw::ui::WheelHistory& chunk);
 
  private:
   RunRecord* findMutable(int id);

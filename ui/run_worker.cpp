@@ -21,22 +21,27 @@ void RunWorker::lowerPriority() {
 void RunWorker::execute(const RunRequest& request) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
-  auto sink = [&](const Sample& s) {
-    if (request.pace > 0) {
-      // The worker paces itself against wall time; the UI never drives stepping.
-      const auto due = start + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(s.t / request.pace));
-      if (Clock::now() < due && !buffer_.sleepUntil(due)) return false;
-    }
-    switch (buffer_.push(s)) {
+  // The worker paces itself against wall time; the UI never drives stepping.
+  auto waitForDue = [&](double t) {
+    if (request.pace <= 0) return true;
+    const auto due = start + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(t / request.pace));
+    return Clock::now() >= due || buffer_.sleepUntil(due);
+  };
+  auto stored = [this](StagingBuffer::Push p) {
+    switch (p) {
       case StagingBuffer::Push::Cancelled: return false;
       case StagingBuffer::Push::StoredFirst: emit dataAvailable(); return true;
       case StagingBuffer::Push::Stored: return true;
     }
     return true;
   };
+  auto sink = [&](const Sample& s) { return waitForDue(s.t) && stored(buffer_.push(s)); };
+  auto withWheels = [&](const Sample& s, const WheelSample& w) {
+    return waitForDue(s.t) && stored(buffer_.push(s, w));
+  };
   try {
-    const bool completed = runModel(request, sink);
+    const bool completed = runModel(request, sink, withWheels);
     emit finished(request.id, completed ? RunOutcome::Completed : RunOutcome::Cancelled, {});
   } catch (const std::exception& e) {
     emit finished(request.id, RunOutcome::Failed, QString::fromUtf8(e.what()));

@@ -16,7 +16,8 @@ class RunWorker : public QObject {
   Q_OBJECT
 
  public:
-  // 64k samples: about 3.6 MB staged at most, a few seconds of a 1 ms run at any pace.
+  // 64k samples: about 3.6 MB staged at most (16 MB with wheel values), a few seconds of a 1 ms
+  // run at any pace.
   static constexpr std::size_t kStagingCapacity = 1 << 16;
 
   RunWorker() : buffer_(kStagingCapacity) {}

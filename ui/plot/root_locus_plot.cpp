@@ -87,6 +87,8 @@ struct RootLocusPlot::Impl {
   void fitComplexPlane();
   void enlargeToHuntingTrace();
   void placeZetaLabels();
+  void placeCriticalText();
+  QString criticalLabel;  // "critical 41.17 ft/s"
 };
 
 void RootLocusPlot::Impl::build() {
@@ -94,14 +96,20 @@ void RootLocusPlot::Impl::build() {
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot->setNoAntialiasingOnDrag(true);
 
+  // The colour scale lies across the top of the complex plane rather than beside it: in the
+  // window's central column every horizontal pixel goes to the plane and the speed panels.
   auto* complex = new QCPAxisRect(plot);
   rects[ComplexPlane] = complex;
-  plot->plotLayout()->addElement(0, 0, complex);
+  auto* planeGrid = new QCPLayoutGrid;
+  plot->plotLayout()->addElement(0, 0, planeGrid);
   scale = new QCPColorScale(plot);
-  plot->plotLayout()->addElement(0, 1, scale);
+  planeGrid->addElement(0, 0, scale);
+  planeGrid->addElement(1, 0, complex);
+  planeGrid->setRowStretchFactors({0.001, 1.0});
+  planeGrid->setRowSpacing(0);
   auto* speedGrid = new QCPLayoutGrid;
-  plot->plotLayout()->addElement(0, 2, speedGrid);
-  plot->plotLayout()->setColumnStretchFactors({1.15, 0.01, 1.0});
+  plot->plotLayout()->addElement(0, 1, speedGrid);
+  plot->plotLayout()->setColumnStretchFactors({1.1, 1.0});
   plot->plotLayout()->setColumnSpacing(4);
   rects[DampingPanel] = new QCPAxisRect(plot);
   rects[FrequencyPanel] = new QCPAxisRect(plot);
@@ -109,9 +117,9 @@ void RootLocusPlot::Impl::build() {
   speedGrid->addElement(1, 0, rects[FrequencyPanel]);
   speedGrid->setRowSpacing(2);
 
-  auto* vertical = new QCPMarginGroup(plot);
-  complex->setMarginGroup(QCP::msTop | QCP::msBottom, vertical);
-  scale->setMarginGroup(QCP::msTop | QCP::msBottom, vertical);
+  auto* horizontal = new QCPMarginGroup(plot);
+  complex->setMarginGroup(QCP::msLeft | QCP::msRight, horizontal);
+  scale->setMarginGroup(QCP::msLeft | QCP::msRight, horizontal);
   auto* speedLeft = new QCPMarginGroup(plot);
   for (int p : {DampingPanel, FrequencyPanel}) rect(p)->setMarginGroup(QCP::msLeft, speedLeft);
 
@@ -163,8 +171,8 @@ void RootLocusPlot::Impl::build() {
   gradient.clearColorStops();
   for (int i = 0; i <= 8; ++i) gradient.setColorStopAt(i / 8.0, speedColour(i / 8.0));
   scale->setGradient(gradient);
-  scale->setType(QCPAxis::atRight);
-  scale->setBarWidth(10);
+  scale->setType(QCPAxis::atTop);
+  scale->setBarWidth(8);
   for (int b = 0; b < kSpeedBins; ++b) {
     const QColor c = speedColour((b + 0.5) / kSpeedBins);
     QCPGraph* g = plot->addGraph(complex->axis(QCPAxis::atBottom), complex->axis(QCPAxis::atLeft));
@@ -190,6 +198,9 @@ void RootLocusPlot::Impl::build() {
   offscreenNote->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
   offscreenNote->setTextAlignment(Qt::AlignRight);
   offscreenNote->setColor(QColor(0x66, 0x66, 0x66));
+  QFont noteFont = plot->font();
+  noteFont.setPointSizeF(std::max(7.0, noteFont.pointSizeF() - 1));
+  offscreenNote->setFont(noteFont);
 
   for (std::size_t k = 0; k < 2; ++k) {
     QCPAxisRect* r = rect(k == 0 ? DampingPanel : FrequencyPanel);
@@ -290,7 +301,8 @@ void RootLocusPlot::Impl::fill() {
   for (std::size_t k = 0; k < 2; ++k) criticalLine[k]->setVisible(crit);
   if (crit) {
     const double vc = speedShown(*view.critical.speed);
-    criticalText->setText(QObject::tr(" critical %1 %2").arg(vc, 0, 'f', 2).arg(su));
+    criticalLabel = QObject::tr("critical %1 %2").arg(vc, 0, 'f', 2).arg(su);
+    criticalText->setText(criticalLabel);
     criticalText->position->setCoords(0, view.critical.frequency.value_or(0));
     for (std::size_t k = 0; k < 2; ++k) {
       criticalLine[k]->point1->setCoords(vc, 0);
@@ -351,7 +363,7 @@ void RootLocusPlot::Impl::fitComplexPlane() {
   }
   offscreenNote->setText(
       hidden == 0 ? QString()
-                  : QObject::tr("%1 modes off to the left\n(Re s down to %2)")
+                  : QObject::tr("%1 modes off to the left\n(Re s to %2)")
                         .arg(hidden)
                         .arg(far, 0, 'f', 0));
   placeZetaLabels();
@@ -414,6 +426,32 @@ void RootLocusPlot::Impl::placeZetaLabels() {
   }
 }
 
+void RootLocusPlot::Impl::placeCriticalText() {
+  if (!criticalText->visible()) return;
+  // Right of the crossing when the label fits between it and the plane's edge, else left of it:
+  // never clipped, whatever width the window gives the plane.
+  const QCPAxisRect* plane = rect(ComplexPlane);
+  const double px = plane->axis(QCPAxis::atBottom)->coordToPixel(0);
+  const QFontMetrics fm(criticalText->font());
+  const int width = fm.horizontalAdvance(criticalLabel) + 12;
+  const double right = plane->rect().right() - px, left = px - plane->rect().left();
+  QString text = criticalLabel;
+  int needed = width;
+  if (width > right && width > left) {
+    // Neither side has room for one line: "critical" above the speed.
+    const auto split = text.indexOf(QLatin1Char(' '));
+    if (split > 0) text[split] = QLatin1Char('\n');
+    needed = 12;
+    for (const QString& line : text.split(QLatin1Char('\n')))
+      needed = std::max(needed, fm.horizontalAdvance(line) + 12);
+  }
+  const bool onRight = needed <= right || right >= left;
+  criticalText->setPositionAlignment((onRight ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignTop);
+  criticalText->setTextAlignment(onRight ? Qt::AlignLeft : Qt::AlignRight);
+  criticalText->setPadding(onRight ? QMargins(4, 0, 0, 0) : QMargins(0, 0, 4, 0));
+  criticalText->setText(text);
+}
+
 RootLocusPlot::RootLocusPlot(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
   d_->plot = new QCustomPlot(this);
   d_->plot->setObjectName(QStringLiteral("rootLocusCanvas"));
@@ -425,6 +463,7 @@ RootLocusPlot::RootLocusPlot(QWidget* parent) : QWidget(parent), d_(std::make_un
   connect(complexX, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
           [this] { d_->placeZetaLabels(); });
   connect(d_->plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { resetView(); });
+  connect(d_->plot, &QCustomPlot::afterLayout, this, [this] { d_->placeCriticalText(); });
 }
 
 RootLocusPlot::~RootLocusPlot() = default;

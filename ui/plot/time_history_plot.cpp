@@ -166,8 +166,9 @@ void TimeHistoryPlot::Impl::build() {
   hint->position->setType(QCPItemPosition::ptAxisRectRatio);
   hint->position->setAxisRect(rects[1]);
   hint->position->setCoords(0.5, 0.5);
-  hint->setText(QObject::tr("No runs yet: choose a speed and duration in the Run panel and "
-                            "press Run (F5)."));
+  // Two lines: it must fit the narrowest central column the window gives the plot.
+  hint->setText(QObject::tr("No runs yet: choose a speed and duration\n"
+                            "in the Run panel and press Run (F5)."));
   hint->setColor(QColor(0x66, 0x66, 0x66));
 
   // Hover crosshair and the time cursor live on the buffered overlay layer, so moving them

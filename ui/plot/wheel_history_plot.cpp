@@ -1,0 +1,463 @@
+#include "wheel_history_plot.hpp"
+
+#include <qcustomplot.h>
+
+#include <QVBoxLayout>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+
+namespace rrw::ui {
+
+namespace {
+
+constexpr std::size_t kPanels = WheelHistoryPlot::PanelCount;
+constexpr double kMilli = 1000.0;  // creepages are ~1e-3 on the rig: shown in 10^-3
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+// A wheel value in its panel's display unit. Only the force and the spin creepage (1/length)
+// depend on the unit system; angles are in degrees whatever the system (contact angles run from
+// the tread's few degrees to the flange's tens, where mrad would read poorly).
+double displayValue(const WheelValues& v, int panel, UnitSystem u) {
+  switch (panel) {
+    case WheelHistoryPlot::LateralForcePanel: return fromSi(v.lateral_force, Dimension::Force, u);
+    case WheelHistoryPlot::LongitudinalCreepPanel: return v.creep_longitudinal * kMilli;
+    case WheelHistoryPlot::LateralCreepPanel: return v.creep_lateral * kMilli;
+    // gamma_sp is per length: 1/ft = 0.3048/m, so per ft is per m times metres per foot.
+    case WheelHistoryPlot::SpinCreepPanel: return v.creep_spin * toSiFactor(Dimension::Length, u);
+    case WheelHistoryPlot::SaturationPanel: return v.saturation_ratio;
+    default: return v.contact_angle * kDegPerRad;
+  }
+}
+
+// Display units per SI unit of a panel, for rescaling on a unit switch.
+double unitScale(int panel, UnitSystem u) {
+  switch (panel) {
+    case WheelHistoryPlot::LateralForcePanel: return fromSi(1.0, Dimension::Force, u);
+    case WheelHistoryPlot::SpinCreepPanel: return toSiFactor(Dimension::Length, u);
+    default: return 1.0;
+  }
+}
+
+QString label(int panel, UnitSystem u) {
+  const QString len = QString::fromUtf8(unitLabel(Dimension::Length, u).data());
+  const QString force = QString::fromUtf8(unitLabel(Dimension::Force, u).data());
+  switch (panel) {
+    case WheelHistoryPlot::LateralForcePanel: return QObject::tr("F_la (%1)").arg(force);
+    case WheelHistoryPlot::LongitudinalCreepPanel: return QObject::tr("γ_lo (10⁻³)");
+    case WheelHistoryPlot::LateralCreepPanel: return QObject::tr("γ_la (10⁻³)");
+    case WheelHistoryPlot::SpinCreepPanel: return QObject::tr("γ_sp (1/%1)").arg(len);
+    case WheelHistoryPlot::SaturationPanel: return QObject::tr("sat. r");
+    default: return QObject::tr("δ (deg)");
+  }
+}
+
+struct Extent {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool valid() const { return lo <= hi; }
+};
+
+// Min and max of one time bucket of one trace, flushed in time order (as the truck's panels).
+struct Bucket {
+  long long index = -1;
+  double tMin = 0, vMin = 0, tMax = 0, vMax = 0;
+  void start(long long i, double t, double v) {
+    index = i;
+    tMin = tMax = t;
+    vMin = vMax = v;
+  }
+  void add(double t, double v) {
+    if (v < vMin) { vMin = v; tMin = t; }
+    if (v > vMax) { vMax = v; tMax = t; }
+  }
+  void flushTo(QVector<double>& keys, QVector<double>& values) const {
+    if (index < 0) return;
+    const bool minFirst = tMin <= tMax;
+    keys << (minFirst ? tMin : tMax) << (minFirst ? tMax : tMin);
+    values << (minFirst ? vMin : vMax) << (minFirst ? vMax : vMin);
+  }
+};
+
+struct RunTraces {
+  std::array<std::array<QCPGraph*, 4>, kPanels> graphs{};
+  std::array<std::array<Bucket, 4>, kPanels> buckets;
+  std::array<Extent, kPanels> extent;
+  double bucketWidth = 0;  // 0: every sample is drawn
+  double duration = 0;
+  double lastT = 0;
+  bool visible = true;
+};
+
+}  // namespace
+
+struct WheelHistoryPlot::Impl {
+  QCustomPlot* plot = nullptr;
+  UnitSystem units;
+  std::array<QCPAxisRect*, kPanels> rects{};
+  std::array<QCPItemStraightLine*, kPanels> cursor{};
+  std::array<QCPItemText*, kPanels> names{};
+  QCPLegend* legend = nullptr;
+  std::map<int, RunTraces> runs;
+  double cursorT = 0;
+  bool cursorSet = false;
+  bool userView = false;
+  bool syncing = false;
+  QPoint pressPos;
+
+  QCPAxis* timeAxis(std::size_t p) const { return rects[p]->axis(QCPAxis::atBottom); }
+  QCPAxis* valueAxis(std::size_t p) const { return rects[p]->axis(QCPAxis::atLeft); }
+  void build();
+  void fit();
+  void placeCursor();
+};
+
+void WheelHistoryPlot::Impl::build() {
+  plot->plotLayout()->clear();
+  plot->setNoAntialiasingOnDrag(true);
+  plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  auto* margins = new QCPMarginGroup(plot);
+  QFont labelFont = plot->font();
+  labelFont.setPointSizeF(std::max(8.0, labelFont.pointSizeF() - 1));
+  for (std::size_t p = 0; p < kPanels; ++p) {
+    auto* rect = new QCPAxisRect(plot);
+    rects[p] = rect;
+    plot->plotLayout()->addElement(static_cast<int>(p) + 1, 0, rect);
+    rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+    rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
+    rect->setRangeZoom(Qt::Horizontal);
+    rect->setupFullAxesBox(true);
+    QCPAxis* y = valueAxis(p);
+    QCPAxis* x = timeAxis(p);
+    // The panels are too short for a rotated axis label: each is named inside its top left
+    // corner instead, over a translucent box.
+    auto* name = new QCPItemText(plot);
+    name->setClipAxisRect(rect);
+    name->position->setType(QCPItemPosition::ptAxisRectRatio);
+    name->position->setAxisRect(rect);
+    name->position->setCoords(0.005, 0.04);
+    name->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+    name->setFont(labelFont);
+    name->setColor(QColor(0x33, 0x33, 0x33));
+    name->setBrush(QColor(255, 255, 255, 200));
+    name->setPadding(QMargins(3, 0, 3, 0));
+    name->setText(label(static_cast<int>(p), units));
+    names[p] = name;
+    y->setTickLabelFont(labelFont);
+    y->setRange(-1, 1);
+    y->ticker()->setTickCount(2);
+    x->setRange(0, 5);
+    const bool bottom = p == kPanels - 1;
+    x->setTickLabels(bottom);
+    if (bottom) {
+      x->setLabel(QObject::tr("time t (s)"));
+      x->setLabelFont(labelFont);
+      x->setTickLabelFont(labelFont);
+    }
+    for (QCPAxis* a : {x, y}) a->grid()->setPen(QPen(QColor(0xdd, 0xdd, 0xdd), 0, Qt::DotLine));
+    if (!bottom) rect->setMinimumMargins(QMargins(0, 3, 0, 1));
+  }
+  plot->plotLayout()->setRowSpacing(1);
+
+  // One time axis for the six panels, as the truck's panels share theirs.
+  for (std::size_t p = 0; p < kPanels; ++p) {
+    QObject::connect(timeAxis(p), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), plot,
+                     [this, p](const QCPRange& r) {
+                       if (syncing) return;
+                       syncing = true;
+                       for (std::size_t q = 0; q < kPanels; ++q)
+                         if (q != p) timeAxis(q)->setRange(r);
+                       syncing = false;
+                     });
+  }
+
+  // The wheels' line styles, explained once in a row of its own above the panels (too short to
+  // give up a corner); the runs' colours are explained by the truck panels' legend just above.
+  legend = new QCPLegend;
+  plot->plotLayout()->addElement(0, 0, legend);
+  plot->plotLayout()->setRowStretchFactor(0, 0.001);
+  legend->setLayer(QStringLiteral("legend"));
+  legend->setBorderPen(Qt::NoPen);
+  legend->setMargins(QMargins(4, 4, 4, 0));
+  QFont legendFont = plot->font();
+  legendFont.setPointSizeF(std::max(7.0, legendFont.pointSizeF() - 2));
+  legend->setFont(legendFont);
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  legend->setWrap(4);
+  legend->setRowSpacing(0);
+  legend->setColumnSpacing(6);
+  legend->setIconSize(26, 8);
+  const std::array<QString, 4> wheelNames{QObject::tr("1 front left"), QObject::tr("2 front right"),
+                                     QObject::tr("3 rear left"), QObject::tr("4 rear right")};
+  for (int w = 0; w < 4; ++w) {
+    QCPGraph* key = plot->addGraph(timeAxis(0), valueAxis(0));  // no data: a legend key only
+    key->setName(wheelNames[static_cast<std::size_t>(w)]);
+    key->setPen(QPen(QColor(0x44, 0x44, 0x44), 1.5, wheelPenStyle(w)));
+    key->removeFromLegend();
+    key->addToLegend(legend);
+  }
+
+  QCPLayer* overlay = plot->layer(QStringLiteral("overlay"));
+  overlay->setMode(QCPLayer::lmBuffered);
+  for (std::size_t p = 0; p < kPanels; ++p) {
+    auto* line = new QCPItemStraightLine(plot);
+    line->setLayer(overlay);
+    line->setClipAxisRect(rects[p]);
+    for (QCPItemPosition* pos : {line->point1, line->point2}) pos->setAxes(timeAxis(p), valueAxis(p));
+    line->point1->setCoords(0, 0);
+    line->point2->setCoords(0, 1);
+    line->setPen(QPen(QColor(0xd6, 0x27, 0x28), 1.5));
+    line->setVisible(false);
+    cursor[p] = line;
+  }
+}
+
+void WheelHistoryPlot::Impl::fit() {
+  double tEnd = 0;
+  std::array<Extent, kPanels> ext;
+  for (const auto& [id, r] : runs) {
+    if (!r.visible) continue;
+    tEnd = std::max({tEnd, r.duration, r.lastT});
+    for (std::size_t p = 0; p < kPanels; ++p)
+      if (r.extent[p].valid()) {
+        ext[p].add(r.extent[p].lo);
+        ext[p].add(r.extent[p].hi);
+      }
+  }
+  syncing = true;
+  for (std::size_t p = 0; p < kPanels; ++p) timeAxis(p)->setRange(0, tEnd > 0 ? tEnd : 5);
+  syncing = false;
+  for (std::size_t p = 0; p < kPanels; ++p) {
+    if (!ext[p].valid()) continue;
+    // A constant trace (zero creepage in a symmetric run) gets a small band around it.
+    const double span = std::max(ext[p].hi - ext[p].lo, 1e-9 + 2e-2 * std::abs(ext[p].hi));
+    valueAxis(p)->setRange(ext[p].lo - 0.08 * span, ext[p].hi + 0.08 * span);
+  }
+}
+
+void WheelHistoryPlot::Impl::placeCursor() {
+  for (QCPItemStraightLine* line : cursor) {
+    line->setVisible(cursorSet && !runs.empty());
+    line->point1->setCoords(cursorT, 0);
+    line->point2->setCoords(cursorT, 1);
+  }
+  plot->layer(QStringLiteral("overlay"))->replot();
+}
+
+Qt::PenStyle WheelHistoryPlot::wheelPenStyle(int wheel) {
+  // Left wheels solid and dotted, right wheels dashed and dash-dotted: a left/right pair of one
+  // wheelset is told apart at a glance, and front (1, 2) from rear (3, 4).
+  switch (wheel) {
+    case 0: return Qt::SolidLine;
+    case 1: return Qt::DashLine;
+    case 2: return Qt::DotLine;
+    default: return Qt::DashDotLine;
+  }
+}
+
+WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
+    : QWidget(parent), d_(std::make_unique<Impl>()) {
+  d_->units = units;
+  d_->plot = new QCustomPlot(this);
+  d_->plot->setObjectName(QStringLiteral("wheelHistoryCanvas"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(d_->plot);
+  d_->build();
+  setMinimumHeight(6 * 42);
+
+  QCustomPlot* plot = d_->plot;
+  connect(plot, &QCustomPlot::mousePress, this,
+          [this](QMouseEvent* e) { d_->pressPos = e->pos(); });
+  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->userView = true; });
+  connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
+    if ((e->buttons() & Qt::LeftButton) && (e->pos() - d_->pressPos).manhattanLength() > 3)
+      d_->userView = true;
+  });
+  connect(plot, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
+    if ((e->pos() - d_->pressPos).manhattanLength() > 3 || e->button() != Qt::LeftButton) return;
+    const double t = d_->timeAxis(0)->pixelToCoord(e->pos().x());
+    setTimeCursor(t);
+    emit timeCursorMoved(t);
+  });
+  connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { resetView(); });
+}
+
+WheelHistoryPlot::~WheelHistoryPlot() = default;
+
+void WheelHistoryPlot::addRun(int id, const QString& runLabel, const QColor& colour,
+                              double duration, double step) {
+  RunTraces r;
+  r.duration = duration;
+  if (step > 0 && duration / step > kFullResolutionSamples)
+    r.bucketWidth = duration / kEnvelopeBuckets;
+  for (std::size_t p = 0; p < kPanels; ++p)
+    for (int w = 0; w < 4; ++w) {
+      QCPGraph* g = d_->plot->addGraph(d_->timeAxis(p), d_->valueAxis(p));
+      g->setName(runLabel);
+      g->setPen(QPen(colour, 1.5, wheelPenStyle(w)));
+      g->setAdaptiveSampling(true);
+      g->removeFromLegend();
+      r.graphs[p][static_cast<std::size_t>(w)] = g;
+    }
+  d_->runs[id] = r;
+  if (!d_->userView) d_->fit();
+  d_->placeCursor();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void WheelHistoryPlot::appendSamples(int id, const WheelHistory& chunk) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end() || chunk.empty()) return;
+  RunTraces& r = it->second;
+  const auto n = static_cast<qsizetype>(chunk.size());
+  QVector<double> keys, values;
+  for (std::size_t p = 0; p < kPanels; ++p)
+    for (std::size_t w = 0; w < 4; ++w) {
+      keys.clear();
+      values.clear();
+      Extent& e = r.extent[p];
+      if (r.bucketWidth > 0) {
+        Bucket& b = r.buckets[p][w];
+        for (const WheelSample& s : chunk) {
+          const double v = displayValue(s.wheels[w], static_cast<int>(p), d_->units);
+          e.add(v);
+          const auto index = static_cast<long long>(s.t / r.bucketWidth);
+          if (index != b.index) {
+            b.flushTo(keys, values);
+            b.start(index, s.t, v);
+          } else {
+            b.add(s.t, v);
+          }
+        }
+      } else {
+        keys.reserve(n);
+        values.reserve(n);
+        for (const WheelSample& s : chunk) {
+          const double v = displayValue(s.wheels[w], static_cast<int>(p), d_->units);
+          keys << s.t;
+          values << v;
+          e.add(v);
+        }
+      }
+      r.graphs[p][w]->addData(keys, values, true);
+    }
+  r.lastT = chunk.back().t;
+  if (!d_->userView) d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void WheelHistoryPlot::finishRun(int id) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end() || it->second.bucketWidth == 0) return;
+  for (std::size_t p = 0; p < kPanels; ++p)
+    for (std::size_t w = 0; w < 4; ++w) {
+      QVector<double> keys, values;
+      Bucket& b = it->second.buckets[p][w];
+      b.flushTo(keys, values);
+      b.index = -1;
+      it->second.graphs[p][w]->addData(keys, values, true);
+    }
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void WheelHistoryPlot::setRunLabel(int id, const QString& runLabel) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end()) return;
+  for (auto& panel : it->second.graphs)
+    for (QCPGraph* g : panel) g->setName(runLabel);
+}
+
+void WheelHistoryPlot::setRunVisible(int id, bool visible) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end() || it->second.visible == visible) return;
+  it->second.visible = visible;
+  for (auto& panel : it->second.graphs)
+    for (QCPGraph* g : panel) g->setVisible(visible);
+  if (!d_->userView) d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void WheelHistoryPlot::removeRun(int id) {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end()) return;
+  for (auto& panel : it->second.graphs)
+    for (QCPGraph* g : panel) d_->plot->removeGraph(g);
+  d_->runs.erase(it);
+  if (!d_->userView) d_->fit();
+  d_->placeCursor();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool WheelHistoryPlot::hasRun(int id) const { return d_->runs.count(id) > 0; }
+int WheelHistoryPlot::runCount() const { return static_cast<int>(d_->runs.size()); }
+
+void WheelHistoryPlot::setUnits(UnitSystem units) {
+  if (units == d_->units) return;
+  for (std::size_t p = 0; p < kPanels; ++p) {
+    const double factor = unitScale(static_cast<int>(p), units) /
+                          unitScale(static_cast<int>(p), d_->units);
+    d_->names[p]->setText(label(static_cast<int>(p), units));
+    if (factor == 1.0) continue;
+    for (auto& [id, r] : d_->runs) {
+      for (std::size_t w = 0; w < 4; ++w) {
+        auto points = r.graphs[p][w]->data();
+        for (auto it = points->begin(); it != points->end(); ++it) it->value *= factor;
+        Bucket& b = r.buckets[p][w];
+        b.vMin *= factor;
+        b.vMax *= factor;
+      }
+      Extent& e = r.extent[p];
+      if (e.valid()) e = Extent{e.lo * factor, e.hi * factor};
+    }
+  }
+  d_->units = units;
+  d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void WheelHistoryPlot::resetView() {
+  d_->userView = false;
+  d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+int WheelHistoryPlot::pointCount(int id, int panel, int wheel) const {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end() || panel < 0 || panel >= PanelCount || wheel < 0 || wheel > 3) return 0;
+  return it->second.graphs[static_cast<std::size_t>(panel)][static_cast<std::size_t>(wheel)]
+      ->dataCount();
+}
+
+double WheelHistoryPlot::lastValue(int id, int panel, int wheel) const {
+  auto it = d_->runs.find(id);
+  if (it == d_->runs.end() || panel < 0 || panel >= PanelCount || wheel < 0 || wheel > 3)
+    return std::numeric_limits<double>::quiet_NaN();
+  QCPGraph* g = it->second.graphs[static_cast<std::size_t>(panel)][static_cast<std::size_t>(wheel)];
+  if (g->dataCount() == 0) return std::numeric_limits<double>::quiet_NaN();
+  return (g->data()->constEnd() - 1)->value;
+}
+
+QList<QRect> WheelHistoryPlot::panelAreas() const {
+  QList<QRect> out;
+  for (QCPAxisRect* r : d_->rects)
+    out << QRect(d_->plot->mapTo(this, r->rect().topLeft()), r->rect().size());
+  return out;
+}
+
+QString WheelHistoryPlot::panelLabel(int panel) const { return label(panel, d_->units); }
+
+void WheelHistoryPlot::setTimeCursor(double t) {
+  d_->cursorT = t;
+  d_->cursorSet = true;
+  d_->placeCursor();
+}
+
+}  // namespace rrw::ui

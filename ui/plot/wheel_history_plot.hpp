@@ -1,0 +1,71 @@
+// The nonlinear model's per-wheel panels: lateral creep force, the three creepages, the
+// saturation ratio and the contact angle of the four wheels against time, one colour per run
+// (the run's) and one line style per wheel. Stacked under the truck's time histories while a
+// nonlinear run with diagnostics streams; plain-Qt interface, only the .cpp knows QCustomPlot.
+#pragma once
+
+#include <QColor>
+#include <QList>
+#include <QRect>
+#include <QWidget>
+#include <memory>
+
+#include "rrw/units.hpp"
+#include "wheel_sample.hpp"
+
+namespace rrw::ui {
+
+class WheelHistoryPlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum Panel {
+    LateralForcePanel = 0,
+    LongitudinalCreepPanel,
+    LateralCreepPanel,
+    SpinCreepPanel,
+    SaturationPanel,
+    ContactAnglePanel,
+    PanelCount
+  };
+
+  explicit WheelHistoryPlot(UnitSystem units, QWidget* parent = nullptr);
+  ~WheelHistoryPlot() override;
+
+  // Same bound as the truck's panels: longer runs are drawn as a min/max envelope.
+  static constexpr double kFullResolutionSamples = 20000;
+  static constexpr int kEnvelopeBuckets = 4000;
+
+  // Line style of wheel i (0..3: front left, front right, rear left, rear right).
+  static Qt::PenStyle wheelPenStyle(int wheel);
+
+  void addRun(int id, const QString& label, const QColor& colour, double duration, double step);
+  void appendSamples(int id, const WheelHistory& chunk);  // SI, in time order
+  void finishRun(int id);
+  void setRunLabel(int id, const QString& label);
+  void setRunVisible(int id, bool visible);
+  void removeRun(int id);
+  bool hasRun(int id) const;
+  int runCount() const;
+  void setUnits(UnitSystem units);
+  void resetView();
+
+  // For tests: points drawn for a run's wheel `wheel` in `panel`, the last value drawn there (in
+  // the panel's display unit), and each panel's plot area in this widget's coordinates.
+  int pointCount(int id, int panel = LateralForcePanel, int wheel = 0) const;
+  double lastValue(int id, int panel, int wheel) const;
+  QList<QRect> panelAreas() const;
+  QString panelLabel(int panel) const;
+
+ public slots:
+  void setTimeCursor(double t);
+
+ signals:
+  void timeCursorMoved(double t);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> d_;
+};
+
+}  // namespace rrw::ui
