@@ -2,6 +2,7 @@
 
 #include <qcustomplot.h>
 
+#include <QPainter>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <array>
@@ -86,6 +87,38 @@ struct Bucket {
   }
 };
 
+// The wheels' line styles, explained once in a strip above the panels (each panel is too short
+// to give up a corner); the runs' colours are explained by the truck panels' legend above.
+class WheelKey : public QWidget {
+ public:
+  explicit WheelKey(QWidget* parent) : QWidget(parent) {
+    QFont f = font();
+    f.setPointSizeF(std::max(7.0, f.pointSizeF() - 1));
+    setFont(f);
+    setFixedHeight(fontMetrics().height() + 4);
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    const std::array<QString, 4> names{tr("1 front left"), tr("2 front right"), tr("3 rear left"),
+                                       tr("4 rear right")};
+    const int sample = 26, gap = 6;
+    int x = 8;
+    const int mid = height() / 2;
+    for (int w = 0; w < 4; ++w) {
+      painter.setPen(QPen(QColor(0x44, 0x44, 0x44), 1.5, WheelHistoryPlot::wheelPenStyle(w)));
+      painter.drawLine(x, mid, x + sample, mid);
+      x += sample + gap;
+      painter.setPen(QColor(0x33, 0x33, 0x33));
+      const QString& name = names[static_cast<std::size_t>(w)];
+      painter.drawText(QRect(x, 0, width() - x, height()), Qt::AlignVCenter | Qt::AlignLeft, name);
+      x += fontMetrics().horizontalAdvance(name) + 3 * gap;
+    }
+  }
+};
+
 struct RunTraces {
   std::array<std::array<QCPGraph*, 4>, kPanels> graphs{};
   std::array<std::array<Bucket, 4>, kPanels> buckets;
@@ -104,7 +137,6 @@ struct WheelHistoryPlot::Impl {
   std::array<QCPAxisRect*, kPanels> rects{};
   std::array<QCPItemStraightLine*, kPanels> cursor{};
   std::array<QCPItemText*, kPanels> names{};
-  QCPLegend* legend = nullptr;
   std::map<int, RunTraces> runs;
   double cursorT = 0;
   bool cursorSet = false;
@@ -129,7 +161,7 @@ void WheelHistoryPlot::Impl::build() {
   for (std::size_t p = 0; p < kPanels; ++p) {
     auto* rect = new QCPAxisRect(plot);
     rects[p] = rect;
-    plot->plotLayout()->addElement(static_cast<int>(p) + 1, 0, rect);
+    plot->plotLayout()->addElement(static_cast<int>(p), 0, rect);
     rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
     rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
     rect->setRangeZoom(Qt::Horizontal);
@@ -176,32 +208,6 @@ void WheelHistoryPlot::Impl::build() {
                          if (q != p) timeAxis(q)->setRange(r);
                        syncing = false;
                      });
-  }
-
-  // The wheels' line styles, explained once in a row of its own above the panels (too short to
-  // give up a corner); the runs' colours are explained by the truck panels' legend just above.
-  legend = new QCPLegend;
-  plot->plotLayout()->addElement(0, 0, legend);
-  plot->plotLayout()->setRowStretchFactor(0, 0.001);
-  legend->setLayer(QStringLiteral("legend"));
-  legend->setBorderPen(Qt::NoPen);
-  legend->setMargins(QMargins(4, 4, 4, 0));
-  QFont legendFont = plot->font();
-  legendFont.setPointSizeF(std::max(7.0, legendFont.pointSizeF() - 2));
-  legend->setFont(legendFont);
-  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-  legend->setWrap(4);
-  legend->setRowSpacing(0);
-  legend->setColumnSpacing(6);
-  legend->setIconSize(26, 8);
-  const std::array<QString, 4> wheelNames{QObject::tr("1 front left"), QObject::tr("2 front right"),
-                                     QObject::tr("3 rear left"), QObject::tr("4 rear right")};
-  for (int w = 0; w < 4; ++w) {
-    QCPGraph* key = plot->addGraph(timeAxis(0), valueAxis(0));  // no data: a legend key only
-    key->setName(wheelNames[static_cast<std::size_t>(w)]);
-    key->setPen(QPen(QColor(0x44, 0x44, 0x44), 1.5, wheelPenStyle(w)));
-    key->removeFromLegend();
-    key->addToLegend(legend);
   }
 
   QCPLayer* overlay = plot->layer(QStringLiteral("overlay"));
@@ -269,7 +275,9 @@ WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
   d_->plot->setObjectName(QStringLiteral("wheelHistoryCanvas"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(d_->plot);
+  layout->setSpacing(0);
+  layout->addWidget(new WheelKey(this));
+  layout->addWidget(d_->plot, 1);
   d_->build();
   setMinimumHeight(6 * 42);
 
