@@ -642,8 +642,8 @@ void MainWindow::exportSelectedRun() {
                                                     tr("CSV (*.csv)"));
   if (path.isEmpty()) return;
   try {
-    const QStringList written = exportRun(*r, *runs_->snapshot(id), path, units_,
-                                               *runs_->wheelSnapshot(id));
+    const QStringList written =
+        exportRun(*r, *runs_->snapshot(id), path, units_, *runs_->wheelSnapshot(id));
     statusBar()->showMessage(tr("Wrote %1").arg(written.join(QStringLiteral(", "))), 6000);
   } catch (const InputError& e) {
     QMessageBox::critical(this, tr("Export run"), QString::fromUtf8(e.what()));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "main_window.hpp"
+#include "plot/wheel_history_plot.hpp"
 #include "locus_view.hpp"
 #include "rrw/modal_analysis.hpp"
 #include "rrw/units.hpp"
@@ -104,16 +105,17 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
   const double resolveMs = static_cast<double>(t.nsecsElapsed()) / 1e6 / 20;
 
   // The load, two runs queued back to back while a slider is dragged at 60 Hz:
-  //  1. a nonlinear run with per-wheel diagnostics at 45 ft/s (above the linear critical speed:
-  //     it grows into hunting and flange contact), paced at real time for 12 s, so all nine
-  //     truck and wheel panels grow live for as long as a class would watch one;
+  //  1. a nonlinear run with per-wheel diagnostics at the thesis's 19.85 ft/s (Figure 15; above
+  //     the critical speed the cone's run soon leaves the geometry and stops), paced at real
+  //     time for 12 s, so all nine truck and wheel panels grow live for as long as a class
+  //     would watch one;
   //  2. a linear 999 s run at a 1 ms step (just under the 1e6 samples a run may keep) streaming
   //     as fast as the worker goes.
   constexpr double kNonlinearSeconds = 12;
   RunPanel* panel = window.runPanel();
   panel->setModel(ModelKind::Nonlinear);
   panel->setWheelDiagnostics(true);
-  panel->setSpeed(toSi(45, Dimension::Speed, UnitSystem::Imperial));
+  panel->setSpeed(toSi(19.85, Dimension::Speed, UnitSystem::Imperial));
   panel->setDuration(kNonlinearSeconds);
   panel->setPace(1.0);
   StallProbe probe;
@@ -173,12 +175,13 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
                 f.readLine().split(' ').mid(0, 3).join(' ').constData());
   std::printf("  start-up to shown window   %6lld ms    (goal < %.0f ms)\n",
               static_cast<long long>(startupMs), goals.startupMs);
-  std::printf("  load 1: nonlinear 45 ft/s, real time, %.0f samples + %.0f wheel samples in "
+  std::printf("  load 1: nonlinear 19.85 ft/s, real time, %.0f samples + %.0f wheel samples in "
               "%.0f ms wall\n",
               nlSamples, nlWheelSamples, firstEndMs);
   std::printf("  load 2: linear, as fast as possible, %.0f samples in %.0f ms (%.2f M samples/s)\n",
               linSamples, endMs - firstEndMs, linSamples / std::max(1.0, endMs - firstEndMs) / 1e3);
-  std::printf("  %d slider moves at 60 Hz throughout\n", step);
+  std::printf("  %d slider moves at 60 Hz throughout; wheel panels' redraw %.2f ms (average)\n",
+              step, window.wheelHistoryPlot()->averageReplotMs());
   auto line = [&](const char* what, const StallFigures& f) {
     std::printf("  stall %-22s over %6zu ticks: p50 %.2f ms, p99 %.2f ms, max %.2f ms\n", what,
                 f.ticks, f.p50, f.p99, f.max);

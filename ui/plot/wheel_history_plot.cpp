@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 
 #include <QPainter>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <array>
@@ -143,6 +144,10 @@ struct WheelHistoryPlot::Impl {
   bool userView = false;
   bool syncing = false;
   QPoint pressPos;
+  // Live data redraw the panels at most this often: six panels of 24 traces a run cost several
+  // times the truck's three, and 10 redraws a second read as smooth growth.
+  static constexpr int kLiveReplotMs = 100;
+  QTimer liveReplot;
 
   QCPAxis* timeAxis(std::size_t p) const { return rects[p]->axis(QCPAxis::atBottom); }
   QCPAxis* valueAxis(std::size_t p) const { return rects[p]->axis(QCPAxis::atLeft); }
@@ -154,6 +159,7 @@ struct WheelHistoryPlot::Impl {
 void WheelHistoryPlot::Impl::build() {
   plot->plotLayout()->clear();
   plot->setNoAntialiasingOnDrag(true);
+  plot->setPlottingHint(QCP::phFastPolylines, true);
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   auto* margins = new QCPMarginGroup(plot);
   QFont labelFont = plot->font();
@@ -193,7 +199,8 @@ void WheelHistoryPlot::Impl::build() {
       x->setLabelFont(labelFont);
       x->setTickLabelFont(labelFont);
     }
-    for (QCPAxis* a : {x, y}) a->grid()->setPen(QPen(QColor(0xdd, 0xdd, 0xdd), 0, Qt::DotLine));
+    // Solid, light grid lines: dotted ones are stroked dash by dash on every redraw.
+    for (QCPAxis* a : {x, y}) a->grid()->setPen(QPen(QColor(0xee, 0xee, 0xee), 0));
     if (!bottom) rect->setMinimumMargins(QMargins(0, 3, 0, 1));
   }
   plot->plotLayout()->setRowSpacing(1);
@@ -280,6 +287,10 @@ WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
   layout->addWidget(d_->plot, 1);
   d_->build();
   setMinimumHeight(6 * 42);
+  d_->liveReplot.setSingleShot(true);
+  d_->liveReplot.setInterval(Impl::kLiveReplotMs);
+  connect(&d_->liveReplot, &QTimer::timeout, this,
+          [this] { d_->plot->replot(QCustomPlot::rpQueuedReplot); });
 
   QCustomPlot* plot = d_->plot;
   connect(plot, &QCustomPlot::mousePress, this,
@@ -312,6 +323,9 @@ void WheelHistoryPlot::addRun(int id, const QString& runLabel, const QColor& col
       g->setName(runLabel);
       g->setPen(QPen(colour, 1.5, wheelPenStyle(w)));
       g->setAdaptiveSampling(true);
+      // 24 traces a run, three of them dashed: antialiased dash stroking made a redraw cost
+      // ~90 ms; aliased polylines draw these thin, busy traces in a few.
+      g->setAntialiased(false);
       g->removeFromLegend();
       r.graphs[p][static_cast<std::size_t>(w)] = g;
     }
@@ -359,12 +373,16 @@ void WheelHistoryPlot::appendSamples(int id, const WheelHistory& chunk) {
     }
   r.lastT = chunk.back().t;
   if (!d_->userView) d_->fit();
-  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+  if (!d_->liveReplot.isActive()) d_->liveReplot.start();
 }
 
 void WheelHistoryPlot::finishRun(int id) {
   auto it = d_->runs.find(id);
-  if (it == d_->runs.end() || it->second.bucketWidth == 0) return;
+  if (it == d_->runs.end()) return;
+  // The run's last samples are drawn now, not at the next live redraw.
+  d_->liveReplot.stop();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+  if (it->second.bucketWidth == 0) return;
   for (std::size_t p = 0; p < kPanels; ++p)
     for (std::size_t w = 0; w < 4; ++w) {
       QVector<double> keys, values;
@@ -461,6 +479,8 @@ QList<QRect> WheelHistoryPlot::panelAreas() const {
 }
 
 QString WheelHistoryPlot::panelLabel(int panel) const { return label(panel, d_->units); }
+
+double WheelHistoryPlot::averageReplotMs() const { return d_->plot->replotTime(true); }
 
 void WheelHistoryPlot::setTimeCursor(double t) {
   d_->cursorT = t;

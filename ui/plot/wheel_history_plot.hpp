@@ -56,6 +56,8 @@ class WheelHistoryPlot : public QWidget {
   double lastValue(int id, int panel, int wheel) const;
   QList<QRect> panelAreas() const;
   QString panelLabel(int panel) const;
+  // Milliseconds of the last redraws, averaged (the responsiveness benchmark reports it).
+  double averageReplotMs() const;
 
  public slots:
   void setTimeCursor(double t);
