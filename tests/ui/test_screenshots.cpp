@@ -33,6 +33,33 @@ class TestScreenshots : public QObject {
  private slots:
   void initTestCase() { test::useTestPaths(); }
 
+  void criticalLabelStaysInsideThePlane_data() {
+    QTest::addColumn<QSize>("size");
+    QTest::newRow("default 1280x800") << QSize(1280, 800);
+    QTest::newRow("narrow 1100x760") << QSize(1100, 760);
+  }
+
+  void criticalLabelStaysInsideThePlane() {
+    // The "critical 41.17 ft/s" label moves to whichever side of the crossing has room (or
+    // takes two lines), so the plane never clips it, however narrow the central column.
+    QFETCH(QSize, size);
+    auto w = test::makeWindow(dir_.path());
+    QVERIFY(w);
+    w->resize(size);
+    const QImage shot = shoot(*w, QStringLiteral("locus-%1x%2.png").arg(size.width()).arg(size.height()));
+    QVERIFY(!shot.isNull());
+    const ui::RootLocusPlot* locus = w->rootLocusPlot();
+    const QRect plane = locus->panelAreas()[ui::RootLocusPlot::ComplexPlane];
+    const QRect label = locus->criticalLabelArea();
+    QVERIFY(!label.isEmpty());
+    QVERIFY2(plane.contains(label),
+             qPrintable(QStringLiteral("label (%1,%2 %3x%4) outside the plane (%5,%6 %7x%8)")
+                            .arg(label.x()).arg(label.y()).arg(label.width()).arg(label.height())
+                            .arg(plane.x()).arg(plane.y()).arg(plane.width()).arg(plane.height())));
+    // ...and it is drawn there: the critical colour inside the label's box.
+    QVERIFY(test::countColour(shot, inWindow(w.get(), locus, label), ui::criticalColour(), 40) > 10);
+  }
+
   void mainStates() {
     auto w = test::makeWindow(dir_.path());
     QVERIFY(w);

@@ -509,6 +509,13 @@ QList<QRect> RootLocusPlot::panelAreas() const {
   return out;
 }
 
+QRect RootLocusPlot::criticalLabelArea() const {
+  if (!d_->criticalText->visible()) return {};
+  const QPoint tl = d_->criticalText->topLeft->pixelPosition().toPoint();
+  const QPoint br = d_->criticalText->bottomRight->pixelPosition().toPoint();
+  return QRect(d_->plot->mapTo(this, tl), d_->plot->mapTo(this, br));
+}
+
 void RootLocusPlot::replotNow() { d_->plot->replot(QCustomPlot::rpImmediateRefresh); }
 
 }  // namespace rrw::ui

@@ -33,6 +33,9 @@ class RootLocusPlot : public QWidget {
 
   // Each panel's plot area in this widget's coordinates (tests look for curve colours there).
   QList<QRect> panelAreas() const;
+  // Where the "critical V_c" label was last drawn, in this widget's coordinates (empty when
+  // there is no critical speed): tests check that it stays inside the complex plane.
+  QRect criticalLabelArea() const;
   // Draws now instead of on the next pass (the responsiveness benchmark times it).
   void replotNow();
 
