@@ -24,8 +24,12 @@ add_library(rrw_ui STATIC
   plot/time_history_plot.cpp plot/time_history_plot.hpp
   plot/root_locus_plot.cpp plot/root_locus_plot.hpp
   plot/plot_palette.cpp plot/plot_palette.hpp
-  # The 3D view: osg_widget is the one Qt/OSG adapter; the scene files build the OSG graph.
+  # The 3D view: osg_widget is the one Qt/OSG adapter (over a viewer host and two GL surfaces);
+  # the scene files build the OSG graph.
   view3d/osg_widget.cpp view3d/osg_widget.hpp
+  view3d/osg_viewer_host.cpp view3d/osg_viewer_host.hpp
+  view3d/osg_surfaces.cpp view3d/osg_surfaces.hpp
+  view3d/nonlinear_indicators.cpp view3d/nonlinear_indicators.hpp
   view3d/scene_shapes.cpp view3d/scene_shapes.hpp
   view3d/truck_bodies.cpp view3d/truck_bodies.hpp
   view3d/truck_hud.cpp view3d/truck_hud.hpp

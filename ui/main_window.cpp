@@ -33,6 +33,7 @@
 #include "run_panel.hpp"
 #include "run_store.hpp"
 #include "unit_text.hpp"
+#include "view3d/osg_widget.hpp"
 #include "whatif_panel.hpp"
 
 namespace rrw::ui {
@@ -655,7 +656,8 @@ bool MainWindow::saveScreenshot(const QString& path) {
   QApplication::processEvents();
   locusPlot_->replotNow();
   QApplication::processEvents();
-  return grab().save(path);
+  // The 3D view is a native child window, which a plain grab() leaves out.
+  return grabWithOsgViews(*this).save(path);
 }
 
 }  // namespace rrw::ui

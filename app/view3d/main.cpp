@@ -4,6 +4,8 @@
 //   rollerrig-view3d --speed 41 --duration 10         near the linear critical speed
 //   rollerrig-view3d --screenshot view.png --time 0.4 --camera top
 //   rollerrig-view3d --measure-fps 10                 frames per second at 1280x800, printed
+//   rollerrig-view3d --measure-fps 5 --backend widget --scene empty --swap-interval 0
+//                                                     what each part of a frame costs
 //   rollerrig-view3d --live                           follow a run as it is "computed"
 #include <QApplication>
 #include <QCommandLineParser>
@@ -30,11 +32,15 @@ std::optional<rrw::ui::CameraPreset> cameraByName(const QString& n) {
   return std::nullopt;
 }
 
+const char* backendName(rrw::ui::OsgBackend b) {
+  return b == rrw::ui::OsgBackend::Window ? "QOpenGLWindow" : "QOpenGLWidget";
+}
+
 // Counts frames the view draws over `seconds` of wall time, first while playing (one frame per
 // playback tick, as a user sees it), then with a new frame requested as soon as one is done (what
 // the renderer can do), and prints both.
 void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
-  auto* gl = view.osgWidget();
+  rrw::ui::OsgWidget* gl = view.osgWidget();
   struct Phase {
     const char* name;
     bool uncapped;
@@ -51,7 +57,8 @@ void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
     view.play();
     auto conn = std::make_shared<QMetaObject::Connection>();
     if (phases[phase].uncapped)
-      *conn = QObject::connect(gl, &QOpenGLWidget::frameSwapped, gl, [gl] { gl->update(); });
+      *conn = QObject::connect(gl, &rrw::ui::OsgWidget::frameSwapped, gl,
+                               [gl] { gl->requestFrame(); });
     const long long f0 = gl->framesDrawn();
     const std::clock_t cpu0 = std::clock();
     auto clock = std::make_shared<QElapsedTimer>();
@@ -64,11 +71,11 @@ void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
       const double cpuMs = 1e3 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / frames;
       QObject::disconnect(*conn);
       std::printf(
-          "3D view %dx%d px: %s: %.1f frames/s over %.1f s, %.1f ms CPU per frame "
+          "3D view %dx%d px (%s): %s: %.1f frames/s over %.1f s, %.1f ms CPU per frame "
           "(all threads)\n",
           qRound(gl->width() * gl->devicePixelRatioF()),
-          qRound(gl->height() * gl->devicePixelRatioF()), phases[phase].name, frames / elapsed,
-          elapsed, cpuMs);
+          qRound(gl->height() * gl->devicePixelRatioF()), backendName(gl->backend()),
+          phases[phase].name, frames / elapsed, elapsed, cpuMs);
       std::fflush(stdout);
       view.pause();
       (*run)(phase + 1);
@@ -97,9 +104,38 @@ int main(int argc, char** argv) {
   QCommandLineOption fpsOpt("measure-fps", "Measure and print frames per second.", "S");
   QCommandLineOption liveOpt("live", "Feed the run in as if it were being computed.");
   QCommandLineOption sizeOpt("size", "Size of the 3D area, WxH pixels.", "WxH", "1280x800");
+  QCommandLineOption backendOpt(
+      "backend", "GL surface: window (QOpenGLWindow, the default) or widget (QOpenGLWidget).",
+      "NAME");
+  QCommandLineOption sceneOpt(
+      "scene", "What to draw, for pricing a frame: full, no-hud (the truck without the "
+      "overlay) or empty (only the clear).", "WHAT", "full");
+  QCommandLineOption swapOpt("swap-interval", "Buffer swap interval (0: do not wait for vsync).",
+                             "N");
+  QCommandLineOption samplesOpt("samples", "Multisampling samples per pixel (0: none).", "N");
   cli.addOptions({presetOpt, speedOpt, durationOpt, exaggerationOpt, cameraOpt, timeOpt, shotOpt,
-                  fpsOpt, liveOpt, sizeOpt});
+                  fpsOpt, liveOpt, sizeOpt, backendOpt, sceneOpt, swapOpt, samplesOpt});
   cli.process(app);
+
+  // Read by every GL surface created from here on (none exists yet). The profile stays Qt's
+  // default: OSG 3.6 on Debian needs a compatibility context (STACK-NOTES).
+  QSurfaceFormat format = QSurfaceFormat::defaultFormat();
+  if (cli.isSet(swapOpt)) format.setSwapInterval(cli.value(swapOpt).toInt());
+  if (cli.isSet(samplesOpt)) format.setSamples(cli.value(samplesOpt).toInt());
+  QSurfaceFormat::setDefaultFormat(format);
+  if (cli.isSet(backendOpt)) {
+    const QString b = cli.value(backendOpt);
+    if (b != "window" && b != "widget") {
+      std::fprintf(stderr, "rollerrig-view3d: --backend is window or widget\n");
+      return 2;
+    }
+    qputenv("RRW_VIEW3D_BACKEND", b.toUtf8());
+  }
+  const QString scene = cli.value(sceneOpt);
+  if (scene != "full" && scene != "no-hud" && scene != "empty") {
+    std::fprintf(stderr, "rollerrig-view3d: --scene is full, no-hud or empty\n");
+    return 2;
+  }
 
   const auto set = rrw::findPreset(cli.value(presetOpt).toStdString());
   if (!set) {
@@ -132,6 +168,8 @@ int main(int argc, char** argv) {
   view.setParameters(set->values);
   view.setExaggeration(cli.value(exaggerationOpt).toDouble());
   view.osgWidget()->setFixedSize(size[0].toInt(), size[1].toInt());
+  if (scene != "full") view.setHudVisible(false);
+  if (scene == "empty") view.osgWidget()->setSceneData(nullptr);
   view.show();
   view.setCameraPreset(*camera);
 

@@ -27,6 +27,11 @@ function(rrw_gl_test name)
 endfunction()
 
 rrw_gl_test(test_truck_view test_truck_view.cpp)
+# The same tests on the QOpenGLWidget surface (the window container is the default).
+add_test(NAME test_truck_view_widget_backend COMMAND test_truck_view)
+set_tests_properties(test_truck_view_widget_backend PROPERTIES
+                     ENVIRONMENT "${RRW_GL_TEST_ENV};RRW_VIEW3D_BACKEND=widget" TIMEOUT 300 LABELS gl)
+rrw_ui_test(test_nonlinear_indicators test_nonlinear_indicators.cpp)
 rrw_ui_test(test_parameter_editor test_parameter_editor.cpp ui_test_support.hpp)
 rrw_ui_test(test_parameter_files test_parameter_files.cpp ui_test_support.hpp)
 rrw_ui_test(test_autosave test_autosave.cpp ui_test_support.hpp)

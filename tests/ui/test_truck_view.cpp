@@ -1,12 +1,17 @@
 // The 3D view rendered for real (Mesa under Xvfb): bodies where the kinematics puts them, in
 // their own colours, moving when the state moves; playback and time synchronisation.
 #include <QDir>
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QOpenGLWidget>
 #include <QSignalSpy>
+#include <QVBoxLayout>
 #include <QtTest>
 #include <cmath>
 
 #include "rrw/presets.hpp"
 #include "rrw/truck_kinematics.hpp"
+#include "view3d/nonlinear_indicators.hpp"
 #include "view3d/osg_widget.hpp"
 #include "view3d/truck_view.hpp"
 
@@ -15,7 +20,7 @@ namespace {
 using rrw::ui::CameraPreset;
 using rrw::ui::TruckView;
 
-enum class Hue { Yellow, Orange, Blue, LightGrey, Green, Magenta };
+enum class Hue { Yellow, Orange, Blue, LightGrey, Green, Magenta, Cyan };
 
 const char* hueName(Hue h) {
   switch (h) {
@@ -31,6 +36,8 @@ const char* hueName(Hue h) {
       return "green (restraining bar)";
     case Hue::Magenta:
       return "magenta (flange contact)";
+    case Hue::Cyan:
+      return "cyan (force arrow)";
   }
   return "?";
 }
@@ -51,6 +58,8 @@ bool is(Hue h, QColor c) {
       return g > 0.3 && g - r > 0.15 && g - b > 0.05;
     case Hue::Magenta:
       return r > 0.5 && b > 0.4 && r - g > 0.35 && b - g > 0.3;
+    case Hue::Cyan:
+      return g > 0.45 && b > 0.5 && r < 0.3 && g - r > 0.3;
   }
   return false;
 }
@@ -86,10 +95,25 @@ std::shared_ptr<const rrw::TimeHistory> ramp(double duration, int n) {
   return h;
 }
 
+// Pixels of a hue inside a rectangle.
+int count(const QImage& img, const QRect& r, Hue h) {
+  int n = 0;
+  const QRect box = r.intersected(img.rect());
+  for (int y = box.top(); y <= box.bottom(); ++y)
+    for (int x = box.left(); x <= box.right(); ++x) n += is(h, img.pixelColor(x, y)) ? 1 : 0;
+  return n;
+}
+
+// Artifacts of the default (window) backend keep their names; the QOpenGLWidget run's get a
+// prefix, so both sets survive one ctest run.
+QString backendPrefix() {
+  return rrw::ui::OsgWidget::defaultBackend() == rrw::ui::OsgBackend::Widget ? "widget_" : "";
+}
+
 QString artifactPath(const QString& name) {
   const QString dir = qEnvironmentVariable("RRW_TEST_ARTIFACTS", QDir::tempPath());
   QDir().mkpath(dir);
-  return QDir(dir).filePath(name);
+  return QDir(dir).filePath(backendPrefix() + name);
 }
 
 // A world point of a body, given in the body's frame, under a pose.
@@ -109,18 +133,35 @@ class TestTruckView : public QObject {
   static constexpr double kSpeed = 6.05;
   static constexpr double kExaggeration = 10;
 
-  QImage render() {
-    QImage img = view_->renderImage().convertToFormat(QImage::Format_RGB32);
-    const qreal dpr = view_->osgWidget()->devicePixelRatioF();
+  static QImage render(TruckView& v) {
+    QImage img = v.renderImage().convertToFormat(QImage::Format_RGB32);
+    const qreal dpr = v.osgWidget()->devicePixelRatioF();
     // project() speaks logical pixels; compare in those.
-    return dpr == 1.0 ? img : img.scaled(view_->osgWidget()->size());
+    return dpr == 1.0 ? img : img.scaled(v.osgWidget()->size());
+  }
+  QImage render() { return render(*view_); }
+
+  // What the X server shows in the view's place after the next frame is swapped: the real
+  // on-screen path (renderImage() draws an extra frame of its own).
+  static QImage onScreen(TruckView& v) {
+    auto* osg = v.osgWidget();
+    QSignalSpy swapped(osg, &rrw::ui::OsgWidget::frameSwapped);
+    osg->requestFrame();
+    if (!swapped.wait(5000)) return {};
+    QWidget* top = osg->window();
+    const QPoint corner = osg->mapTo(top, QPoint(0, 0));
+    return top->screen()
+        ->grabWindow(top->winId(), corner.x(), corner.y(), osg->width(), osg->height())
+        .toImage()
+        .convertToFormat(QImage::Format_RGB32);
   }
 
-  QPointF at(const QVector3D& world) {
-    const auto p = view_->osgWidget()->project(world);
+  static QPointF at(TruckView& v, const QVector3D& world) {
+    const auto p = v.osgWidget()->project(world);
     if (!p) qFatal("point behind the camera");
     return *p;
   }
+  QPointF at(const QVector3D& world) { return at(*view_, world); }
 
   // Where each body's colour must be seen from above, for the truck in pose `t`.
   struct Probe {
@@ -147,8 +188,12 @@ class TestTruckView : public QObject {
   }
 
   void checkProbes(const QImage& img, const rrw::TruckPoses& t, const char* label) {
+    checkProbes(*view_, img, t, label);
+  }
+  void checkProbes(TruckView& v, const QImage& img, const rrw::TruckPoses& t, const char* label) {
+    QVERIFY2(!img.isNull(), label);
     for (const Probe& pr : probes(t)) {
-      const QPointF px = at(pr.point);
+      const QPointF px = at(v, pr.point);
       const double s = share(img, px, pr.hue);
       QVERIFY2(s >= 0.5,
                qPrintable(QStringLiteral("%1: %2 at (%3, %4) should be %5, is %6 (share %7)")
@@ -365,6 +410,160 @@ class TestTruckView : public QObject {
     view_->show();
     QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
     checkProbes(render(), rrw::truckPoses(p_, rrw::State::Zero()), "back in its own window");
+  }
+
+  void drawsThroughTheChosenSurfaceOntoTheScreen() {
+    auto* osg = view_->osgWidget();
+    QCOMPARE(osg->backend(), rrw::ui::OsgWidget::defaultBackend());
+    // The window backend puts a native child window (a window container) in the layout, the
+    // widget backend a QOpenGLWidget.
+    const bool glWidget = qobject_cast<QOpenGLWidget*>(osg->surfaceWidget()) != nullptr;
+    QCOMPARE(glWidget, osg->backend() == rrw::ui::OsgBackend::Widget);
+
+    view_->setCameraPreset(CameraPreset::Top);
+    view_->setRun(still(rrw::State::Zero()), kSpeed);
+    const QImage centred = onScreen(*view_);
+    QVERIFY2(!centred.isNull(), "no frame was swapped within 5 s");
+    QVERIFY(centred.save(artifactPath("truck_view_screen_centred.png")));
+    checkProbes(centred, rrw::truckPoses(p_, rrw::State::Zero()), "on screen, centred");
+
+    const rrw::State q = state(0.003, 0.004, 0.006);
+    view_->setRun(still(q), kSpeed);
+    const QImage moved = onScreen(*view_);
+    QVERIFY(moved.save(artifactPath("truck_view_screen_displaced.png")));
+    checkProbes(moved, rrw::exaggeratedTruckPoses(p_, q, kExaggeration), "on screen, displaced");
+    int changed = 0;
+    for (int y = 0; y < moved.height(); ++y)
+      for (int x = 0; x < moved.width(); ++x) changed += centred.pixel(x, y) != moved.pixel(x, y);
+    QVERIFY2(changed > moved.width() * moved.height() / 50,
+             qPrintable(QStringLiteral("only %1 pixels changed on screen").arg(changed)));
+
+    // An export draws the frame the screen shows (the window backend draws it again into an FBO
+    // of its own).
+    const QImage grabbed = render();
+    QCOMPARE(grabbed.size(), moved.size());
+    int differ = 0;
+    for (int y = 0; y < moved.height(); ++y)
+      for (int x = 0; x < moved.width(); ++x) differ += grabbed.pixel(x, y) != moved.pixel(x, y);
+    QVERIFY2(differ < moved.width() * moved.height() / 200,
+             qPrintable(QStringLiteral("%1 pixels differ between screen and export").arg(differ)));
+  }
+
+  void nonlinearFlangeContactShowsOnTheTouchingWheelOnly() {
+    view_->setCameraPreset(CameraPreset::Top);
+    const rrw::ui::NonlinearIndicators model(p_, kSpeed);
+    const double edge = model.model().geometry().maxLateral();
+    // The leading wheelset against its +y (left, wheel 1) flange, the trailing one 1 mm short of
+    // its own, the truck moving sideways at 5 cm/s so that creep loads all four wheels.
+    rrw::State q = rrw::State::Zero();
+    const double arm = 0.0005;  // m: half the difference of the wheelsets' lateral positions
+    q[rrw::kYaw] = std::asin(arm / p_.half_wheelbase);
+    q[rrw::kX] = edge - arm;
+    q[rrw::kXDot] = 0.05;
+    const rrw::ui::WheelIndicators expected = model.at(q);
+    QCOMPARE(expected.flange_contact, (rrw::ui::PerWheelFlag{true, false, false, false}));
+    QVERIFY(expected.lateral_force);
+
+    view_->setWheelIndicatorSource(rrw::ui::nonlinearIndicatorSource(p_, kSpeed));
+    view_->setRun(still(q), kSpeed);
+    const QImage img = render();
+    QVERIFY(img.save(artifactPath("truck_view_top_nonlinear_flange.png")));
+    const auto t = rrw::exaggeratedTruckPoses(p_, q, kExaggeration);
+    const double a = p_.half_gauge, Ro = p_.wheel_radius;
+    const char* names[] = {"wheel 1 (leading, +y)", "wheel 2 (leading, -y)",
+                           "wheel 3 (trailing, +y)", "wheel 4 (trailing, -y)"};
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double side = i % 2 == 0 ? 1.0 : -1.0;
+      const QPointF px = at(onBody(t.wheelsets[i / 2], 0, side * (a + 0.004), Ro));
+      const double magenta = share(img, px, Hue::Magenta), blue = share(img, px, Hue::Blue);
+      const QString what = QStringLiteral("%1 at (%2, %3): magenta %4, blue %5")
+                               .arg(names[i])
+                               .arg(px.x())
+                               .arg(px.y())
+                               .arg(magenta)
+                               .arg(blue);
+      if (i == 0)
+        QVERIFY2(magenta >= 0.5, qPrintable(what));
+      else
+        QVERIFY2(blue >= 0.5 && magenta == 0, qPrintable(what));
+    }
+
+    // The force arrows: each wheel's arrow, as long as its force says, beside its wheel. The
+    // arrows lie at contact height, so they are looked for from the front, below the truck.
+    view_->setCameraPreset(CameraPreset::Front);
+    const QImage front = render();
+    QVERIFY(front.save(artifactPath("truck_view_front_nonlinear_flange.png")));
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double f = (*expected.lateral_force)[i];
+      const double length = std::abs(f) * 1e-3;  // TruckView's default scale, 1 mm per newton
+      if (length < 0.02) continue;
+      const double side = i % 2 == 0 ? 1.0 : -1.0, dir = f < 0 ? -1.0 : 1.0;
+      const double tip = side * a - dir * 0.018;
+      const QPointF mid =
+          at(onBody(t.wheelsets[i / 2], 0, tip - dir * 0.5 * length, -Ro + 0.012));
+      const QRect box(mid.toPoint() - QPoint(6, 6), QSize(13, 13));
+      QVERIFY2(count(front, box, Hue::Cyan) > 0,
+               qPrintable(QStringLiteral("no arrow for %1 (%2 N) around (%3, %4)")
+                              .arg(names[i])
+                              .arg(f)
+                              .arg(mid.x())
+                              .arg(mid.y())));
+    }
+    view_->setCameraPreset(CameraPreset::Isometric);
+    QVERIFY(render().save(artifactPath("truck_view_iso_nonlinear_flange.png")));
+
+    // No indicators (a linear run): no contact colour, no arrows anywhere.
+    view_->setWheelIndicatorSource({});
+    view_->setCameraPreset(CameraPreset::Front);
+    const QImage plain = render();
+    QCOMPARE(count(plain, plain.rect(), Hue::Magenta), 0);
+    QCOMPARE(count(plain, plain.rect(), Hue::Cyan), 0);
+    QVERIFY(count(front, front.rect(), Hue::Cyan) > 50);
+  }
+
+  void floatingAndRedockingTheDockKeepsRendering() {
+    QMainWindow main;
+    main.setCentralWidget(new QWidget);
+    auto* dock = new QDockWidget("3D view", &main);
+    auto* view = new TruckView;
+    view->setParameters(p_);
+    view->setExaggeration(kExaggeration);
+    view->osgWidget()->setMinimumSize(700, 480);
+    dock->setWidget(view);
+    main.addDockWidget(Qt::RightDockWidgetArea, dock);
+    main.resize(1100, 720);
+    main.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&main));
+    view->setCameraPreset(CameraPreset::Top);
+    view->setRun(still(rrw::State::Zero()), kSpeed);
+    const auto poses = rrw::truckPoses(p_, rrw::State::Zero());
+    checkProbes(*view, render(*view), poses, "docked");
+    checkProbes(*view, onScreen(*view), poses, "docked, on screen");
+
+    // The main window's screenshot has the view in it (a plain grab leaves a native child
+    // window out).
+    const QImage shot = rrw::ui::grabWithOsgViews(main).convertToFormat(QImage::Format_RGB32);
+    QVERIFY(shot.save(artifactPath("truck_view_in_main_window.png")));
+    const QRect area(view->osgWidget()->mapTo(&main, QPoint(0, 0)), view->osgWidget()->size());
+    checkProbes(*view, shot.copy(area), poses, "in the main window's screenshot");
+
+    dock->setFloating(true);
+    QVERIFY(QTest::qWaitForWindowExposed(dock));
+    QTest::qWait(50);
+    const QImage floating = onScreen(*view);
+    QVERIFY(floating.save(artifactPath("truck_view_floating.png")));
+    checkProbes(*view, floating, poses, "floating, on screen");
+    checkProbes(*view, render(*view), poses, "floating");
+
+    dock->setFloating(false);
+    QVERIFY(QTest::qWaitForWindowExposed(&main));
+    QTest::qWait(50);
+    const rrw::State q = state(0.003, 0.004, 0.006);
+    view->setRun(still(q), kSpeed);
+    const QImage back = onScreen(*view);
+    QVERIFY(back.save(artifactPath("truck_view_redocked.png")));
+    checkProbes(*view, back, rrw::exaggeratedTruckPoses(p_, q, kExaggeration),
+                "re-docked, on screen");
   }
 
   void cleanupTestCase() { view_.reset(); }

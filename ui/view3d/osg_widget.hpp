@@ -1,18 +1,23 @@
-// The one adapter between Qt and OpenSceneGraph: an OSG 3.6 viewer drawing into a QOpenGLWidget.
+// The one adapter between Qt and OpenSceneGraph: an OSG 3.6 viewer drawing into a widget.
 //
-// The viewer uses an embedded graphics window (Qt owns the GL context), runs single-threaded in
-// paintGL, is handed Qt's framebuffer object id before every frame, and is rebuilt when Qt
-// re-creates the context (a dock floated or re-docked). Mouse, wheel and keys go to an orbit
-// manipulator about a vertical axis. OSG types stay out of this header: callers hand over an
-// osg::Node and talk in Qt vectors.
+// The viewer (OsgViewerHost) uses an embedded graphics window (Qt owns the GL context), runs
+// single-threaded, is handed the target framebuffer id before every frame, and is rebuilt when Qt
+// re-creates the context. Mouse, wheel and keys go to an orbit manipulator about a vertical axis.
+// The GL surface underneath is a QOpenGLWindow in a window container by default, or a
+// QOpenGLWidget (osg_surfaces.hpp says why and when). OSG types stay out of this header: callers
+// hand over an osg::Node and talk in Qt vectors.
 #pragma once
 
 #include <QColor>
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QPointF>
 #include <QVector3D>
+#include <QWidget>
 #include <memory>
 #include <optional>
+
+#include "view3d/osg_surfaces.hpp"
+#include "view3d/osg_viewer_host.hpp"
 
 namespace osg {
 class Node;
@@ -20,19 +25,17 @@ class Node;
 
 namespace rrw::ui {
 
-// Where the camera is and what it looks at, in scene coordinates.
-struct CameraPose {
-  QVector3D eye;
-  QVector3D centre;
-  QVector3D up;
-};
-
-class OsgWidget : public QOpenGLWidget {
+class OsgWidget : public QWidget {
   Q_OBJECT
 
  public:
-  explicit OsgWidget(QWidget* parent = nullptr);
+  // No backend: defaultBackend().
+  explicit OsgWidget(QWidget* parent = nullptr, std::optional<OsgBackend> backend = {});
   ~OsgWidget() override;
+
+  // Window, unless the environment says RRW_VIEW3D_BACKEND=widget.
+  static OsgBackend defaultBackend();
+  OsgBackend backend() const;
 
   // The graph to draw; the widget keeps a reference. The same node survives context re-creation.
   void setSceneData(osg::Node* scene);
@@ -48,37 +51,36 @@ class OsgWidget : public QOpenGLWidget {
   // switch it off.
   void setHeadlight(bool on);
 
+  // Schedules a new frame (several requests before it is drawn give one frame).
+  void requestFrame();
+  // Draws a frame now and returns it at the device-pixel size; null before the surface has a GL
+  // context (it gets one when first shown).
+  QImage grabImage();
+
   // Where a scene point lands in the widget, in logical pixels from the top left (as QWidget and
-  // QImage::scaled to size() use); nothing if it is behind the camera or no frame was set up yet.
+  // QImage::scaled to size() use); nothing if it is behind the camera.
   std::optional<QPointF> project(const QVector3D& point) const;
 
-  // Frames drawn since construction (paintGL calls that reached the viewer).
+  // Frames drawn since construction (on screen and for grabs).
   long long framesDrawn() const;
+  // The widget the GL surface lives in (the window container, or the QOpenGLWidget).
+  QWidget* surfaceWidget() const;
 
  signals:
   // The drawable size changed, in device pixels (overlays sized in pixels follow it).
   void viewportResized(int width, int height);
   // The user moved the camera with mouse, wheel or keys.
   void cameraMovedByUser();
-
- protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
-
-  void mousePressEvent(QMouseEvent* e) override;
-  void mouseReleaseEvent(QMouseEvent* e) override;
-  void mouseMoveEvent(QMouseEvent* e) override;
-  void mouseDoubleClickEvent(QMouseEvent* e) override;
-  void wheelEvent(QWheelEvent* e) override;
-  void keyPressEvent(QKeyEvent* e) override;
-  void keyReleaseEvent(QKeyEvent* e) override;
+  // A frame reached the screen (after the buffer swap).
+  void frameSwapped();
 
  private:
-  void releaseViewer();
-
   struct Impl;
   std::unique_ptr<Impl> d_;
 };
+
+// `widget` grabbed as QWidget::grab does, with every visible OsgWidget inside it drawn in: a
+// native child window (the default backend) is not part of a widget grab.
+QImage grabWithOsgViews(QWidget& widget);
 
 }  // namespace rrw::ui

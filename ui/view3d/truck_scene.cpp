@@ -255,6 +255,8 @@ void TruckScene::setLateralForces(const std::optional<PerWheel>& forces, double 
 
 void TruckScene::setHudStatus(const HudStatus& status) { d_->hud.setStatus(status); }
 
+void TruckScene::setHudVisible(bool visible) { d_->hud.camera()->setNodeMask(visible ? ~0u : 0u); }
+
 void TruckScene::resizeHud(int width, int height, double scale) {
   d_->hud.resize(width, height, scale);
 }

@@ -64,6 +64,8 @@ class TruckScene {
   void setLateralForces(const std::optional<PerWheel>& forces, double metresPerNewton);
 
   void setHudStatus(const HudStatus& status);
+  // Shows or hides the overlay (the frame-rate measurement prices it; see rollerrig-view3d).
+  void setHudVisible(bool visible);
   // The overlay works in device pixels; `scale` is the device-pixel ratio.
   void resizeHud(int width, int height, double scale);
 

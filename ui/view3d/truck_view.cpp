@@ -273,7 +273,7 @@ void TruckView::resetCamera() {
   d_->osg->setHomePose(d_->osg->cameraPose());
 }
 
-QImage TruckView::renderImage() { return d_->osg->grabFramebuffer(); }
+QImage TruckView::renderImage() { return d_->osg->grabImage(); }
 
 bool TruckView::exportImage(const QString& file) { return renderImage().save(file, "PNG"); }
 
@@ -299,6 +299,11 @@ int TruckView::exportSequence(const QString& directory, double framesPerSecond) 
 }
 
 OsgWidget* TruckView::osgWidget() const { return d_->osg; }
+
+void TruckView::setHudVisible(bool visible) {
+  d_->scene->setHudVisible(visible);
+  d_->osg->requestFrame();
+}
 
 void TruckView::setTime(double t) { applyTime(t, false); }
 
@@ -389,7 +394,7 @@ void TruckView::refresh() {
     d_->scene->setHudStatus(s);
     d_->sinceHud.start();
   }
-  d_->osg->update();
+  d_->osg->requestFrame();
 }
 
 void TruckView::updateControls() {

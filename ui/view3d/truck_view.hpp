@@ -85,6 +85,8 @@ class TruckView : public QWidget {
   int exportSequence(const QString& directory, double framesPerSecond);
 
   OsgWidget* osgWidget() const;
+  // The on-screen overlay (title, status, legend); on by default.
+  void setHudVisible(bool visible);
 
  public slots:
   // Moves to time t (clamped to the run); emits timeChanged only if the time changed.

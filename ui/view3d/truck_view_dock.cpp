@@ -4,6 +4,7 @@
 #include "parameter_document.hpp"
 #include "run_store.hpp"
 #include "truck_view.hpp"
+#include "view3d/nonlinear_indicators.hpp"
 
 namespace rrw::ui {
 namespace {
@@ -11,6 +12,14 @@ namespace {
 double runSpeed(const RunStore& store, int id) {
   const RunRecord* r = store.find(id);
   return r ? r->request.speed : 0.0;
+}
+
+// Nonlinear runs colour the wheels in flange contact and draw the wheels' lateral forces, from the
+// run's own parameter set and model; linear runs show none (nonlinear_indicators.hpp says why).
+WheelIndicatorSource indicatorsFor(const RunStore& store, int id) {
+  const RunRecord* r = store.find(id);
+  if (!r || r->request.model != ModelKind::Nonlinear) return {};
+  return nonlinearIndicatorSource(r->request.parameters.values, r->request.speed);
 }
 
 }  // namespace
@@ -26,6 +35,8 @@ TruckView* attachTruckView(MainWindow& window) {
   // Showing a run: its whole snapshot once, then only the new chunks (appendLive), so a long
   // streaming run is never copied again per chunk.
   QObject::connect(&window, &MainWindow::currentRunChanged, view, [view, &window](int id) {
+    // The model is built once per run shown, here; each frame only evaluates it.
+    view->setWheelIndicatorSource(indicatorsFor(window.runStore(), id));
     view->setRun(id ? window.runSnapshot(id) : nullptr, runSpeed(window.runStore(), id));
   });
   QObject::connect(&window.runStore(), &RunStore::samplesAppended, view,

@@ -1,0 +1,269 @@
+#include "osg_surfaces.hpp"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLWidget>
+#include <QOpenGLWindow>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+#include <QWidget>
+
+#include "osg_viewer_host.hpp"
+
+namespace rrw::ui {
+namespace {
+
+constexpr QSize kMinimumSize(160, 120);
+
+int devicePixels(int logical, double dpr) { return std::max(1, qRound(logical * dpr)); }
+
+// The input handling both surfaces share: events to the host, a frame when one reached it.
+template <class Surface>
+struct Input {
+  OsgViewerHost& host;
+  const SurfaceHooks& hooks;
+  Surface& surface;
+
+  void press(QMouseEvent* e) {
+    if (host.mousePress(*e, surface.devicePixelRatio())) surface.requestFrame();
+  }
+  void release(QMouseEvent* e) {
+    if (host.mouseRelease(*e, surface.devicePixelRatio())) surface.requestFrame();
+  }
+  void move(QMouseEvent* e) {
+    bool moved = false;
+    if (!host.mouseMove(*e, surface.devicePixelRatio(), moved)) return;
+    surface.requestFrame();
+    if (moved && hooks.cameraMovedByUser) hooks.cameraMovedByUser();
+  }
+  void doubleClick(QMouseEvent* e) {
+    host.home();
+    surface.requestFrame();
+    e->accept();
+    if (hooks.cameraMovedByUser) hooks.cameraMovedByUser();
+  }
+  void wheel(QWheelEvent* e) {
+    if (!host.wheel(*e)) return;
+    surface.requestFrame();
+    if (hooks.cameraMovedByUser) hooks.cameraMovedByUser();
+  }
+  bool keyPress(QKeyEvent* e) {
+    if (!host.keyPress(*e)) return false;
+    surface.requestFrame();
+    if (hooks.cameraMovedByUser) hooks.cameraMovedByUser();
+    return true;
+  }
+  bool keyRelease(QKeyEvent* e) {
+    if (!host.keyRelease(*e)) return false;
+    surface.requestFrame();
+    return true;
+  }
+};
+
+// ---- Widget: QOpenGLWidget, drawn into Qt's FBO and composited by Qt. ----
+
+class GlWidget final : public QOpenGLWidget {
+ public:
+  GlWidget(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
+      : QOpenGLWidget(parent), host_(host), hooks_(std::move(hooks)) {
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(kMinimumSize);
+    connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
+      if (hooks_.frameSwapped) hooks_.frameSwapped();
+    });
+  }
+  ~GlWidget() override {
+    release();
+    disconnect(contextGone_);
+  }
+
+  void requestFrame() { update(); }
+  double devicePixelRatio() const { return devicePixelRatioF(); }
+
+ protected:
+  void initializeGL() override {
+    // A floated dock gives a new context and calls this again: start from a clean viewer.
+    release();
+    disconnect(contextGone_);
+    contextGone_ = connect(
+        context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { release(); },
+        Qt::DirectConnection);
+    host_.createViewer(devicePixels(width(), devicePixelRatioF()),
+                       devicePixels(height(), devicePixelRatioF()));
+    if (hooks_.resized) hooks_.resized(host_.pixelWidth(), host_.pixelHeight());
+  }
+  void resizeGL(int, int) override {
+    host_.resize(devicePixels(width(), devicePixelRatioF()),
+                 devicePixels(height(), devicePixelRatioF()));
+    if (hooks_.resized) hooks_.resized(host_.pixelWidth(), host_.pixelHeight());
+  }
+  // Qt re-creates its framebuffer object on every resize: hand the current one over each frame.
+  void paintGL() override { host_.frame(defaultFramebufferObject()); }
+
+  void mousePressEvent(QMouseEvent* e) override { input().press(e); }
+  void mouseReleaseEvent(QMouseEvent* e) override { input().release(e); }
+  void mouseMoveEvent(QMouseEvent* e) override { input().move(e); }
+  void mouseDoubleClickEvent(QMouseEvent* e) override { input().doubleClick(e); }
+  void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
+  void keyPressEvent(QKeyEvent* e) override {
+    if (!input().keyPress(e)) QOpenGLWidget::keyPressEvent(e);
+  }
+  void keyReleaseEvent(QKeyEvent* e) override {
+    if (!input().keyRelease(e)) QOpenGLWidget::keyReleaseEvent(e);
+  }
+
+ private:
+  Input<GlWidget> input() { return {host_, hooks_, *this}; }
+  // The viewer releases the scene's GL objects: that needs this widget's context current, and
+  // must happen before Qt destroys it.
+  void release() {
+    if (!host_.hasViewer()) return;
+    makeCurrent();
+    host_.releaseViewer();
+    doneCurrent();
+  }
+
+  OsgViewerHost& host_;
+  SurfaceHooks hooks_;
+  QMetaObject::Connection contextGone_;
+};
+
+class WidgetSurface final : public OsgSurface {
+ public:
+  WidgetSurface(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
+      : gl_(new GlWidget(host, std::move(hooks), parent)) {}
+  ~WidgetSurface() override { delete gl_; }
+
+  QWidget* widget() override { return gl_; }
+  void requestFrame() override { gl_->requestFrame(); }
+  // Renders one extra frame into Qt's FBO and reads it back.
+  QImage grabFrame() override { return gl_->grabFramebuffer(); }
+  double devicePixelRatio() const override { return gl_->devicePixelRatioF(); }
+
+ private:
+  GlWidget* gl_;
+};
+
+// ---- Window: QOpenGLWindow in a window container, drawn straight to its window. ----
+
+class GlWindow final : public QOpenGLWindow {
+ public:
+  GlWindow(OsgViewerHost& host, SurfaceHooks hooks)
+      : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate), host_(host), hooks_(std::move(hooks)) {
+    // A window's own framebuffer has only the buffers its format asks for, and Qt's default asks
+    // for no depth buffer (a QOpenGLWidget's FBO always has one): without it every face drawn
+    // later wins, undersides over tops.
+    QSurfaceFormat f = QSurfaceFormat::defaultFormat();
+    if (f.depthBufferSize() < 24) f.setDepthBufferSize(24);
+    if (f.stencilBufferSize() < 8) f.setStencilBufferSize(8);
+    setFormat(f);
+    connect(this, &QOpenGLWindow::frameSwapped, this, [this] {
+      if (hooks_.frameSwapped) hooks_.frameSwapped();
+    });
+  }
+  ~GlWindow() override {
+    release();
+    disconnect(contextGone_);
+  }
+
+  void requestFrame() { update(); }
+  double devicePixelRatio() const { return QOpenGLWindow::devicePixelRatio(); }
+
+  QImage grabFrame() {
+    // Not QOpenGLWindow::grabFramebuffer: it reads the back buffer, which is undefined after a
+    // swap and not owned by us where the window is covered. A frame drawn into an FBO of our own
+    // is exact whatever the window's state.
+    if (!isValid() || !host_.hasViewer()) return {};
+    makeCurrent();
+    QOpenGLFramebufferObject fbo(host_.pixelWidth(), host_.pixelHeight(),
+                                 QOpenGLFramebufferObject::CombinedDepthStencil);
+    host_.frame(fbo.handle());
+    QImage img = fbo.toImage().convertToFormat(QImage::Format_RGB32);
+    QOpenGLFramebufferObject::bindDefault();
+    doneCurrent();
+    return img;
+  }
+
+ protected:
+  // Called once per context; QOpenGLWindow keeps its context when the window is re-parented
+  // (a floated dock), so this normally runs once.
+  void initializeGL() override {
+    release();
+    disconnect(contextGone_);
+    contextGone_ = connect(
+        context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { release(); },
+        Qt::DirectConnection);
+    host_.createViewer(devicePixels(width(), devicePixelRatio()),
+                       devicePixels(height(), devicePixelRatio()));
+    if (hooks_.resized) hooks_.resized(host_.pixelWidth(), host_.pixelHeight());
+  }
+  void resizeGL(int, int) override {
+    host_.resize(devicePixels(width(), devicePixelRatio()),
+                 devicePixels(height(), devicePixelRatio()));
+    if (hooks_.resized) hooks_.resized(host_.pixelWidth(), host_.pixelHeight());
+  }
+  void paintGL() override { host_.frame(defaultFramebufferObject()); }
+
+  void mousePressEvent(QMouseEvent* e) override { input().press(e); }
+  void mouseReleaseEvent(QMouseEvent* e) override { input().release(e); }
+  void mouseMoveEvent(QMouseEvent* e) override { input().move(e); }
+  void mouseDoubleClickEvent(QMouseEvent* e) override { input().doubleClick(e); }
+  void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
+  void keyPressEvent(QKeyEvent* e) override {
+    if (!input().keyPress(e)) QOpenGLWindow::keyPressEvent(e);
+  }
+  void keyReleaseEvent(QKeyEvent* e) override {
+    if (!input().keyRelease(e)) QOpenGLWindow::keyReleaseEvent(e);
+  }
+
+ private:
+  Input<GlWindow> input() { return {host_, hooks_, *this}; }
+  void release() {
+    if (!host_.hasViewer() || !isValid()) return;
+    makeCurrent();
+    host_.releaseViewer();
+    doneCurrent();
+  }
+
+  OsgViewerHost& host_;
+  SurfaceHooks hooks_;
+  QMetaObject::Connection contextGone_;
+};
+
+class WindowSurface final : public OsgSurface {
+ public:
+  WindowSurface(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
+      : window_(new GlWindow(host, std::move(hooks))),
+        container_(QWidget::createWindowContainer(window_, parent)) {
+    container_->setFocusPolicy(Qt::StrongFocus);
+    container_->setMinimumSize(kMinimumSize);
+  }
+  // The container owns the window; deleting it closes the window, which releases the viewer.
+  ~WindowSurface() override { delete container_; }
+
+  QWidget* widget() override { return container_; }
+  void requestFrame() override { window_->requestFrame(); }
+  QImage grabFrame() override { return window_->grabFrame(); }
+  double devicePixelRatio() const override { return window_->devicePixelRatio(); }
+
+ private:
+  GlWindow* window_;
+  QWidget* container_;
+};
+
+}  // namespace
+
+std::unique_ptr<OsgSurface> makeOsgSurface(OsgBackend backend, OsgViewerHost& host,
+                                           SurfaceHooks hooks, QWidget* parent) {
+  switch (backend) {
+    case OsgBackend::Widget:
+      return std::make_unique<WidgetSurface>(host, std::move(hooks), parent);
+    case OsgBackend::Window:
+      break;
+  }
+  return std::make_unique<WindowSurface>(host, std::move(hooks), parent);
+}
+
+}  // namespace rrw::ui

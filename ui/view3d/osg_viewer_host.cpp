@@ -1,0 +1,237 @@
+#include "osg_viewer_host.hpp"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QWheelEvent>
+#include <algorithm>
+#include <osg/Camera>
+#include <osg/Node>
+#include <osgGA/EventQueue>
+#include <osgGA/OrbitManipulator>
+#include <osgViewer/GraphicsWindow>
+#include <osgViewer/Viewer>
+
+namespace rrw::ui {
+namespace {
+
+constexpr double kFieldOfViewDeg = 30.0;
+// Clip planes are recomputed from the scene's bounds every frame (osg's default near/far mode);
+// these only seed the first frame.
+constexpr double kNear = 0.01, kFar = 100.0;
+
+osg::Vec3d toOsg(const QVector3D& v) { return {v.x(), v.y(), v.z()}; }
+QVector3D toQt(const osg::Vec3d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+
+int osgButton(Qt::MouseButton b) {
+  switch (b) {
+    case Qt::LeftButton:
+      return 1;
+    case Qt::MiddleButton:
+      return 2;
+    case Qt::RightButton:
+      return 3;
+    default:
+      return 0;
+  }
+}
+
+// The manipulator only binds a few keys (space: home); printable keys are enough to forward.
+int osgKey(const QKeyEvent& e) {
+  if (e.key() == Qt::Key_Space) return osgGA::GUIEventAdapter::KEY_Space;
+  const QString text = e.text();
+  if (text.size() == 1 && text[0].unicode() < 128) return text[0].unicode();
+  return 0;
+}
+
+}  // namespace
+
+struct OsgViewerHost::Impl {
+  osg::ref_ptr<osgViewer::Viewer> viewer;
+  osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window;
+  osg::ref_ptr<osgGA::OrbitManipulator> manipulator = new osgGA::OrbitManipulator;
+  osg::ref_ptr<osg::Node> scene;
+  osg::Vec4 clear{0.86f, 0.89f, 0.93f, 1.0f};
+  int pixelWidth = 1, pixelHeight = 1;
+  long long frames = 0;
+  bool headlight = true;
+
+  osgGA::EventQueue* events() const { return window ? window->getEventQueue() : nullptr; }
+
+  void applyViewport() {
+    osg::Camera* camera = viewer->getCamera();
+    camera->setViewport(0, 0, pixelWidth, pixelHeight);
+    camera->setProjectionMatrixAsPerspective(
+        kFieldOfViewDeg, static_cast<double>(pixelWidth) / pixelHeight, kNear, kFar);
+  }
+};
+
+OsgViewerHost::OsgViewerHost() : d_(std::make_unique<Impl>()) {
+  d_->manipulator->setAllowThrow(false);  // a thrown camera would need frames nobody asked for
+  d_->manipulator->setVerticalAxisFixed(true);
+}
+
+OsgViewerHost::~OsgViewerHost() = default;
+
+void OsgViewerHost::createViewer(int w, int h) {
+  d_->viewer = nullptr;
+  d_->window = nullptr;
+  d_->pixelWidth = std::max(1, w);
+  d_->pixelHeight = std::max(1, h);
+  d_->window = new osgViewer::GraphicsWindowEmbedded(0, 0, d_->pixelWidth, d_->pixelHeight);
+  d_->window->getEventQueue()->getCurrentEventState()->setMouseYOrientation(
+      osgGA::GUIEventAdapter::Y_INCREASING_DOWNWARDS);
+
+  d_->viewer = new osgViewer::Viewer;
+  d_->viewer->setThreadingModel(osgViewer::ViewerBase::SingleThreaded);
+  d_->viewer->setKeyEventSetsDone(0);
+  d_->viewer->setQuitEventSetsDone(false);
+  osg::Camera* camera = d_->viewer->getCamera();
+  camera->setGraphicsContext(d_->window.get());
+  d_->applyViewport();
+  camera->setClearColor(d_->clear);
+  d_->viewer->setLightingMode(d_->headlight ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
+  // Handing the viewer its scene sends the manipulator home; a re-created context must keep the
+  // view the user had.
+  const CameraPose keep = cameraPose();
+  d_->viewer->setCameraManipulator(d_->manipulator.get(), false);
+  d_->viewer->setSceneData(d_->scene.get());
+  d_->viewer->realize();
+  setCameraPose(keep);
+}
+
+void OsgViewerHost::releaseViewer() {
+  d_->viewer = nullptr;
+  d_->window = nullptr;
+}
+
+bool OsgViewerHost::hasViewer() const { return d_->viewer != nullptr; }
+
+void OsgViewerHost::resize(int w, int h) {
+  d_->pixelWidth = std::max(1, w);
+  d_->pixelHeight = std::max(1, h);
+  if (!d_->window) return;
+  d_->window->resized(0, 0, d_->pixelWidth, d_->pixelHeight);
+  d_->window->getEventQueue()->windowResize(0, 0, d_->pixelWidth, d_->pixelHeight);
+  d_->applyViewport();
+}
+
+int OsgViewerHost::pixelWidth() const { return d_->pixelWidth; }
+int OsgViewerHost::pixelHeight() const { return d_->pixelHeight; }
+
+void OsgViewerHost::frame(unsigned fbo) {
+  if (!d_->viewer) return;
+  // Render-to-texture and OSG's own FBO handling rebind this id after use; Qt may have
+  // re-created its framebuffer object since the last frame (every resize of a QOpenGLWidget does).
+  d_->window->setDefaultFboId(fbo);
+  d_->viewer->frame();
+  ++d_->frames;
+  QOpenGLFunctions* gl = QOpenGLContext::currentContext()->functions();
+  gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  gl->glClearColor(0, 0, 0, 1);
+  gl->glClear(GL_COLOR_BUFFER_BIT);
+  gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+long long OsgViewerHost::framesDrawn() const { return d_->frames; }
+
+void OsgViewerHost::setSceneData(osg::Node* scene) {
+  d_->scene = scene;
+  if (d_->viewer) {
+    const CameraPose keep = cameraPose();
+    d_->viewer->setSceneData(scene);
+    setCameraPose(keep);
+  }
+}
+
+void OsgViewerHost::setHomePose(const CameraPose& pose) {
+  d_->manipulator->setHomePosition(toOsg(pose.eye), toOsg(pose.centre), toOsg(pose.up));
+}
+
+void OsgViewerHost::home() { d_->manipulator->home(0.0); }
+
+void OsgViewerHost::setCameraPose(const CameraPose& pose) {
+  d_->manipulator->setTransformation(toOsg(pose.eye), toOsg(pose.centre), toOsg(pose.up));
+}
+
+CameraPose OsgViewerHost::cameraPose() const {
+  osg::Vec3d eye, centre, up;
+  d_->manipulator->getTransformation(eye, centre, up);
+  return {toQt(eye), toQt(centre), toQt(up)};
+}
+
+void OsgViewerHost::setClearColour(const QColor& c) {
+  d_->clear = osg::Vec4(static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
+                        static_cast<float>(c.blueF()), 1.0f);
+  if (d_->viewer) d_->viewer->getCamera()->setClearColor(d_->clear);
+}
+
+void OsgViewerHost::setHeadlight(bool on) {
+  d_->headlight = on;
+  if (d_->viewer) d_->viewer->setLightingMode(on ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
+}
+
+std::optional<QPointF> OsgViewerHost::project(const QVector3D& point, QSizeF logical) const {
+  const double aspect = static_cast<double>(d_->pixelWidth) / d_->pixelHeight;
+  osg::Matrixd projection;
+  projection.makePerspective(kFieldOfViewDeg, aspect, kNear, kFar);
+  const osg::Vec4d clip =
+      osg::Vec4d(toOsg(point), 1.0) * d_->manipulator->getInverseMatrix() * projection;
+  if (clip.w() <= 0) return std::nullopt;
+  const double nx = clip.x() / clip.w(), ny = clip.y() / clip.w();
+  return QPointF((nx + 1) / 2 * logical.width(), (1 - ny) / 2 * logical.height());
+}
+
+bool OsgViewerHost::mousePress(const QMouseEvent& e, double dpr) {
+  auto* q = d_->events();
+  if (!q) return false;
+  q->mouseButtonPress(static_cast<float>(e.position().x() * dpr),
+                      static_cast<float>(e.position().y() * dpr), osgButton(e.button()));
+  return true;
+}
+
+bool OsgViewerHost::mouseRelease(const QMouseEvent& e, double dpr) {
+  auto* q = d_->events();
+  if (!q) return false;
+  q->mouseButtonRelease(static_cast<float>(e.position().x() * dpr),
+                        static_cast<float>(e.position().y() * dpr), osgButton(e.button()));
+  return true;
+}
+
+bool OsgViewerHost::mouseMove(const QMouseEvent& e, double dpr, bool& movedCamera) {
+  auto* q = d_->events();
+  if (!q) return false;
+  q->mouseMotion(static_cast<float>(e.position().x() * dpr),
+                 static_cast<float>(e.position().y() * dpr));
+  movedCamera = e.buttons() != Qt::NoButton;
+  return true;
+}
+
+bool OsgViewerHost::wheel(const QWheelEvent& e) {
+  auto* q = d_->events();
+  const int dy = e.angleDelta().y();
+  if (!q || dy == 0) return false;
+  q->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP : osgGA::GUIEventAdapter::SCROLL_DOWN);
+  return true;
+}
+
+bool OsgViewerHost::keyPress(const QKeyEvent& e) {
+  const int key = osgKey(e);
+  auto* q = d_->events();
+  if (key == 0 || !q) return false;
+  q->keyPress(key);
+  return true;
+}
+
+bool OsgViewerHost::keyRelease(const QKeyEvent& e) {
+  const int key = osgKey(e);
+  auto* q = d_->events();
+  if (key == 0 || !q) return false;
+  q->keyRelease(key);
+  return true;
+}
+
+}  // namespace rrw::ui
