@@ -204,7 +204,10 @@ class GlWindow final : public QOpenGLWindow {
                  devicePixels(height(), devicePixelRatio()));
     if (hooks_.resized) hooks_.resized(host_.pixelWidth(), host_.pixelHeight());
   }
-  void paintGL() override { host_.frame(defaultFramebufferObject()); }
+  // The window's own buffer: its alpha matters only if it has one (a translucent visual).
+  void paintGL() override {
+    host_.frame(defaultFramebufferObject(), format().alphaBufferSize() > 0);
+  }
 
   void mousePressEvent(QMouseEvent* e) override { input().press(e); }
   void mouseReleaseEvent(QMouseEvent* e) override { input().release(e); }

@@ -122,13 +122,14 @@ void OsgViewerHost::resize(int w, int h) {
 int OsgViewerHost::pixelWidth() const { return d_->pixelWidth; }
 int OsgViewerHost::pixelHeight() const { return d_->pixelHeight; }
 
-void OsgViewerHost::frame(unsigned fbo) {
+void OsgViewerHost::frame(unsigned fbo, bool opaqueAlpha) {
   if (!d_->viewer) return;
   // Render-to-texture and OSG's own FBO handling rebind this id after use; Qt may have
   // re-created its framebuffer object since the last frame (every resize of a QOpenGLWidget does).
   d_->window->setDefaultFboId(fbo);
   d_->viewer->frame();
   ++d_->frames;
+  if (!opaqueAlpha) return;
   QOpenGLFunctions* gl = QOpenGLContext::currentContext()->functions();
   gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
   gl->glClearColor(0, 0, 0, 1);

@@ -51,9 +51,11 @@ class OsgViewerHost {
   int pixelWidth() const;
   int pixelHeight() const;
 
-  // Context current: draws one frame into framebuffer `fbo` (0: the window's own), then sets
-  // alpha to 1 (text blending leaves it below 1, which grabs and compositors show as fringes).
-  void frame(unsigned fbo);
+  // Context current: draws one frame into framebuffer `fbo` (0: the window's own). With
+  // `opaqueAlpha` it then sets alpha to 1 (text blending leaves it below 1, which grabs and
+  // compositors show as fringes); a target without alpha does not need it, and under llvmpipe the
+  // masked clear is a pass over every pixel.
+  void frame(unsigned fbo, bool opaqueAlpha = true);
   long long framesDrawn() const;
 
   void setSceneData(osg::Node* scene);
