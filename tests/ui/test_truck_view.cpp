@@ -9,9 +9,12 @@
 #include <QtTest>
 #include <cmath>
 
+#include "main_window.hpp"
 #include "rrw/presets.hpp"
 #include "rrw/truck_kinematics.hpp"
+#include "run_store.hpp"
 #include "view3d/nonlinear_indicators.hpp"
+#include "view3d/truck_view_dock.hpp"
 #include "view3d/osg_widget.hpp"
 #include "view3d/truck_view.hpp"
 
@@ -564,6 +567,49 @@ class TestTruckView : public QObject {
     QVERIFY(back.save(artifactPath("truck_view_redocked.png")));
     checkProbes(*view, back, rrw::exaggeratedTruckPoses(p_, q, kExaggeration),
                 "re-docked, on screen");
+  }
+
+  void theWorkbenchShowsFlangeContactForNonlinearRunsOnly() {
+    rrw::ui::MainWindow::Options options;
+    options.restoreSettings = false;
+    options.autosaveDirectory = QDir(QDir::tempPath()).filePath("rrw_test_truck_view_autosave");
+    rrw::ui::MainWindow window(rrw::thesisParameterSet(), options);
+    TruckView* view = rrw::ui::attachTruckView(window);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    if (auto* dock = qobject_cast<QDockWidget*>(view->parentWidget())) dock->raise();
+    QTRY_VERIFY(view->isVisible());
+    view->setExaggeration(kExaggeration);
+    view->setCameraPreset(CameraPreset::Top);
+
+    // A run whose only sample has the leading wheelset against its +y flange (wheel 1).
+    const rrw::ui::NonlinearIndicators model(p_, kSpeed);
+    const double arm = 0.0005;
+    rrw::State q = rrw::State::Zero();
+    q[rrw::kYaw] = std::asin(arm / p_.half_wheelbase);
+    q[rrw::kX] = model.model().geometry().maxLateral() - arm;
+    const auto t = rrw::exaggeratedTruckPoses(p_, q, kExaggeration);
+    const double a = p_.half_gauge, Ro = p_.wheel_radius;
+    for (const auto kind : {rrw::ui::ModelKind::Nonlinear, rrw::ui::ModelKind::Linear}) {
+      rrw::ui::RunRequest r;
+      r.model = kind;
+      r.parameters = rrw::thesisParameterSet();
+      r.speed = kSpeed;
+      const int id = window.runStore().add(r);
+      window.runStore().append(id, rrw::TimeHistory{{0.0, q}});
+      emit window.currentRunChanged(id);
+      const QImage img = render(*view);
+      const bool nonlinear = kind == rrw::ui::ModelKind::Nonlinear;
+      QVERIFY(img.save(artifactPath(nonlinear ? "truck_view_workbench_nonlinear.png"
+                                              : "truck_view_workbench_linear.png")));
+      const QPointF wheel1 = at(*view, onBody(t.wheelsets[0], 0, a + 0.004, Ro));
+      const QPointF wheel2 = at(*view, onBody(t.wheelsets[0], 0, -a - 0.004, Ro));
+      QVERIFY2(share(img, wheel1, Hue::Magenta) >= (nonlinear ? 0.5 : 0.0) &&
+                   share(img, wheel1, Hue::Blue) >= (nonlinear ? 0.0 : 0.5),
+               nonlinear ? "wheel 1 of the nonlinear run is not in the flange colour"
+                         : "wheel 1 of the linear run is not in the wheel colour");
+      QVERIFY(share(img, wheel2, Hue::Blue) >= 0.5);
+    }
   }
 
   void cleanupTestCase() { view_.reset(); }
