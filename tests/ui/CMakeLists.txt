@@ -31,6 +31,9 @@ rrw_gl_test(test_truck_view test_truck_view.cpp)
 add_test(NAME test_truck_view_widget_backend COMMAND test_truck_view)
 set_tests_properties(test_truck_view_widget_backend PROPERTIES
                      ENVIRONMENT "${RRW_GL_TEST_ENV};RRW_VIEW3D_BACKEND=widget" TIMEOUT 300 LABELS gl)
+# They read back what the X server shows, so two of them must not share the screen at once.
+set_tests_properties(test_truck_view test_truck_view_widget_backend PROPERTIES
+                     RESOURCE_LOCK x_screen)
 rrw_ui_test(test_nonlinear_indicators test_nonlinear_indicators.cpp)
 rrw_ui_test(test_parameter_editor test_parameter_editor.cpp ui_test_support.hpp)
 rrw_ui_test(test_parameter_files test_parameter_files.cpp ui_test_support.hpp)
