@@ -381,7 +381,15 @@ void MainWindow::connectParts() {
             const QString name = r ? r->request.name : tr("Run %1").arg(id);
             switch (outcome) {
               case RunOutcome::Completed:
-                statusBar()->showMessage(tr("%1 done (%2 samples)").arg(name).arg(r ? r->sampleCount : 0), 5000);
+                // A note (a derailment, the first flange contact) stays up: it is the result.
+                if (message.isEmpty())
+                  statusBar()->showMessage(
+                      tr("%1 done (%2 samples)").arg(name).arg(r ? r->sampleCount : 0), 5000);
+                else
+                  statusBar()->showMessage(tr("%1 done (%2 samples): %3")
+                                               .arg(name)
+                                               .arg(r ? r->sampleCount : 0)
+                                               .arg(message));
                 break;
               case RunOutcome::Cancelled:
                 statusBar()->showMessage(tr("%1 cancelled").arg(name), 5000);

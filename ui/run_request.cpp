@@ -3,6 +3,7 @@
 #include <QObject>
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 namespace rrw::ui {
 
@@ -38,6 +39,21 @@ void validateNonlinear(const RunRequest& r) {
   if (!std::isfinite(r.step) || r.step <= 0)
     throw InputError("step must be a finite number of seconds greater than zero");
   if (!r.initial.allFinite()) throw InputError("initial state must be finite");
+}
+// What a user needs to know of how a nonlinear run ended, in one line; empty when nothing
+// happened beyond reaching the duration.
+std::string nonlinearEndNote(const NonlinearRunResult& res) {
+  char first[96] = "";
+  if (res.first_flange_contact)
+    std::snprintf(first, sizeof first, "first flange contact at t = %.3f s (%d onsets)",
+                  *res.first_flange_contact, res.flange_contact_onsets);
+  switch (res.status) {
+    case rrw::RunStatus::FlangeClimbDerailment:
+      return "flange climb / derailment: " + res.message;
+    case rrw::RunStatus::FlangeContact:
+    case rrw::RunStatus::Completed: return first;
+    default: return {};
+  }
 }
 }  // namespace
 
@@ -79,7 +95,8 @@ bool hasWheelValues(const RunRequest& r) {
 
 bool runModel(const RunRequest& r, const SampleSink& sink) { return runModel(r, sink, {}); }
 
-bool runModel(const RunRequest& r, const SampleSink& sink, const WheelSampleSink& withWheels) {
+bool runModel(const RunRequest& r, const SampleSink& sink, const WheelSampleSink& withWheels,
+              std::string* endNote) {
   switch (r.model) {
     case ModelKind::Linear: return runLinear(r.parameters.values, linearSettings(r), sink);
     case ModelKind::Nonlinear: {
@@ -101,6 +118,7 @@ bool runModel(const RunRequest& r, const SampleSink& sink, const WheelSampleSink
         settings.diagnostics = false;
         res = runNonlinear(*setup.model, settings, sink);
       }
+      if (endNote) *endNote = nonlinearEndNote(res);
       switch (res.status) {
         case rrw::RunStatus::Cancelled: return false;
         case rrw::RunStatus::Completed:

@@ -8,6 +8,7 @@
 
 #include <QString>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "rrw/linear_response.hpp"
@@ -65,6 +66,9 @@ using WheelSampleSink = std::function<bool(const Sample&, const WheelSample&)>;
 // cancelled. Throws InputError for a request core rejects.
 bool runModel(const RunRequest& r, const SampleSink& sink);
 // The same; a run with wheel values streams each sample with them into `withWheels` instead.
-bool runModel(const RunRequest& r, const SampleSink& sink, const WheelSampleSink& withWheels);
+// `endNote`, when given, receives what a completed nonlinear run's end says beyond "completed":
+// that it stopped at a flange climb / derailment (and when), or when flange contact first came.
+bool runModel(const RunRequest& r, const SampleSink& sink, const WheelSampleSink& withWheels,
+              std::string* endNote = nullptr);
 
 }  // namespace rrw::ui

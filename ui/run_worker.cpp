@@ -41,8 +41,10 @@ void RunWorker::execute(const RunRequest& request) {
     return waitForDue(s.t) && stored(buffer_.push(s, w));
   };
   try {
-    const bool completed = runModel(request, sink, withWheels);
-    emit finished(request.id, completed ? RunOutcome::Completed : RunOutcome::Cancelled, {});
+    std::string note;
+    const bool completed = runModel(request, sink, withWheels, &note);
+    emit finished(request.id, completed ? RunOutcome::Completed : RunOutcome::Cancelled,
+                  QString::fromStdString(note));
   } catch (const std::exception& e) {
     emit finished(request.id, RunOutcome::Failed, QString::fromUtf8(e.what()));
   }

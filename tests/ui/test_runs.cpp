@@ -2,6 +2,7 @@
 // within 100 ms and leaves the window consistent, queued runs run in order, export writes the
 // CSV and the parameter JSON, and snapshots stay valid after the run is deleted.
 #include <QFile>
+#include <QStatusBar>
 
 #include "parameter_document.hpp"
 #include "plot/time_history_plot.hpp"
@@ -139,6 +140,37 @@ class TestRuns : public QObject {
       if (s.t > 2.0) late = std::max(late, std::abs(s.q[kX]));
     QVERIFY2(late < 0.5 * std::abs(thesisInitialState()[kX]), qPrintable(QString::number(late)));
     QCOMPARE(w->timeHistoryPlot()->pointCount(id), 3001);
+  }
+
+  // The cone ends at the flange clearance (0.0114 ft), and the thesis's initial displacement
+  // (-0.011 ft) at 45 ft/s, past the linear critical speed, carries a wheelset beyond it within a
+  // swing: the run ends there, and the user is told so (not just "done").
+  void aDerailmentIsReportedWithItsTime() {
+    auto w = test::makeWindow(dir_.filePath("autosave"));
+    QVERIFY(w);
+    w->runPanel()->setModel(ui::ModelKind::Nonlinear);
+    w->runPanel()->setGeometry(GeometryKind::Conical, CreepKind::Constant);
+    w->runPanel()->setSpeed(45 * kMetresPerFoot);
+    w->runPanel()->setDuration(3.0);
+    w->runPanel()->setPace(0);
+    const int id = w->startRun();
+    QVERIFY(test::waitForRun(*w, id));
+    const ui::RunRecord* rec = w->runStore().find(id);
+    QCOMPARE(rec->status, ui::RunStatus::Completed);
+    QVERIFY2(rec->message.startsWith(QLatin1String("flange climb / derailment")),
+             qPrintable(rec->message));
+    const double end = w->runSnapshot(id)->back().t;
+    QVERIFY2(end > 0.01 && end < 1.0, qPrintable(QString::number(end)));
+    QVERIFY2(rec->message.contains(QStringLiteral("t = %1").arg(end, 0, 'g', 6).left(8)),
+             qPrintable(rec->message));
+    QVERIFY(w->statusBar()->currentMessage().contains(QLatin1String("derailment")));
+
+    // Below the critical speed nothing is to be said but "done".
+    w->runPanel()->setSpeed(19.85 * kMetresPerFoot);
+    const int calm = w->startRun();
+    QVERIFY(test::waitForRun(*w, calm));
+    QVERIFY2(w->runStore().find(calm)->message.isEmpty(),
+             qPrintable(w->runStore().find(calm)->message));
   }
 
   void queuedRunsRunInOrder() {
