@@ -36,6 +36,10 @@ add_library(rrw_core STATIC
   src/hertz_kalker_creep.cpp
   src/truck_kinematics.cpp
   src/history_interpolation.cpp
+  src/live_intents.cpp
+  src/live_clock.cpp
+  src/live_classification.cpp
+  src/live_simulation.cpp
 )
 find_package(Threads REQUIRED)
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
