@@ -21,6 +21,12 @@ add_library(rrw_ui STATIC
   locus_view.cpp locus_view.hpp
   whatif_panel.cpp whatif_panel.hpp
   responsiveness_bench.cpp responsiveness_bench.hpp
+  # The live rig: the worker thread, the panel, the guided demo, its window.
+  live_rig_worker.cpp live_rig_worker.hpp
+  live_rig_panel.cpp live_rig_panel.hpp
+  live_demo.cpp live_demo.hpp
+  live_rig_window.cpp live_rig_window.hpp
+  plot/live_scroll_plot.cpp plot/live_scroll_plot.hpp
   plot/time_history_plot.cpp plot/time_history_plot.hpp
   plot/root_locus_plot.cpp plot/root_locus_plot.hpp
   plot/plot_palette.cpp plot/plot_palette.hpp

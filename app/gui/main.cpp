@@ -7,6 +7,7 @@
 #include <QWindow>
 #include <cstdio>
 
+#include "live_rig_window.hpp"
 #include "main_window.hpp"
 #include "responsiveness_bench.hpp"
 #include "view3d/truck_view_dock.hpp"
@@ -33,7 +34,10 @@ int main(int argc, char** argv) {
                              "FILE");
   QCommandLineOption benchOpt("bench-responsiveness",
                               "Measure event-loop stalls during a long run, print them and exit.");
-  cli.addOptions({presetOpt, paramsOpt, shotOpt, benchOpt});
+  QCommandLineOption liveOpt("live", "Open the live rig window (Run > Live Rig) at start.");
+  QCommandLineOption demoOpt("live-demo",
+                             "Open the live rig full screen with its guided demo running.");
+  cli.addOptions({presetOpt, paramsOpt, shotOpt, benchOpt, liveOpt, demoOpt});
   // A parameter file given bare, as the desktop entry's "rollerrig %f" does on a double-click.
   cli.addPositionalArgument("file", "Parameter file to open (*.rrp.json).", "[file]");
   cli.process(app);
@@ -65,7 +69,15 @@ int main(int argc, char** argv) {
   if (!paramsPath.isEmpty()) window.openFile(paramsPath);
   // The 3D view needs OpenGL, which the offscreen platform (headless widget tests) lacks.
   if (QGuiApplication::platformName() != QLatin1String("offscreen")) rrw::ui::attachTruckView(window);
+  QAction* liveRig = rrw::ui::attachLiveRig(window);
   window.show();
+  if (cli.isSet(liveOpt) || cli.isSet(demoOpt)) {
+    liveRig->trigger();
+    if (cli.isSet(demoOpt)) {
+      rrw::ui::liveRigWindow(window)->showFullScreen();
+      rrw::ui::liveRigWindow(window)->panel()->showDemo(true);
+    }
+  }
 
   if (cli.isSet(shotOpt)) {
     const QString file = cli.value(shotOpt);

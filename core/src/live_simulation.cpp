@@ -110,6 +110,8 @@ void LiveSimulation::apply(const Intent& intent) {
           slider_ = SliderState{0.0};
           derailed_ = false;
           message_.clear();
+          // A new observation: what happened before the truck was put back is not its motion.
+          observe_from_ = t_ + 0.5 * s_.sample_interval;  // after the last sample before it
           what = "re-centred";
         }
       },
@@ -199,7 +201,7 @@ LiveClassification LiveSimulation::classify() const {
     return c;
   }
   // The last window of history is all the classifier reads.
-  const double from = t_ - s_.classifier.window - s_.sample_interval;
+  const double from = std::max(t_ - s_.classifier.window - s_.sample_interval, observe_from_);
   const auto first = std::lower_bound(history_.begin(), history_.end(), from,
                                       [](const LiveSample& s, double v) { return s.t < v; });
   const auto n = static_cast<std::size_t>(history_.end() - first);

@@ -206,9 +206,13 @@ TEST(LiveSimulation, HistoryIsBoundedAndRecentreClears) {
   const auto tail = sim.samplesAfter(h[h.size() - 21].t);
   ASSERT_EQ(tail.size(), 20u);
   EXPECT_EQ(tail.back().t, sim.time());
+  ASSERT_NE(sim.classify().cls, LiveClass::Stable);
   sim.enqueue(Intent{2, Recentre{}});
   sim.advance(0.5);
   EXPECT_EQ(sim.state().norm(), 0.0);
+  // The classification starts over at the re-centre: centred, not the motion before it.
+  EXPECT_EQ(sim.classify().cls, LiveClass::Stable);
+  EXPECT_EQ(sim.classify().amplitude, 0.0);
 }
 
 TEST(LiveClassifier, SeesStableHuntingAndFlange) {

@@ -34,3 +34,10 @@ rrw_ui_test(test_runs test_runs.cpp ui_test_support.hpp)
 rrw_ui_test(test_root_locus test_root_locus.cpp ui_test_support.hpp)
 rrw_ui_test(test_screenshots test_screenshots.cpp ui_test_support.hpp)
 rrw_ui_test(test_integration_api test_integration_api.cpp ui_test_support.hpp)
+
+# The live rig (issue 7). test_live_pacing runs 10 + 4 s of wall time: the only long test, labelled
+# so (ctest -LE long skips it).
+rrw_ui_test(test_live_rig test_live_rig.cpp ui_test_support.hpp live_test_support.hpp)
+rrw_ui_test(test_live_demo test_live_demo.cpp ui_test_support.hpp live_test_support.hpp)
+rrw_ui_test(test_live_pacing test_live_pacing.cpp live_test_support.hpp)
+set_tests_properties(test_live_pacing PROPERTIES LABELS long)

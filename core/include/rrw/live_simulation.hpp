@@ -106,6 +106,7 @@ class LiveSimulation {
   LiveSettings s_;
   NonlinearSetup model_;
   double t_ = 0, carry_ = 0;
+  double observe_from_ = 0;  // the classification looks no further back (the last re-centre)
   State q_ = State::Zero();
   SliderState slider_{};
   double speed_ = 0, target_ = 0;
