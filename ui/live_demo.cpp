@@ -2,6 +2,7 @@
 
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPalette>
 #include <QPushButton>
 #include <QVBoxLayout>
 #include <cmath>
@@ -136,8 +137,9 @@ QString LiveDemo::comparisonTable() const {
   for (std::size_t i = 0; i < table.size(); ++i) {
     const auto& r = table[i];
     const bool thesisTruck = r.yaw_stiffness_lbft == 350.0 && r.warp_stiffness_lbft == 455.2;
-    rows += QStringLiteral("<tr><td>%1</td><td>%2</td><td align=right><b>%3</b></td>"
-                           "<td align=right>%4</td><td align=right>%5</td><td align=right>%6</td></tr>")
+    rows += QStringLiteral("<tr><td nowrap>%1/%2</td><td align=center><b>%3</b></td>"
+                           "<td align=center>%4</td><td align=center>%5</td>"
+                           "<td align=center>%6</td></tr>")
                 .arg(r.yaw_stiffness_lbft)
                 .arg(r.warp_stiffness_lbft)
                 .arg(r.experiment_ft_s)
@@ -145,14 +147,13 @@ QString LiveDemo::comparisonTable() const {
                 .arg(critical_[i] ? QString::number(*critical_[i] / ft, 'f', 1) : tr("\u2014"))
                 .arg(thesisTruck && found_ ? QString::number(*found_ / ft, 'f', 0) : QString());
   }
-  return tr("<p>Hunting speeds in ft/s. <b>Rig</b>: measured, thesis Table 4. <b>NLINMOD</b>: "
-            "the thesis's nonlinear program (Table 8). <b>Linear</b>: this program's linear "
-            "critical speed. <b>Found</b>: step 2 on this screen.</p>"
-            "<table cellspacing=0 cellpadding=3 border=1>"
-            "<tr><th>K\u03b8</th><th>Kw</th><th>Rig</th><th>NLINMOD</th><th>Linear</th>"
-            "<th>Found</th></tr>%1</table>"
-            "<p>Stiffer bars raise the hunting speed on the rig and in the models; the models "
-            "overestimate it for soft yaw bars.</p>")
+  return tr("<p>Hunting speeds, ft/s. <b>Rig</b>: measured (thesis Table 4). <b>NLINMOD</b>: "
+            "the thesis's program (Table 8). <b>Linear</b>: linear critical speed. <b>Found</b>: "
+            "step 2 here.</p>"
+            "<table cellspacing=0 cellpadding=3 border=1 style=\"font-size:14pt\">"
+            "<tr><th>K\u03b8/Kw</th><th>Rig</th><th>NLINMOD</th><th>Linear</th><th>Found</th>"
+            "</tr>%1</table>"
+            "<p>Stiffer bars: a higher hunting speed, on the rig and in the models.</p>")
       .arg(rows);
 }
 
@@ -195,41 +196,48 @@ void LiveDemo::onStatus(const LiveStatus& s) {
 }
 
 LiveDemoPane::LiveDemoPane(LiveDemo& demo, QWidget* parent) : QWidget(parent), demo_(demo) {
+  // One pale background behind the whole pane (a style sheet would paint each label apart).
   setAutoFillBackground(true);
-  setStyleSheet(QStringLiteral("LiveDemoPane, QLabel { background: #fffbe6; }"));
-  auto* layout = new QHBoxLayout(this);
-  auto* textColumn = new QVBoxLayout;
+  QPalette pal = palette();
+  pal.setColor(QPalette::Window, QColor(0xff, 0xfb, 0xe6));
+  setPalette(pal);
+  auto* layout = new QVBoxLayout(this);
   counter_ = new QLabel;
+  QFont cf = font();
+  cf.setPointSize(14);
+  counter_->setFont(cf);
+  counter_->setStyleSheet(QStringLiteral("color: #666"));
   title_ = new QLabel;
   QFont f = font();
-  f.setPointSize(22);
+  f.setPointSize(20);
   f.setBold(true);
   title_->setFont(f);
+  title_->setWordWrap(true);
   text_ = new QLabel;
   QFont tf = font();
-  tf.setPointSize(17);
+  tf.setPointSize(16);
   text_->setFont(tf);
   text_->setWordWrap(true);
   text_->setTextFormat(Qt::RichText);
-  text_->setMinimumHeight(150);
-  textColumn->addWidget(counter_);
-  textColumn->addWidget(title_);
-  textColumn->addWidget(text_, 1);
-  layout->addLayout(textColumn, 1);
-  auto* buttons = new QVBoxLayout;
+  text_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  layout->addWidget(counter_);
+  layout->addWidget(title_);
+  layout->addWidget(text_, 1);
+  auto* buttons = new QHBoxLayout;
   back_ = new QPushButton(tr("\u25c0  Back"));
   next_ = new QPushButton(tr("Next  \u25b6"));
   close_ = new QPushButton(tr("End demo"));
   QFont bf = font();
   bf.setPointSize(18);
-  for (auto* b : {next_, back_, close_}) {
+  for (auto* b : {back_, next_}) {
     b->setFont(bf);
-    b->setMinimumSize(180, 56);
+    b->setMinimumHeight(56);
     buttons->addWidget(b);
   }
   next_->setDefault(true);
-  buttons->addStretch(1);
   layout->addLayout(buttons);
+  close_->setMinimumHeight(40);
+  layout->addWidget(close_);
   connect(next_, &QPushButton::clicked, &demo_, &LiveDemo::next);
   connect(back_, &QPushButton::clicked, &demo_, &LiveDemo::back);
   connect(close_, &QPushButton::clicked, this, &LiveDemoPane::closeRequested);

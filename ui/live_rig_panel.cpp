@@ -204,10 +204,17 @@ void LiveRigPanel::build() {
   connect(demoButton_, &QPushButton::clicked, this, [this] { showDemo(true); });
   controls->addWidget(demoButton_);
   controls->addStretch(1);
-  auto* controlsWidget = new QWidget;
-  controlsWidget->setLayout(controls);
-  controlsWidget->setMaximumWidth(340);
-  middle->addWidget(controlsWidget);
+  controlsWidget_ = new QWidget;
+  controlsWidget_->setLayout(controls);
+  controlsWidget_->setMaximumWidth(340);
+  middle->addWidget(controlsWidget_);
+  // The guided demo takes the controls' place while it runs (its steps drive the rig; the keys
+  // still work), so its text has the column's full height.
+  demoPane_ = new LiveDemoPane(*demo_);
+  demoPane_->setFixedWidth(470);
+  demoPane_->hide();
+  connect(demoPane_, &LiveDemoPane::closeRequested, this, [this] { showDemo(false); });
+  middle->addWidget(demoPane_);
 
   plot_ = new LiveScrollPlot;
   plot_->setMinimumSize(400, 300);
@@ -221,11 +228,6 @@ void LiveRigPanel::build() {
     middle->addWidget(view3d_, 2);
   }
   root->addLayout(middle, 1);
-
-  demoPane_ = new LiveDemoPane(*demo_);
-  demoPane_->hide();
-  connect(demoPane_, &LiveDemoPane::closeRequested, this, [this] { showDemo(false); });
-  root->addWidget(demoPane_);
 
   const bool imp = options_.units == UnitSystem::Imperial;
   plot_->setLabels(imp ? tr("lateral x (in)") : tr("lateral x (mm)"),
@@ -324,7 +326,7 @@ void LiveRigPanel::setSlowMotion(double factor) {
 
 void LiveRigPanel::showDemo(bool show) {
   demoPane_->setVisible(show);
-  demoButton_->setEnabled(!show);
+  controlsWidget_->setVisible(!show);
   if (show) {
     if (!isRunning()) start();
     if (demo_->currentStep() < 0) demo_->next();

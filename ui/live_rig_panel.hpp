@@ -67,6 +67,7 @@ class LiveRigPanel : public QWidget {
   QString amplitudeText() const;
   QString criticalText() const;
   LiveScrollPlot* plot() const { return plot_; }
+  TruckView* truckView() const { return view3d_; }  // null without OpenGL
   LiveDemo* demo() const { return demo_; }
   LiveDemoPane* demoPane() const { return demoPane_; }
   LiveRigWorker& worker() { return *worker_; }
@@ -117,6 +118,7 @@ class LiveRigPanel : public QWidget {
   QPushButton* kickButton_ = nullptr;
   QPushButton* recentreButton_ = nullptr;
   QPushButton* demoButton_ = nullptr;
+  QWidget* controlsWidget_ = nullptr;
   LiveScrollPlot* plot_ = nullptr;
   TruckView* view3d_ = nullptr;
   LiveDemo* demo_ = nullptr;

@@ -41,3 +41,4 @@ rrw_ui_test(test_live_rig test_live_rig.cpp ui_test_support.hpp live_test_suppor
 rrw_ui_test(test_live_demo test_live_demo.cpp ui_test_support.hpp live_test_support.hpp)
 rrw_ui_test(test_live_pacing test_live_pacing.cpp live_test_support.hpp)
 set_tests_properties(test_live_pacing PROPERTIES LABELS long)
+rrw_gl_test(test_live_rig_gl test_live_rig_gl.cpp ui_test_support.hpp live_test_support.hpp)

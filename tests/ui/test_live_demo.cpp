@@ -57,6 +57,7 @@ class TestLiveDemo : public QObject {
     QVERIFY(button);
     QTest::mouseClick(button, Qt::LeftButton);
     QVERIFY(pane.isVisible());
+    QVERIFY(!button->isVisible());  // the pane takes the controls' column
     QVERIFY(panel.isRunning());
     QCOMPARE(demo.currentStep(), 0);
     QVERIFY(pane.shownTitle().startsWith(QStringLiteral("1. ")));
@@ -106,11 +107,17 @@ class TestLiveDemo : public QObject {
     QCOMPARE(demo.currentStep(), 5);
     QVERIFY(!pane.nextButton()->isEnabled());
     const QString table = pane.shownText();
+    // Table 4's measured column, in the setups' order (the thesis text, chapter 4).
+    const QString rig = table;
+    int at = 0;
     for (const char* measured : {"<b>18</b>", "<b>20</b>", "<b>23</b>", "<b>24</b>", "<b>33</b>",
-                                 "<b>36</b>", "<b>41</b>"})
-      QVERIFY2(table.contains(QLatin1String(measured)), measured);
+                                 "<b>36</b>", "<b>41</b>"}) {
+      const int next = rig.indexOf(QLatin1String(measured), at);
+      QVERIFY2(next > at || (at == 0 && next >= 0), measured);
+      at = next;
+    }
     QVERIFY(table.contains(QStringLiteral("41.2")));  // the thesis truck's linear critical speed
-    QVERIFY(table.contains(QStringLiteral("<td align=right>%1</td></tr>").arg(found, 0, 'f', 0)));
+    QVERIFY(table.contains(QStringLiteral("<td align=center>%1</td></tr>").arg(found, 0, 'f', 0)));
     QVERIFY(waitFor([&] { return panel.lastStatus().setup == "vt-1989"; }, kLong));
     QTest::qWait(100);
     QVERIFY(panel.grab().save(rrw::test::artifactPath(QStringLiteral("live_demo_table.png"))));
@@ -120,6 +127,12 @@ class TestLiveDemo : public QObject {
     QCOMPARE(demo.currentStep(), 4);
     QVERIFY(waitFor([&] { return panel.lastStatus().setup == "vt-1989-yaw350-warp227.6"; }, kLong));
     QVERIFY(panel.grab().save(rrw::test::artifactPath(QStringLiteral("live_demo_step5.png"))));
+    // End demo: the controls come back, the rig keeps running.
+    for (auto* b : pane.findChildren<QPushButton*>())
+      if (b->text() == QStringLiteral("End demo")) QTest::mouseClick(b, Qt::LeftButton);
+    QVERIFY(!pane.isVisible());
+    QVERIFY(button->isVisible());
+    QVERIFY(panel.isRunning());
     panel.stop();
   }
 };
