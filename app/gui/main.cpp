@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "live_rig_window.hpp"
 #include "main_window.hpp"
 #include "startup_run.hpp"
 #include "responsiveness_bench.hpp"
@@ -46,8 +47,11 @@ int main(int argc, char** argv) {
                                "Put the plots' time cursor (and the 3D view) at this time, in s, "
                                "once the --run has finished.",
                                "S");
+  QCommandLineOption liveOpt("live", "Open the live rig window (Run > Live Rig) at start.");
+  QCommandLineOption demoOpt("live-demo",
+                             "Open the live rig full screen with its guided demo running.");
   cli.addOptions({presetOpt, paramsOpt, shotOpt, benchOpt, runOpt, speedOpt, durationOpt,
-                  cursorOpt});
+                  cursorOpt, liveOpt, demoOpt});
   // A parameter file given bare, as the desktop entry's "rollerrig %f" does on a double-click.
   cli.addPositionalArgument("file", "Parameter file to open (*.rrp.json).", "[file]");
   cli.process(app);
@@ -90,7 +94,15 @@ int main(int argc, char** argv) {
   if (!paramsPath.isEmpty()) window.openFile(paramsPath);
   // The 3D view needs OpenGL, which the offscreen platform (headless widget tests) lacks.
   if (QGuiApplication::platformName() != QLatin1String("offscreen")) rrw::ui::attachTruckView(window);
+  QAction* liveRig = rrw::ui::attachLiveRig(window);
   window.show();
+  if (cli.isSet(liveOpt) || cli.isSet(demoOpt)) {
+    liveRig->trigger();
+    if (cli.isSet(demoOpt)) {
+      rrw::ui::liveRigWindow(window)->showFullScreen();
+      rrw::ui::liveRigWindow(window)->panel()->showDemo(true);
+    }
+  }
 
   if (cli.isSet(shotOpt)) {
     const QString file = cli.value(shotOpt);
