@@ -36,6 +36,8 @@ add_library(rrw_core STATIC
   src/hertz_kalker_creep.cpp
   src/truck_kinematics.cpp
   src/history_interpolation.cpp
+  src/recording_alignment.cpp
+  src/recording_speed.cpp
 )
 find_package(Threads REQUIRED)
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

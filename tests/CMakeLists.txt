@@ -16,6 +16,7 @@ add_executable(rrw_core_tests
   core/test_contact_mechanics.cpp
   core/test_truck_kinematics.cpp
   core/test_history_interpolation.cpp
+  core/test_recording_alignment.cpp
 )
 target_link_libraries(rrw_core_tests PRIVATE rrw_core GTest::gtest_main rrw_options)
 gtest_discover_tests(rrw_core_tests DISCOVERY_MODE PRE_TEST
