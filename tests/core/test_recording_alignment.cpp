@@ -144,8 +144,8 @@ TEST(ReleaseDetection, ParabolaAndReleasedOscillatorOnsets) {
     t.push_back(ti);
     pure.push_back(5 - 3 * tau * tau);
     // An oscillator released from rest: dev = 1 - cos(8 tau) = 2 sin^2(4 tau), so sqrt(dev) =
-    // sqrt(2) sin(4 tau), straight to 5% at the upper level (8 tau ~ 1.05): a bias of a
-    // millisecond or two, well under one 10 ms sample.
+    // sqrt(2) sin(4 tau), which bends by 5% before the upper level (8 tau ~ 1.05): the line
+    // through it starts about 5 ms early, half of one 10 ms sample.
     osc.push_back(std::cos(8 * tau));
   }
   const auto r = detectReleaseTime(t, pure);
@@ -153,7 +153,7 @@ TEST(ReleaseDetection, ParabolaAndReleasedOscillatorOnsets) {
   EXPECT_NEAR(*r, 1.2345, 1e-9);
   const auto o = detectReleaseTime(t, osc);
   ASSERT_TRUE(o);
-  EXPECT_NEAR(*o, 1.2345, 0.003);
+  EXPECT_NEAR(*o, 1.2345 - 0.005, 0.001);
 }
 
 TEST(ReleaseDetection, SyntheticRecordingsAtTheirKnownRelease) {

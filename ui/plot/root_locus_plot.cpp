@@ -470,6 +470,10 @@ QList<QRect> RootLocusPlot::panelAreas() const {
   return out;
 }
 
+QCustomPlot* RootLocusPlot::canvas() const { return d_->plot; }
+QCPAxisRect* RootLocusPlot::panelRect(int panel) const { return d_->rect(panel); }
+QCPLegend* RootLocusPlot::legend() const { return d_->legend; }
+
 void RootLocusPlot::replotNow() { d_->plot->replot(QCustomPlot::rpImmediateRefresh); }
 
 }  // namespace rrw::ui

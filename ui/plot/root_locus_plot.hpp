@@ -11,6 +11,10 @@
 
 #include "locus_view.hpp"
 
+class QCPAxisRect;
+class QCPLegend;
+class QCustomPlot;
+
 namespace rrw::ui {
 
 class RootLocusPlot : public QWidget {
@@ -35,6 +39,12 @@ class RootLocusPlot : public QWidget {
   QList<QRect> panelAreas() const;
   // Draws now instead of on the next pass (the responsiveness benchmark times it).
   void replotNow();
+
+  // For overlays in ui/plot (recording_fit_points.cpp): the canvas, a panel's axis rect and the
+  // legend under the speed panels.
+  QCustomPlot* canvas() const;
+  QCPAxisRect* panelRect(int panel) const;
+  QCPLegend* legend() const;
 
  private:
   struct Impl;

@@ -89,6 +89,7 @@ struct TimeHistoryPlot::Impl {
   std::array<QCPItemStraightLine*, PanelCount> cursor{};
   QCPItemText* readout = nullptr;
   std::map<int, RunTraces> runs;
+  OverlayExtent overlay;  // what recordings drawn over the panels need in view
   double cursorT = 0;
   bool cursorSet = false;  // no cursor line until someone (user, playback) places it
   bool userView = false;  // the user zoomed or panned: live data no longer refits the view
@@ -208,6 +209,15 @@ void TimeHistoryPlot::Impl::build() {
 void TimeHistoryPlot::Impl::fit() {
   double tEnd = 0;
   std::array<Extent, PanelCount> ext;
+  double tStart = 0;
+  if (overlay.valid) {
+    tStart = std::min(0.0, overlay.t0);
+    tEnd = std::max(tEnd, overlay.t1);
+    for (int p = 0; p < PanelCount; ++p) {
+      ext[static_cast<std::size_t>(p)].add(overlay.lo[static_cast<std::size_t>(p)]);
+      ext[static_cast<std::size_t>(p)].add(overlay.hi[static_cast<std::size_t>(p)]);
+    }
+  }
   for (const auto& [id, r] : runs) {
     if (!r.graphs[0]->visible()) continue;
     tEnd = std::max({tEnd, r.duration, r.lastT});
@@ -220,7 +230,7 @@ void TimeHistoryPlot::Impl::fit() {
     }
   }
   syncing = true;
-  for (int p = 0; p < PanelCount; ++p) timeAxis(p)->setRange(0, tEnd > 0 ? tEnd : 5);
+  for (int p = 0; p < PanelCount; ++p) timeAxis(p)->setRange(tStart, tEnd > tStart ? tEnd : 5);
   syncing = false;
   for (int p = 0; p < PanelCount; ++p) {
     const Extent& e = ext[static_cast<std::size_t>(p)];
@@ -271,8 +281,8 @@ void TimeHistoryPlot::Impl::placeCursor() {
 void TimeHistoryPlot::Impl::refreshLegendAndHint() {
   bool anyVisible = false;
   for (const auto& [id, r] : runs) anyVisible = anyVisible || r.graphs[0]->visible();
-  legend->setVisible(anyVisible);
-  hint->setVisible(runs.empty());
+  legend->setVisible(anyVisible || overlay.valid);
+  hint->setVisible(runs.empty() && !overlay.valid);
 }
 
 TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
@@ -466,6 +476,19 @@ QList<QRect> TimeHistoryPlot::panelAreas() const {
   for (QCPAxisRect* r : d_->rects)
     out << QRect(d_->plot->mapTo(this, r->rect().topLeft()), r->rect().size());
   return out;
+}
+
+QCustomPlot* TimeHistoryPlot::canvas() const { return d_->plot; }
+QCPAxisRect* TimeHistoryPlot::panelRect(int panel) const {
+  return d_->rects[static_cast<std::size_t>(panel)];
+}
+QCPLegend* TimeHistoryPlot::legend() const { return d_->legend; }
+
+void TimeHistoryPlot::setOverlayExtent(const OverlayExtent& extent) {
+  d_->overlay = extent;
+  d_->refreshLegendAndHint();
+  if (!d_->userView) d_->fit();
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 double TimeHistoryPlot::timeCursor() const { return d_->cursorT; }

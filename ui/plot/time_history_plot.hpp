@@ -7,10 +7,15 @@
 #include <QList>
 #include <QRect>
 #include <QWidget>
+#include <array>
 #include <memory>
 
 #include "rrw/state.hpp"
 #include "rrw/units.hpp"
+
+class QCPAxisRect;
+class QCPLegend;
+class QCustomPlot;
 
 namespace rrw::ui {
 
@@ -50,6 +55,18 @@ class TimeHistoryPlot : public QWidget {
   int pointCount(int id) const;
   QList<QRect> panelAreas() const;
   double timeCursor() const;
+
+  // For overlays in ui/plot (recording_overlay.cpp): the canvas, a panel's axis rect, the
+  // legend, and the extent in display units (per panel: lo, hi) the overlay needs in view.
+  struct OverlayExtent {
+    bool valid = false;
+    double t0 = 0, t1 = 0;
+    std::array<double, PanelCount> lo{}, hi{};
+  };
+  QCustomPlot* canvas() const;
+  QCPAxisRect* panelRect(int panel) const;
+  QCPLegend* legend() const;
+  void setOverlayExtent(const OverlayExtent& extent);
 
  public slots:
   // Moves the time cursor (a playback position) without emitting timeCursorMoved.
