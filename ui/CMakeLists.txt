@@ -24,6 +24,14 @@ add_library(rrw_ui STATIC
   plot/time_history_plot.cpp plot/time_history_plot.hpp
   plot/root_locus_plot.cpp plot/root_locus_plot.hpp
   plot/plot_palette.cpp plot/plot_palette.hpp
+  # Recordings (issue 6): import in a worker, the overlay, the residual panel, the fit points.
+  background_jobs.cpp background_jobs.hpp
+  recording_loader.cpp recording_loader.hpp
+  recording_import_dialog.cpp recording_import_dialog.hpp
+  recordings_panel.cpp recordings_panel.hpp
+  plot/recording_overlay.cpp plot/recording_overlay.hpp
+  plot/residual_plot.cpp plot/residual_plot.hpp
+  plot/recording_fit_points.cpp plot/recording_fit_points.hpp
   # The 3D view: osg_widget is the one Qt/OSG adapter; the scene files build the OSG graph.
   view3d/osg_widget.cpp view3d/osg_widget.hpp
   view3d/scene_shapes.cpp view3d/scene_shapes.hpp

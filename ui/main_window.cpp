@@ -25,6 +25,7 @@
 #include "parameter_editor.hpp"
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
+#include "recordings_panel.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
 #include "run_controller.hpp"
@@ -74,6 +75,12 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
   setCentralWidget(central_);
 
   buildDocks();
+  // Recordings (issue 6): a dock beside the run list, File menu entries, drops on the window.
+  recordings_ = new RecordingsPanel(*runs_, *timePlot_, *locusPlot_, units_);
+  addViewDock(recordings_, tr("Recordings"));
+  recordings_->acceptDropsOn(this);
+  docks_[3]->raise();  // the run list stays in front until a recording is imported
+  connect(recordings_, &RecordingsPanel::statusMessage, statusBar(), &QStatusBar::showMessage);
   buildActions();
   buildMenus();
   connectParts();
@@ -236,6 +243,9 @@ void MainWindow::buildMenus() {
   file->addAction(saveAsAct_);
   file->addAction(revertAct_);
   file->addSeparator();
+  file->addAction(recordings_->importAction());
+  file->addMenu(recordings_->recentMenu());
+  file->addSeparator();
   file->addAction(tr("Compare with &File..."), this, [this] {
     const QString path =
         QFileDialog::getOpenFileName(this, tr("Compare with file"), {}, tr(kFileFilter));
@@ -392,6 +402,7 @@ void MainWindow::setUnits(UnitSystem units) {
   runPanel_->setUnits(units);
   runList_->setUnits(units);
   timePlot_->setUnits(units);
+  recordings_->setUnits(units);
   recomputeLocus();
 }
 

@@ -27,6 +27,7 @@ namespace rrw::ui {
 
 class ParameterDocument;
 class ParameterEditor;
+class RecordingsPanel;
 class RootLocusPlot;
 class RunController;
 class RunListWidget;
@@ -74,6 +75,7 @@ class MainWindow : public QMainWindow {
   WhatIfPanel* whatIfPanel() const { return whatIf_; }
   RunPanel* runPanel() const { return runPanel_; }
   RunListWidget* runList() const { return runList_; }
+  RecordingsPanel* recordingsPanel() const { return recordings_; }
 
   // ---- actions ------------------------------------------------------------------------------
   bool openFile(const QString& path);  // false (with a message box) when core rejects the file
@@ -135,6 +137,7 @@ class MainWindow : public QMainWindow {
   WhatIfPanel* whatIf_ = nullptr;
   RunPanel* runPanel_ = nullptr;
   RunListWidget* runList_ = nullptr;
+  RecordingsPanel* recordings_ = nullptr;
   QList<QDockWidget*> docks_;
   QMenu* viewMenu_ = nullptr;
   QMenu* recentMenu_ = nullptr;

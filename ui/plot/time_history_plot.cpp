@@ -89,7 +89,7 @@ struct TimeHistoryPlot::Impl {
   std::array<QCPItemStraightLine*, PanelCount> cursor{};
   QCPItemText* readout = nullptr;
   std::map<int, RunTraces> runs;
-  OverlayExtent overlay;  // what recordings drawn over the panels need in view
+  OverlayExtent overlayExtent;  // what recordings drawn over the panels need in view
   double cursorT = 0;
   bool cursorSet = false;  // no cursor line until someone (user, playback) places it
   bool userView = false;  // the user zoomed or panned: live data no longer refits the view
@@ -210,12 +210,12 @@ void TimeHistoryPlot::Impl::fit() {
   double tEnd = 0;
   std::array<Extent, PanelCount> ext;
   double tStart = 0;
-  if (overlay.valid) {
-    tStart = std::min(0.0, overlay.t0);
-    tEnd = std::max(tEnd, overlay.t1);
+  if (overlayExtent.valid) {
+    tStart = std::min(0.0, overlayExtent.t0);
+    tEnd = std::max(tEnd, overlayExtent.t1);
     for (int p = 0; p < PanelCount; ++p) {
-      ext[static_cast<std::size_t>(p)].add(overlay.lo[static_cast<std::size_t>(p)]);
-      ext[static_cast<std::size_t>(p)].add(overlay.hi[static_cast<std::size_t>(p)]);
+      ext[static_cast<std::size_t>(p)].add(overlayExtent.lo[static_cast<std::size_t>(p)]);
+      ext[static_cast<std::size_t>(p)].add(overlayExtent.hi[static_cast<std::size_t>(p)]);
     }
   }
   for (const auto& [id, r] : runs) {
@@ -281,8 +281,8 @@ void TimeHistoryPlot::Impl::placeCursor() {
 void TimeHistoryPlot::Impl::refreshLegendAndHint() {
   bool anyVisible = false;
   for (const auto& [id, r] : runs) anyVisible = anyVisible || r.graphs[0]->visible();
-  legend->setVisible(anyVisible || overlay.valid);
-  hint->setVisible(runs.empty() && !overlay.valid);
+  legend->setVisible(anyVisible || overlayExtent.valid);
+  hint->setVisible(runs.empty() && !overlayExtent.valid);
 }
 
 TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
@@ -485,7 +485,7 @@ QCPAxisRect* TimeHistoryPlot::panelRect(int panel) const {
 QCPLegend* TimeHistoryPlot::legend() const { return d_->legend; }
 
 void TimeHistoryPlot::setOverlayExtent(const OverlayExtent& extent) {
-  d_->overlay = extent;
+  d_->overlayExtent = extent;
   d_->refreshLegendAndHint();
   if (!d_->userView) d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);

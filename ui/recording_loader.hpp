@@ -1,0 +1,55 @@
+// What the import dialog asks for, and the load itself, run on a worker thread (Qt-free apart
+// from the strings): picks the reader, reports progress, honours cancel, and bounds memory.
+#pragma once
+
+#include <QString>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "rrw/recording_data.hpp"
+
+namespace rrw::ui {
+
+enum class RecordingFileKind { Auto, Raw, Processed, ThesisOutput };
+
+struct RecordingImportRequest {
+  QString path;
+  RecordingFileKind kind = RecordingFileKind::Auto;
+  QString profilePath;  // raw files; Auto with a profile means raw
+  bool skipBadLines = false;
+  QString lengthUnit = QStringLiteral("ft");  // of unit-less x columns
+  QString angleUnit = QStringLiteral("rad");  // of unit-less yaw/warp columns
+  double sampleRate = 0;                      // Hz, a processed file without a time column
+};
+
+// The kind a request resolves to: the thesis programs' LAT/YAW/WARP by name, raw when a profile
+// is given, processed otherwise.
+RecordingFileKind resolvedKind(const RecordingImportRequest& r);
+// "<stem>.profile.json" next to the file, when it exists (the bundled examples' convention).
+QString siblingProfile(const QString& path);
+
+// The GUI's bounds: core reserves the columns from the file size (32 bytes a row) and caps
+// nothing itself, so a file too big to hold is refused before reading and a read is stopped at
+// kMaxRows (50 million rows, 1.6 GB of doubles; a 10-million-row file is 320 MB).
+inline constexpr std::uint64_t kMaxRecordingRows = 50'000'000;
+inline constexpr std::uint64_t kMaxRecordingBytes = std::uint64_t{4} << 30;
+
+struct LoadProgress {
+  std::uint64_t bytesDone = 0, bytesTotal = 0, rows = 0;
+};
+
+struct LoadOutcome {
+  std::shared_ptr<const Recording> recording;  // set on success
+  QString error;                               // core's message (file:line: column ...)
+  bool cancelled = false;
+};
+
+// Reads the file (on the calling thread). `progress` runs on that thread too; `cancel` is
+// polled at every progress report (about every MiB).
+LoadOutcome loadRecording(const RecordingImportRequest& request,
+                          const std::function<void(const LoadProgress&)>& progress,
+                          const std::atomic<bool>& cancel);
+
+}  // namespace rrw::ui
