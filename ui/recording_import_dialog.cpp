@@ -107,6 +107,12 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   if (!path.isEmpty()) setPath(path);
 }
 
+RecordingImportDialog::~RecordingImportDialog() {
+  path_->disconnect(this);
+  profile_->disconnect(this);
+  kind_->disconnect(this);
+}
+
 void RecordingImportDialog::setPath(const QString& path) {
   path_->setText(path);
   QString profile = siblingProfile(path);

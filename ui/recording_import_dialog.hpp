@@ -21,6 +21,8 @@ class RecordingImportDialog : public QDialog {
 
  public:
   explicit RecordingImportDialog(const QString& path = {}, QWidget* parent = nullptr);
+  // The path field loses focus as the dialog goes: it must not call back into it then.
+  ~RecordingImportDialog() override;
 
   RecordingImportRequest request() const;
   void setPath(const QString& path);
