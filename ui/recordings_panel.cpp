@@ -127,9 +127,10 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
   auto* top = new QHBoxLayout;
   top->addWidget(importBtn);
   top->addWidget(removeBtn_);
-  top->addWidget(progress_, 1);
-  top->addWidget(cancelBtn_);
   top->addStretch();
+  auto* loadRow = new QHBoxLayout;  // shown while a file loads
+  loadRow->addWidget(progress_, 1);
+  loadRow->addWidget(cancelBtn_);
   loadLabel_ = new QLabel;
   loadLabel_->setWordWrap(true);
   loadLabel_->setObjectName(QStringLiteral("recordingLoadLabel"));
@@ -145,7 +146,8 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
   tree_->header()->setSectionResizeMode(kName, QHeaderView::Stretch);
   tree_->setTextElideMode(Qt::ElideMiddle);
   tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  tree_->setMaximumHeight(110);
+  tree_->setMaximumHeight(80);
+  tree_->setMinimumHeight(50);
   connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* it) {
     selected_ = it ? it->data(kName, kIdRole).toInt() : 0;
     refreshSelection();
@@ -161,9 +163,9 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
   runCombo_ = new QComboBox;
   runCombo_->setObjectName(QStringLiteral("recordingRunCombo"));
   runCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  runCombo_->setMinimumContentsLength(12);
+  runCombo_->setMinimumContentsLength(8);
   channelCombo_ = new QComboBox;
-  channelCombo_->addItem(tr("lateral x"), static_cast<int>(Channel::X));
+  channelCombo_->addItem(tr("x"), static_cast<int>(Channel::X));
   channelCombo_->addItem(tr("yaw"), static_cast<int>(Channel::Yaw));
   channelCombo_->addItem(tr("warp"), static_cast<int>(Channel::Warp));
   shiftSpin_ = new QDoubleSpinBox;
@@ -171,26 +173,30 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
   shiftSpin_->setRange(-1e5, 1e5);
   shiftSpin_->setDecimals(4);
   shiftSpin_->setSingleStep(0.005);
+  shiftSpin_->setPrefix(tr("shift "));
   shiftSpin_->setSuffix(tr(" s"));
   shiftSpin_->setAccelerated(true);
+  shiftSpin_->setMinimumWidth(110);
+  shiftSpin_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   shiftSpin_->setToolTip(tr("The recording is drawn at t + shift (arrows or mouse wheel step "
-                            "5 ms; hold Ctrl for 50 ms)"));
+                            "5 ms, Ctrl for 50 ms), or Shift + drag it on the time plot"));
   releaseBtn_ = new QPushButton(tr("Release"));
   releaseBtn_->setToolTip(tr("Line the recording's release point up with the run's start"));
   correlateBtn_ = new QPushButton(tr("Correlate"));
   correlateBtn_->setToolTip(tr("The shift of best cross-correlation with the run, this channel"));
+  // Two compact rows: the dock shares the right column (about 300 x 320 px) with the run
+  // panel, and the residual plot gets what is left.
+  auto* runRow = new QHBoxLayout;
+  runRow->addWidget(new QLabel(tr("Run:")));
+  runRow->addWidget(runCombo_, 3);
+  runRow->addWidget(channelCombo_, 2);
   auto* shiftRow = new QHBoxLayout;
   shiftRow->addWidget(shiftSpin_, 1);
   shiftRow->addWidget(releaseBtn_);
   shiftRow->addWidget(correlateBtn_);
-  auto* compare = new QFormLayout;
-  compare->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-  compare->addRow(tr("Against run:"), runCombo_);
-  compare->addRow(tr("Time shift:"), shiftRow);
-  compare->addRow(tr("Channel:"), channelCombo_);
 
   residual_ = new ResidualPlot;
-  residual_->setMinimumHeight(110);
+  residual_->setMinimumHeight(90);
 
   fitFrom_ = new QDoubleSpinBox;
   fitTo_ = new QDoubleSpinBox;
@@ -199,13 +205,18 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
     s->setDecimals(3);
     s->setSingleStep(0.05);
     s->setSuffix(tr(" s"));
+    // Typed, without arrows, and allowed narrower than their longest text: the row must fit
+    // the dock's 300 px.
+    s->setButtonSymbols(QAbstractSpinBox::NoButtons);
+    s->setMinimumWidth(58);
+    s->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   }
   fitBtn_ = new QPushButton(tr("Fit"));
   fitBtn_->setObjectName(QStringLiteral("recordingFitButton"));
   fitBtn_->setToolTip(tr("Least-squares fit of A exp(-ζ ωₙ t) sin(ωₙ √(1-ζ²) t + φ) + c to this "
                          "channel over the window (the recording's own clock)"));
   auto* fitRow = new QHBoxLayout;
-  fitRow->addWidget(new QLabel(tr("Fit from")));
+  fitRow->addWidget(new QLabel(tr("Fit")));
   fitRow->addWidget(fitFrom_, 1);
   fitRow->addWidget(new QLabel(tr("to")));
   fitRow->addWidget(fitTo_, 1);
@@ -219,9 +230,11 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
   layout->setContentsMargins(4, 4, 4, 4);
   layout->setSpacing(4);
   layout->addLayout(top);
+  layout->addLayout(loadRow);
   layout->addWidget(loadLabel_);
   layout->addWidget(tree_);
-  layout->addLayout(compare);
+  layout->addLayout(runRow);
+  layout->addLayout(shiftRow);
   layout->addWidget(residual_, 1);
   layout->addLayout(fitRow);
   layout->addWidget(fitLabel_);
@@ -247,6 +260,10 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
     if (id == comparedRun()) updateResidual();
   });
 
+  overlay_->enableShiftDrag([this] { return selected_; },
+                            [this](int id, double s) {
+                              if (id == selected_) setShift(s);
+                            });
   progress_->hide();
   cancelBtn_->hide();
   refillRuns();
@@ -678,6 +695,15 @@ void RecordingsPanel::fitSelected() {
           return;
         }
         entry->fits[static_cast<std::size_t>(c)] = o.fit;
+        // The fitted curve over the window, 600 points: smooth at any sample rate.
+        std::vector<double> ft(600), fv(600);
+        const double t0 = o.fit->time_origin;
+        const double t1 = std::min(fitTo_->value(), entry->data->t.back());
+        for (std::size_t i = 0; i < ft.size(); ++i) {
+          ft[i] = t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(ft.size() - 1);
+          fv[i] = (*o.fit)(ft[i]);
+        }
+        overlay_->setFitCurve(id, c, ft, fv);
         updateFitText();
         updateFitPoints();
         emit fitFinished(true);

@@ -108,6 +108,8 @@ class TestRecordings : public QObject {
     QVERIFY(id > 0);
     ui::RecordingsPanel* panel = w->recordingsPanel();
     QCOMPARE(panel->recordings().size(), std::size_t{1});
+    // The dock fits the right column's 300 px of the default layout.
+    QVERIFY2(panel->minimumSizeHint().width() <= 300, qPrintable(QString::number(panel->minimumSizeHint().width())));
     QCOMPARE(panel->list()->topLevelItemCount(), 1);
     const QTreeWidgetItem* row = panel->list()->topLevelItem(0);
     QCOMPARE(row->text(0), QStringLiteral("synthetic.csv"));
@@ -126,15 +128,29 @@ class TestRecordings : public QObject {
     after.save(test::artifactsDir() + "/recording-overlay.png");
     const QList<QRect> areas = plot->panelAreas();
     for (int p = 0; p < ui::TimeHistoryPlot::PanelCount; ++p) {
-      const int was = test::countColour(before, areas[p], kFirstRecordingColour, 10);
-      const int now = test::countColour(after, areas[p], kFirstRecordingColour, 10);
+      // Tolerance 30: the 1 px trace is antialiased; the black axis box (34 away) stays out.
+      const int was = test::countColour(before, areas[p], kFirstRecordingColour, 30);
+      const int now = test::countColour(after, areas[p], kFirstRecordingColour, 30);
       QVERIFY2(now > was + 150, qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(was).arg(now)));
     }
+    // Shift + drag slides the recording: 100 px to the right on a time axis of about 5 s
+    // (-0.5 .. 4.5 s, the shifted recording's span) over the panel's width.
+    QWidget* canvas = plot->findChild<QWidget*>("timeHistoryCanvas");
+    QVERIFY(canvas);
+    const double before0 = panel->shift();
+    const QPoint from = canvas->mapFrom(plot, areas[0].center());
+    QTest::mousePress(canvas, Qt::LeftButton, Qt::ShiftModifier, from);
+    QTest::mouseMove(canvas, from + QPoint(50, 0));
+    QTest::mouseMove(canvas, from + QPoint(100, 0));
+    QTest::mouseRelease(canvas, Qt::LeftButton, Qt::ShiftModifier, from + QPoint(100, 0));
+    const double expected = 100.0 * 5.0 / areas[0].width();
+    QVERIFY2(std::abs(panel->shift() - before0 - expected) < 0.1 * expected,
+             qPrintable(QStringLiteral("%1 -> %2, expected +%3").arg(before0).arg(panel->shift()).arg(expected)));
     // Hidden, its pixels go; removed, the list and the overlay are empty.
     panel->setRecordingVisible(id, false);
     const QImage hidden = grabPlot(plot);
-    QVERIFY(test::countColour(hidden, areas[0], kFirstRecordingColour, 10) <
-            test::countColour(after, areas[0], kFirstRecordingColour, 10) / 4);
+    QVERIFY(test::countColour(hidden, areas[0], kFirstRecordingColour, 30) <
+            test::countColour(after, areas[0], kFirstRecordingColour, 30) / 4);
     panel->removeRecording(id);
     QCOMPARE(panel->list()->topLevelItemCount(), 0);
     QCOMPARE(panel->overlay().pointCount(id, 0), 0);
@@ -193,7 +209,9 @@ class TestRecordings : public QObject {
     QVERIFY2(rms / kFps > 0.7 * 1.18e-4 && rms / kFps < 1.3 * 1.18e-4, qPrintable(QString::number(rms / kFps)));
     QCOMPARE(panel->residualPlot()->pointCount(), 801);
     const QImage img = grabPlot(panel->residualPlot());
-    QVERIFY(test::countColour(img, panel->residualPlot()->plotArea(), kFirstRecordingColour, 10) > 100);
+    img.save(test::artifactsDir() + "/recording-residual.png");
+    const int dark = test::countColour(img, panel->residualPlot()->plotArea(), kFirstRecordingColour, 30);
+    QVERIFY2(dark > 100, qPrintable(QString::number(dark)));
   }
 
   void malformedFileNamesItsLineAndChangesNothing() {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "recording_fit_points.hpp"
 #include "time_history_plot.hpp"
 
 namespace rrw::ui {
@@ -31,9 +32,58 @@ struct Traces {
   std::shared_ptr<const Recording> data;
   std::array<QCPGraph*, TimeHistoryPlot::PanelCount> graphs{};
   std::array<double, TimeHistoryPlot::PanelCount> lo{}, hi{};  // display units
+  std::array<QCPGraph*, TimeHistoryPlot::PanelCount> fitGraphs{};
+  std::array<std::vector<double>, TimeHistoryPlot::PanelCount> fitT, fitV;  // SI
   QString label;
   double shift = 0;
   bool visible = true;
+};
+
+// Shift + drag: consumed before QCustomPlot sees it, so the plot does not pan meanwhile.
+class ShiftDragFilter : public QObject {
+ public:
+  ShiftDragFilter(TimeHistoryPlot& plot, std::function<int()> target,
+                  std::function<double(int)> shiftOf, std::function<void(int, double)> onShift)
+      : plot_(plot), target_(std::move(target)), shiftOf_(std::move(shiftOf)),
+        onShift_(std::move(onShift)) {}
+
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    const auto type = event->type();
+    if (type != QEvent::MouseButtonPress && type != QEvent::MouseMove &&
+        type != QEvent::MouseButtonRelease)
+      return QObject::eventFilter(watched, event);
+    auto* e = static_cast<QMouseEvent*>(event);
+    QCPAxis* time = plot_.panelRect(0)->axis(QCPAxis::atBottom);
+    if (type == QEvent::MouseButtonPress) {
+      if (e->button() != Qt::LeftButton || !(e->modifiers() & Qt::ShiftModifier)) return false;
+      id_ = target_();
+      if (id_ == 0) return false;
+      bool inside = false;
+      for (int p = 0; p < TimeHistoryPlot::PanelCount; ++p)
+        inside = inside || plot_.panelRect(p)->rect().contains(e->pos());
+      if (!inside) return false;
+      dragging_ = true;
+      // Seconds per pixel as the axis is now: the view refits while the recording moves, and
+      // the drag must follow the mouse, not the moving axis.
+      secondsPerPixel_ = time->pixelToCoord(1.0) - time->pixelToCoord(0.0);
+      startX_ = e->position().x();
+      startShift_ = shiftOf_(id_);
+      return true;
+    }
+    if (!dragging_) return false;
+    onShift_(id_, startShift_ + (e->position().x() - startX_) * secondsPerPixel_);
+    if (type == QEvent::MouseButtonRelease) dragging_ = false;
+    return true;
+  }
+
+ private:
+  TimeHistoryPlot& plot_;
+  std::function<int()> target_;
+  std::function<double(int)> shiftOf_;
+  std::function<void(int, double)> onShift_;
+  bool dragging_ = false;
+  int id_ = 0;
+  double startX_ = 0, secondsPerPixel_ = 0, startShift_ = 0;
 };
 
 }  // namespace
@@ -42,6 +92,7 @@ struct RecordingOverlay::Impl {
   TimeHistoryPlot& plot;
   UnitSystem units;
   std::map<int, Traces> traces;
+  std::unique_ptr<ShiftDragFilter> drag;
 
   QCustomPlot* canvas() const { return plot.canvas(); }
   void fill(Traces& tr);
@@ -94,6 +145,18 @@ void RecordingOverlay::Impl::fill(Traces& tr) {
     tr.lo[static_cast<std::size_t>(p)] = std::min(lo, hi);
     tr.hi[static_cast<std::size_t>(p)] = std::max(lo, hi);
   }
+  for (int p = 0; p < TimeHistoryPlot::PanelCount; ++p) {
+    QCPGraph* g = tr.fitGraphs[static_cast<std::size_t>(p)];
+    if (!g) continue;
+    const auto& ft = tr.fitT[static_cast<std::size_t>(p)];
+    const auto& fv = tr.fitV[static_cast<std::size_t>(p)];
+    QVector<double> keys(static_cast<qsizetype>(ft.size())), values(keys.size());
+    for (std::size_t i = 0; i < ft.size(); ++i) {
+      keys[static_cast<qsizetype>(i)] = ft[i] + tr.shift;
+      values[static_cast<qsizetype>(i)] = displayValue(fv[i], p, units);
+    }
+    g->setData(keys, values, true);
+  }
 }
 
 void RecordingOverlay::Impl::publishExtent() {
@@ -123,9 +186,29 @@ void RecordingOverlay::Impl::publishExtent() {
 }
 
 RecordingOverlay::RecordingOverlay(TimeHistoryPlot& plot, UnitSystem units)
-    : d_(std::make_unique<Impl>(Impl{plot, units, {}})) {}
+    : d_(std::make_unique<Impl>(Impl{plot, units, {}, {}})) {
+  // Recordings under the runs: the measured trace is noisy and would hide the simulated line.
+  QCustomPlot* c = plot.canvas();
+  if (!c->layer(QStringLiteral("recordings")))
+    c->addLayer(QStringLiteral("recordings"), c->layer(QStringLiteral("main")), QCustomPlot::limBelow);
+}
 
-RecordingOverlay::~RecordingOverlay() = default;
+RecordingOverlay::~RecordingOverlay() {
+  if (d_->drag) d_->canvas()->removeEventFilter(d_->drag.get());
+}
+
+void RecordingOverlay::enableShiftDrag(std::function<int()> target,
+                                       std::function<void(int, double)> onShift) {
+  if (d_->drag) d_->canvas()->removeEventFilter(d_->drag.get());
+  d_->drag = std::make_unique<ShiftDragFilter>(
+      d_->plot, std::move(target),
+      [this](int id) {
+        auto it = d_->traces.find(id);
+        return it == d_->traces.end() ? 0.0 : it->second.shift;
+      },
+      std::move(onShift));
+  d_->canvas()->installEventFilter(d_->drag.get());
+}
 
 void RecordingOverlay::set(int id, const QString& label, const QColor& colour,
                            std::shared_ptr<const Recording> data, double shift, bool visible) {
@@ -141,6 +224,7 @@ void RecordingOverlay::set(int id, const QString& label, const QColor& colour,
     QCPAxisRect* rect = d_->plot.panelRect(p);
     QCPGraph* g = d_->canvas()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
     g->setName(label);
+    g->setLayer(QStringLiteral("recordings"));
     // Thin and solid: a noisy measured trace under the simulated ones' 1.5 px lines.
     g->setPen(QPen(colour, 1.0));
     g->setAdaptiveSampling(true);
@@ -162,11 +246,12 @@ void RecordingOverlay::setShift(int id, double shift) {
   if (it == d_->traces.end() || it->second.shift == shift) return;
   const double delta = shift - it->second.shift;
   it->second.shift = shift;
-  for (QCPGraph* g : it->second.graphs) {
-    if (!g) continue;
-    auto points = g->data();
-    for (auto p = points->begin(); p != points->end(); ++p) p->key += delta;
-  }
+  for (const auto* set : {&it->second.graphs, &it->second.fitGraphs})
+    for (QCPGraph* g : *set) {
+      if (!g) continue;
+      auto points = g->data();
+      for (auto p = points->begin(); p != points->end(); ++p) p->key += delta;
+    }
   d_->publishExtent();
   d_->canvas()->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -175,6 +260,8 @@ void RecordingOverlay::setVisible(int id, bool visible) {
   auto it = d_->traces.find(id);
   if (it == d_->traces.end()) return;
   it->second.visible = visible;
+  for (QCPGraph* g : it->second.fitGraphs)
+    if (g) g->setVisible(visible);
   bool inLegend = false;
   for (QCPGraph* g : it->second.graphs) {
     if (!g) continue;
@@ -192,8 +279,9 @@ void RecordingOverlay::setVisible(int id, bool visible) {
 void RecordingOverlay::remove(int id) {
   auto it = d_->traces.find(id);
   if (it == d_->traces.end()) return;
-  for (QCPGraph* g : it->second.graphs)
-    if (g) d_->canvas()->removeGraph(g);
+  for (const auto* set : {&it->second.graphs, &it->second.fitGraphs})
+    for (QCPGraph* g : *set)
+      if (g) d_->canvas()->removeGraph(g);
   d_->traces.erase(it);
   d_->publishExtent();
   d_->canvas()->replot(QCustomPlot::rpQueuedReplot);
@@ -204,6 +292,33 @@ void RecordingOverlay::setUnits(UnitSystem units) {
   d_->units = units;
   for (auto& [id, tr] : d_->traces) d_->fill(tr);
   d_->publishExtent();
+  d_->canvas()->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void RecordingOverlay::setFitCurve(int id, Channel channel, const std::vector<double>& t,
+                                   const std::vector<double>& value) {
+  auto it = d_->traces.find(id);
+  if (it == d_->traces.end()) return;
+  Traces& tr = it->second;
+  int panel = TimeHistoryPlot::LateralPanel;
+  for (int p = 0; p < TimeHistoryPlot::PanelCount; ++p)
+    if (panelChannel(p) == channel) panel = p;
+  const auto k = static_cast<std::size_t>(panel);
+  if (t.empty()) {
+    if (tr.fitGraphs[k]) d_->canvas()->removeGraph(tr.fitGraphs[k]);
+    tr.fitGraphs[k] = nullptr;
+  } else if (!tr.fitGraphs[k]) {
+    QCPAxisRect* rect = d_->plot.panelRect(panel);
+    QCPGraph* g = d_->canvas()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    g->setName(QObject::tr("%1 fit").arg(tr.label));
+    g->setPen(QPen(recordingFitColour(), 1.5, Qt::DashLine));
+    g->setVisible(tr.visible);
+    g->removeFromLegend();
+    tr.fitGraphs[k] = g;
+  }
+  tr.fitT[k] = t;
+  tr.fitV[k] = value;
+  d_->fill(tr);
   d_->canvas()->replot(QCustomPlot::rpQueuedReplot);
 }
 

@@ -6,7 +6,9 @@
 
 #include <QColor>
 #include <QString>
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include "rrw/recording_data.hpp"
 #include "rrw/units.hpp"
@@ -32,6 +34,13 @@ class RecordingOverlay {
   void setVisible(int id, bool visible);
   void remove(int id);
   void setUnits(UnitSystem units);
+  // The fitted curve of a channel (times on the recording's clock, values in SI), drawn dashed
+  // in the fit colour over that channel's panel; an empty `t` removes it.
+  void setFitCurve(int id, Channel channel, const std::vector<double>& t,
+                   const std::vector<double>& value);
+  // Shift + left-button drag on a panel slides the recording `target()` names in time;
+  // `onShift(id, shift)` receives the new shift (the caller stores it and calls setShift).
+  void enableShiftDrag(std::function<int()> target, std::function<void(int, double)> onShift);
   // Points drawn for a recording in a panel (0 when it lacks the channel), for tests.
   int pointCount(int id, int panel) const;
 
