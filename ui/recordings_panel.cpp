@@ -239,7 +239,11 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
   layout->addLayout(fitRow);
   layout->addWidget(fitLabel_);
 
-  connect(runCombo_, &QComboBox::currentIndexChanged, this, [this] { updateResidual(); });
+  connect(runCombo_, &QComboBox::currentIndexChanged, this, [this] {
+    updateResidual();
+    updateFitText();
+    updateFitPoints();  // a file without a speed is plotted at the compared run's
+  });
   connect(channelCombo_, &QComboBox::currentIndexChanged, this, [this] {
     updateResidual();
     updateFitText();

@@ -175,12 +175,9 @@ void RecordingOverlay::Impl::publishExtent() {
       e.hi[p] = std::max(e.hi[p], tr.hi[p]);
     }
   }
-  // A panel no recording draws in keeps whatever the runs ask for: an empty range there.
+  // A panel no recording draws in (a LAT file has no yaw) asks only for its zero line.
   for (std::size_t p = 0; p < e.lo.size(); ++p)
-    if (e.lo[p] > e.hi[p]) {
-      // Fall back on another panel's value would distort it; use the first real extent or 0.
-      e.lo[p] = e.hi[p] = 0;
-    }
+    if (e.lo[p] > e.hi[p]) e.lo[p] = e.hi[p] = 0;
   if (!e.valid) e = {};
   plot.setOverlayExtent(e);
 }
