@@ -40,6 +40,8 @@ add_library(rrw_core STATIC
   src/live_clock.cpp
   src/live_classification.cpp
   src/live_simulation.cpp
+  src/recording_alignment.cpp
+  src/recording_speed.cpp
 )
 find_package(Threads REQUIRED)
 target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -34,6 +34,14 @@ add_library(rrw_ui STATIC
   plot/root_locus_plot.cpp plot/root_locus_plot.hpp
   plot/plot_palette.cpp plot/plot_palette.hpp
   plot/wheel_history_plot.cpp plot/wheel_history_plot.hpp
+  # Recordings (issue 6): import in a worker, the overlay, the residual panel, the fit points.
+  background_jobs.cpp background_jobs.hpp
+  recording_loader.cpp recording_loader.hpp
+  recording_import_dialog.cpp recording_import_dialog.hpp
+  recordings_panel.cpp recordings_panel.hpp
+  plot/recording_overlay.cpp plot/recording_overlay.hpp
+  plot/residual_plot.cpp plot/residual_plot.hpp
+  plot/recording_fit_points.cpp plot/recording_fit_points.hpp
   # The 3D view: osg_widget is the one Qt/OSG adapter (over a viewer host and two GL surfaces);
   # the scene files build the OSG graph.
   view3d/osg_widget.cpp view3d/osg_widget.hpp

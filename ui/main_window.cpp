@@ -26,6 +26,7 @@
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
 #include "plot/wheel_history_plot.hpp"
+#include "recordings_panel.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
 #include "run_controller.hpp"
@@ -82,6 +83,12 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
   setCentralWidget(central_);
 
   buildDocks();
+  // Recordings (issue 6): a dock beside the run list, File menu entries, drops on the window.
+  recordings_ = new RecordingsPanel(*runs_, *timePlot_, *locusPlot_, units_);
+  addViewDock(recordings_, tr("Recordings"));
+  recordings_->acceptDropsOn(this);
+  docks_[3]->raise();  // the run list stays in front until a recording is imported
+  connect(recordings_, &RecordingsPanel::statusMessage, statusBar(), &QStatusBar::showMessage);
   buildActions();
   buildMenus();
   connectParts();
@@ -248,6 +255,9 @@ void MainWindow::buildMenus() {
   file->addAction(saveAct_);
   file->addAction(saveAsAct_);
   file->addAction(revertAct_);
+  file->addSeparator();
+  file->addAction(recordings_->importAction());
+  file->addMenu(recordings_->recentMenu());
   file->addSeparator();
   file->addAction(tr("Compare with &File..."), this, [this] {
     const QString path =
@@ -425,6 +435,7 @@ void MainWindow::setUnits(UnitSystem units) {
   runList_->setUnits(units);
   timePlot_->setUnits(units);
   wheelPlot_->setUnits(units);
+  recordings_->setUnits(units);
   recomputeLocus();
 }
 

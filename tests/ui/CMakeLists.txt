@@ -51,3 +51,4 @@ rrw_ui_test(test_live_demo test_live_demo.cpp ui_test_support.hpp live_test_supp
 rrw_ui_test(test_live_pacing test_live_pacing.cpp live_test_support.hpp)
 set_tests_properties(test_live_pacing PROPERTIES LABELS long)
 rrw_gl_test(test_live_rig_gl test_live_rig_gl.cpp ui_test_support.hpp live_test_support.hpp)
+rrw_ui_test(test_recordings test_recordings.cpp ui_test_support.hpp)

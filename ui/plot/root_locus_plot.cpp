@@ -515,6 +515,9 @@ QRect RootLocusPlot::criticalLabelArea() const {
   const QPoint br = d_->criticalText->bottomRight->pixelPosition().toPoint();
   return QRect(d_->plot->mapTo(this, tl), d_->plot->mapTo(this, br));
 }
+QCustomPlot* RootLocusPlot::canvas() const { return d_->plot; }
+QCPAxisRect* RootLocusPlot::panelRect(int panel) const { return d_->rect(panel); }
+QCPLegend* RootLocusPlot::legend() const { return d_->legend; }
 
 void RootLocusPlot::replotNow() { d_->plot->replot(QCustomPlot::rpImmediateRefresh); }
 
