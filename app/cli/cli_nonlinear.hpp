@@ -18,8 +18,9 @@ struct NonlinearCliOptions {
   double step = 1e-4;       // RK4 step, s
   double tolerance = 1e-7;  // adaptive rtol
   double flange_clearance = 0;  // in --units lengths; 0: the default
-  std::string geometry_kind = "conical";
-  std::string creep_kind = "constant";
+  // Core's defaults (GeometryChoice{}): the contact table, Hertz/Kalker per wheel.
+  std::string geometry_kind{geometryKindName(GeometryChoice{}.kind)};
+  std::string creep_kind{creepKindName(GeometryChoice{}.creep)};
   bool no_saturation = false, no_bearing_friction = false;
 
   NonlinearOptions modelOptions() const;

@@ -65,6 +65,7 @@ void runHunting(const SweepOptions& o) {
       x["end_time_s"] = run.end_time;
       x["stopped_early"] = run.stopped_early;
       x["first_flange_contact_s"] = optional(run.first_flange_contact);
+      x["last_flange_contact_s"] = optional(run.last_flange_contact);
       runs.push_back(std::move(x));
     }
     j["runs"] = std::move(runs);
@@ -97,7 +98,20 @@ void runHunting(const SweepOptions& o) {
     else std::printf("  %s: none in the range\n", what);
   };
   show("onset of sustained oscillation", h.onset_speed);
-  show("first flange contact (hunting speed as the thesis recorded it)", h.flange_contact_speed);
+  show("flange-contact hunting (hunting speed as the thesis recorded it)", h.flange_contact_speed);
+  // Chapter 5: the frequency rises at the onset of flange contact. The last flange-free
+  // sustained run below the hunting speed beside the first flange-contact run.
+  const HuntingRun* below = nullptr;
+  const HuntingRun* at = nullptr;
+  for (const HuntingRun& run : h.runs) {
+    if (h.flange_contact_speed && run.speed < *h.flange_contact_speed && isSustained(run.cls))
+      below = &run;
+    if (!at && run.cls == HuntingClass::FlangeContactHunting) at = &run;
+  }
+  if (below && at)
+    std::printf("  frequency: %.4g rad/s flange-free at %.4g %s, %.4g rad/s with flange contact at "
+                "%.4g %s\n", below->frequency, o.common.speedFromSi(below->speed), spd.c_str(),
+                at->frequency, o.common.speedFromSi(at->speed), spd.c_str());
   std::printf("  (%.3g s wall time)\n", wall);
 }
 

@@ -16,6 +16,9 @@ namespace {
 constexpr double kZetaTolerance = 0.002;  // Table 6 rows (issue 2)
 constexpr double kFrequencyTolerance = 0.01;
 constexpr double kLinmodSpeedTolerance = 1.0;  // ft/s, Table 8 LINMOD column
+// ft/s, Table 8 NLINMOD column (issue 3): the corrected model sits 1-3 ft/s below it (see
+// docs/nonlinear-model.md); the thesis-listing mode is held to 2 ft/s by the issue, reported.
+constexpr double kNlinmodSpeedTolerance = 3.0;
 
 struct ValidateOptions {
   CommonOptions common;
@@ -87,7 +90,7 @@ void run(const ValidateOptions& o) {
 
   // Table 8 (and Table 4): hunting speeds per stiffness setup.
   nlohmann::ordered_json t8 = nlohmann::ordered_json::array();
-  int t8pass = 0;
+  int t8pass = 0, t8nlPass = 0;
   std::string geometry;
   for (const auto& row : thesis::table8Hunting()) {
     const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
@@ -119,6 +122,9 @@ void run(const ValidateOptions& o) {
       r["nonlinear_flange_contact_ft_s"] = orNull(flange);
       r["nlinmod_difference_ft_s"] =
           flange ? nlohmann::ordered_json(*flange - row.nlinmod_ft_s) : nullptr;
+      const bool nlOk = flange && std::abs(*flange - row.nlinmod_ft_s) <= kNlinmodSpeedTolerance;
+      r["nlinmod_within_tolerance"] = nlOk;
+      t8nlPass += nlOk;
     }
     // The thesis: its models put hunting 5-15% above the experiment.
     r["linmod_above_experiment"] = row.linmod_ft_s / row.experiment_ft_s - 1;
@@ -135,15 +141,20 @@ void run(const ValidateOptions& o) {
     j["summary"] = {{"table6_rows_within_tolerance", t6pass},
                     {"table6_rows", t6.size()},
                     {"table8_linmod_within_tolerance", t8pass},
+                    {"table8_nlinmod_within_tolerance",
+                     o.skip_nonlinear ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(t8nlPass)},
                     {"table8_rows", t8.size()},
                     {"tolerances", {{"zeta", kZetaTolerance},
                                     {"wn_relative", kFrequencyTolerance},
-                                    {"linmod_ft_s", kLinmodSpeedTolerance}}},
+                                    {"linmod_ft_s", kLinmodSpeedTolerance},
+                                    {"nlinmod_ft_s", kNlinmodSpeedTolerance}}},
                     {"nonlinear_geometry", o.skip_nonlinear ? nlohmann::ordered_json(nullptr)
                                                             : nlohmann::ordered_json(geometry)},
                     {"nonlinear_comparable_with_nlinmod", o.nonlinear.geometry_kind == "table"},
                     {"note", "NLINMOD's hunting speeds need the Appendix C contact table "
-                             "(--geometry table); nothing is tuned to them"}};
+                             "(--geometry table, the default); nothing is tuned to them. The "
+                             "hunting speed is the first speed whose flange contact lasts into "
+                             "the run's last window (sustained, as the thesis recorded it)"}};
     printJson(j);
     return;
   }
@@ -164,8 +175,9 @@ void run(const ValidateOptions& o) {
   std::printf("  %d of %zu rows within tolerance\n\n", t6pass, t6.size());
 
   std::printf("Table 8 hunting speeds (ft/s): LINMOD beside the linear critical speed "
-              "(tolerance %.0f ft/s); NLINMOD beside the nonlinear model's first flange contact\n",
-              kLinmodSpeedTolerance);
+              "(tolerance %.0f ft/s); NLINMOD beside the nonlinear model's first sustained\n"
+              "  flange-contact hunting (tolerance %.0f ft/s)\n",
+              kLinmodSpeedTolerance, kNlinmodSpeedTolerance);
   if (!o.skip_nonlinear) std::printf("  nonlinear geometry: %s\n", geometry.c_str());
   std::printf("  %6s %6s | %6s %7s %6s | %7s %7s %6s | %5s\n", "K_th", "K_w", "LINMOD", "here",
               "diff", "NLINMOD", "here", "diff", "");
@@ -178,20 +190,24 @@ void run(const ValidateOptions& o) {
   };
   for (const auto& r : t8) {
     char a[32], b[32], c[32], d[32];
-    std::printf("  %6.1f %6.1f | %6.0f %7s %6s | %7.0f %7s %6s | %s\n",
+    const auto nlOk = r.value("nlinmod_within_tolerance", nlohmann::ordered_json());
+    std::printf("  %6.1f %6.1f | %6.0f %7s %6s | %7.0f %7s %6s | %s%s\n",
                 r["yaw_stiffness_lbft"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
                 r["thesis_linmod_ft_s"].get<double>(), num(r["linear_ft_s"], 2, false, a),
                 num(r["linmod_difference_ft_s"], 2, true, b), r["thesis_nlinmod_ft_s"].get<double>(),
                 num(r.value("nonlinear_flange_contact_ft_s", nlohmann::ordered_json()), 0, false, c),
                 num(r.value("nlinmod_difference_ft_s", nlohmann::ordered_json()), 0, true, d),
-                r["linmod_within_tolerance"].get<bool>() ? "ok" : "OUTSIDE");
+                r["linmod_within_tolerance"].get<bool>() ? "ok" : "OUTSIDE",
+                nlOk.is_null() ? "" : (nlOk.get<bool>() ? " ok" : " OUTSIDE"));
   }
   std::printf("  %d of %zu LINMOD rows within tolerance.\n", t8pass, t8.size());
+  if (!o.skip_nonlinear)
+    std::printf("  %d of %zu NLINMOD rows within tolerance.\n", t8nlPass, t8.size());
   if (o.nonlinear.geometry_kind != "table")
     std::printf("  The NLINMOD column needs the Appendix C contact table (--geometry table): on the\n"
                 "  conical geometry the nonlinear numbers are not comparable with it.\n");
-  std::printf("  Nothing is tuned to NLINMOD's column; the differences are reported, not held to a\n"
-              "  tolerance.\n\n");
+  std::printf("  Nothing is tuned to NLINMOD's column. The corrected model sits 1-3 ft/s below it:\n"
+              "  see docs/nonlinear-model.md for why.\n\n");
 
   std::printf("Experiments beside the models\n");
   std::printf("  Table 2 (initial-condition response) beside the linear model:\n");

@@ -144,6 +144,7 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
   out.message = r.message;
   out.end_time = r.end_time;
   out.first_flange_contact = r.first_flange_contact;
+  out.last_flange_contact = r.last_flange_contact;
   out.final_state = r.final_state;
   out.final_slider = r.final_slider;
 
@@ -177,7 +178,10 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
     if (n >= 7 && windows[n - 7] > 0)
       decelerating = ratio > 0.95 && ratio > std::cbrt(windows[n - 4] / windows[n - 7]) + 0.005;
   }
-  if (r.first_flange_contact) {
+  // Flange contact counts when it lasts into the last window (see HuntingClass): the first
+  // swings from the thesis's x0 may touch the flange on their way to decay or to a flange-free
+  // cycle.
+  if (r.last_flange_contact && *r.last_flange_contact >= tEnd - hs.window) {
     out.cls = HuntingClass::FlangeContactHunting;
   } else if (!diedOut && !settled && ratio > 1.02 && before.amplitude > 0) {
     out.cls = HuntingClass::Growing;  // however small yet: it is on its way out of the centre

@@ -222,6 +222,7 @@ class Driver {
         }
       }
       flange_ = flange1;
+      if (flange1) r_.last_flange_contact = t1;
       if (!emitUpTo(I, t1)) return finish(RunStatus::Cancelled, t1, q1);
       t_ = t1;
       q_ = q1;
@@ -290,6 +291,7 @@ class Driver {
 
   void note_flange(double t) {
     if (!r_.first_flange_contact) r_.first_flange_contact = t;
+    r_.last_flange_contact = t;
     ++r_.flange_contact_onsets;
   }
 

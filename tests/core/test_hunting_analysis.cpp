@@ -11,6 +11,9 @@ using namespace rrw;
 
 namespace {
 const double kFt = kMetresPerFoot;
+// These tests pin the linear model's cone with constant coefficients, where the nonlinear model
+// must reduce to the linear one; the default (GeometryChoice{}) is NLINMOD's contact table.
+const GeometryChoice kCone{.kind = GeometryKind::Conical, .creep = CreepKind::Constant};
 }
 
 TEST(HuntingAnalysis, WithoutFrictionTheOnsetIsTheLinearCriticalSpeed) {
@@ -18,7 +21,8 @@ TEST(HuntingAnalysis, WithoutFrictionTheOnsetIsTheLinearCriticalSpeed) {
   // the range's end, so sustained oscillation must start at the first speed above the linear
   // critical speed (41.17 ft/s), and the decaying runs below it must fit the linear modes.
   const Parameters p = thesisParameterSet().values;
-  const auto setup = makeNonlinearSetup(p, {.saturation = false, .bearing_friction = false});
+  const auto setup =
+      makeNonlinearSetup(p, {.saturation = false, .bearing_friction = false}, kCone);
   HuntingSettings s;
   s.initial = State::Zero();
   s.initial[kX] = -0.001 * kFt;  // far from the range's end
@@ -42,7 +46,7 @@ TEST(HuntingAnalysis, WithoutFrictionTheOnsetIsTheLinearCriticalSpeed) {
 
 TEST(HuntingAnalysis, ParallelRunsGiveTheSerialAnswer) {
   const Parameters p = thesisParameterSet().values;
-  const auto setup = makeNonlinearSetup(p, {});
+  const auto setup = makeNonlinearSetup(p, {}, kCone);
   HuntingSettings s;
   s.duration = 6;
   s.threads = 1;
@@ -64,8 +68,8 @@ TEST(HuntingAnalysis, StuckBearingsGiveSmallAmplitudeHuntingBelowTheLinearCritic
   // friction, at small amplitude they stick, lock the warp, and the locked truck is less stable
   // than the flexible one: a limit cycle well below 41 ft/s that friction-free runs do not show.
   const Parameters p = thesisParameterSet().values;
-  const auto withFriction = makeNonlinearSetup(p, {});
-  const auto without = makeNonlinearSetup(p, {.bearing_friction = false});
+  const auto withFriction = makeNonlinearSetup(p, {}, kCone);
+  const auto without = makeNonlinearSetup(p, {.bearing_friction = false}, kCone);
   HuntingSettings s;
   const HuntingRun a = classifyHunting(*withFriction.model, 30 * kFt, s);
   const HuntingRun b = classifyHunting(*without.model, 30 * kFt, s);
@@ -86,7 +90,7 @@ TEST(HuntingAnalysis, BifurcationSweepsShowHysteresisAboveTheLockedWarpCriticalS
   locked.warp_stiffness += 4 * bearingSlider(p).stiffness;
   const double vLocked = *linearCriticalSpeed(locked, 5 * kFt, 60 * kFt).speed;
   ASSERT_NEAR(vLocked / kFt, 26.86, 0.05);
-  const auto setup = makeNonlinearSetup(p, {});
+  const auto setup = makeNonlinearSetup(p, {}, kCone);
   HuntingSettings s;
   const BifurcationDiagram d = bifurcationDiagram(*setup.model, 20 * kFt, 34 * kFt, 2 * kFt, s);
   ASSERT_EQ(d.up.size(), 8u);
@@ -110,7 +114,7 @@ TEST(HuntingAnalysis, BifurcationSweepsShowHysteresisAboveTheLockedWarpCriticalS
 
 TEST(HuntingAnalysis, BadRangesAreInputErrors) {
   const Parameters p = thesisParameterSet().values;
-  const auto setup = makeNonlinearSetup(p, {});
+  const auto setup = makeNonlinearSetup(p, {}, kCone);
   EXPECT_THROW(huntingSpeedSearch(*setup.model, 0, 10, 1, {}), InputError);
   EXPECT_THROW(huntingSpeedSearch(*setup.model, 10, 5, 1, {}), InputError);
   EXPECT_THROW(huntingSpeedSearch(*setup.model, 5, 10, 0, {}), InputError);

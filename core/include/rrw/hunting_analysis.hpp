@@ -21,7 +21,12 @@ enum class HuntingClass {
   Decaying,                  // the oscillation dies out (fitted zeta, omega_n)
   SmallAmplitudeLimitCycle,  // sustained, steady amplitude, no flange contact
   Growing,                   // sustained and still growing when the run ends, no flange contact
-  FlangeContactHunting,      // sustained with flange contact
+  // Sustained with flange contact: the flange is still touched in the run's last window. A run
+  // that touches the flange only on its first swings (x0 = -0.011 ft starts within 0.02 in full
+  // size of the flange) and then settles is classed by what it settles to: the thesis recorded
+  // the hunting speed where the truck "continuously oscillated laterally and flange contact
+  // occurred" (4.3), not where a transient touched the flange.
+  FlangeContactHunting,
   Derailment,                // left the geometry's range (flange climb)
   Failed,                    // the run could not be classified (blow-up, bad input)
 };
@@ -59,7 +64,8 @@ struct HuntingRun {
   std::string message;
   double end_time = 0;
   bool stopped_early = false;  // the class was settled before the duration ran out
-  std::optional<double> first_flange_contact;  // s
+  std::optional<double> first_flange_contact;  // s (may be a transient's)
+  std::optional<double> last_flange_contact;   // s
   State final_state = State::Zero();
   SliderState final_slider;
 };

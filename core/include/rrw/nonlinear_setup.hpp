@@ -28,11 +28,15 @@ enum class CreepKind {
 };
 std::string_view creepKindName(CreepKind k);
 
-// The defaults are what the nonlinear commands run on: the one place to change them.
+// The defaults are what the nonlinear commands (and the GUI's nonlinear runs) run on: the one
+// place to change them. They are NLINMOD's: the Appendix C contact table (LOOKUP) and creep
+// coefficients recomputed per wheel and evaluation from the contact (CREEP calls FAST1's Hertz
+// ellipse and CONST's Kalker table for every wheel at every CALCNL). The cone and the constant
+// coefficients are the linear model's, for comparisons with it.
 struct GeometryChoice {
-  GeometryKind kind = GeometryKind::Conical;
+  GeometryKind kind = GeometryKind::ContactTable;
   double flange_clearance = kDefaultFlangeClearance;  // m, model scale (Conical)
-  CreepKind creep = CreepKind::Constant;
+  CreepKind creep = CreepKind::HertzKalker;
 };
 
 // `listing_mode` is forwarded to sources that have printed-listing choices of their own.

@@ -68,6 +68,9 @@ struct NonlinearRunResult {
   State final_state = State::Zero();
   SliderState final_slider;
   std::optional<double> first_flange_contact;  // time of the first onset, s
+  // The latest time known to be in flange contact (an onset, or the end of an accepted step in
+  // contact), s: tells flange contact that lasts from a transient that touched the flange once.
+  std::optional<double> last_flange_contact;
   int flange_contact_onsets = 0;
   long long accepted_steps = 0, rejected_steps = 0, evaluations = 0;
 };

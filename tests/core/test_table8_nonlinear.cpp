@@ -1,0 +1,112 @@
+// The nonlinear model against Table 8's NLINMOD column (thesis 5.4) and the frequency rise at
+// flange contact (Chapter 5), on the default configuration: the Appendix C contact table with
+// Hertz/Kalker coefficients per wheel, the thesis's x0 = -0.011 ft, 20 s runs, 1 ft/s steps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rrw/hunting_analysis.hpp"
+#include "rrw/modal_analysis.hpp"
+#include "rrw/nonlinear_setup.hpp"
+#include "rrw/presets.hpp"
+#include "rrw/thesis_tables.hpp"
+#include "rrw/units.hpp"
+
+using namespace rrw;
+
+namespace {
+const double kFt = kMetresPerFoot;
+
+Parameters setupOf(double yaw_lbft, double warp_lbft) {
+  Parameters p = thesisParameterSet().values;
+  p.yaw_stiffness = toSi(yaw_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
+  p.warp_stiffness = toSi(warp_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
+  return p;
+}
+}  // namespace
+
+TEST(Table8Nonlinear, DefaultsAreNlinmodsGeometryAndCreep) {
+  // NLINMOD: LOOKUP into the Appendix C table, CREEP recomputing FAST1's coefficients per wheel.
+  const GeometryChoice g{};
+  EXPECT_EQ(g.kind, GeometryKind::ContactTable);
+  EXPECT_EQ(g.creep, CreepKind::HertzKalker);
+}
+
+TEST(Table8Nonlinear, FlangeContactHuntingSpeedsAgainstNlinmod) {
+  // Tolerance 3 ft/s, the issue's for the corrected model, and what it can defend: the thesis
+  // stepped the speed by whole ft/s (a reading is +-1 ft/s of quantisation on each side), and
+  // the corrected model sits systematically lower than NLINMOD (by 1-3 ft/s, mean 1.9; see
+  // docs/nonlinear-model.md for the investigation): its large-amplitude cycle from x0 = -0.011
+  // ft, which starts 0.02 in full size from the flange, exists a little below the linear
+  // critical speed where NLINMOD's sat a little above it. The search scans 10 ft/s up to 4 past
+  // the thesis value; the first flange-contact speed must fall inside, or the test fails.
+  HuntingSettings s;  // x0 = -0.011 ft, 20 s, the adaptive integrator
+  double sum = 0;
+  int n = 0;
+  for (const auto& row : thesis::table8Hunting()) {
+    const Parameters p = setupOf(row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+    const auto setup = makeNonlinearSetup(p, {});
+    const HuntingSearch h =
+        huntingSpeedSearch(*setup.model, 10 * kFt, (row.nlinmod_ft_s + 4) * kFt, 1 * kFt, s);
+    ASSERT_TRUE(h.flange_contact_speed.has_value())
+        << row.yaw_stiffness_lbft << "/" << row.warp_stiffness_lbft;
+    const double v = *h.flange_contact_speed / kFt;
+    std::printf("  K_theta %6.1f K_w %6.1f: flange-contact hunting %4.0f ft/s, NLINMOD %4.0f\n",
+                row.yaw_stiffness_lbft, row.warp_stiffness_lbft, v, row.nlinmod_ft_s);
+    EXPECT_LE(std::abs(v - row.nlinmod_ft_s), 3.0 + 1e-9)
+        << row.yaw_stiffness_lbft << "/" << row.warp_stiffness_lbft << ": " << v;
+    // Hunting is sustained: the onset of sustained oscillation is at or below it.
+    ASSERT_TRUE(h.onset_speed.has_value());
+    EXPECT_LE(*h.onset_speed, *h.flange_contact_speed + 1e-9);
+    sum += v - row.nlinmod_ft_s;
+    ++n;
+  }
+  // The thesis: stiffer setups hunt faster, and so does this program (checked row by row
+  // through the tolerance); the mean difference is the bias the docs explain.
+  EXPECT_LT(sum / n, 0.0);
+  EXPECT_GT(sum / n, -3.0);
+}
+
+TEST(Table8Nonlinear, AFirstSwingThatTouchesTheFlangeIsNotHunting) {
+  // x0 = -0.011 ft starts within 0.02 in (full size) of the flange: below the hunting speed the
+  // first swings reach it and the truck then settles, which the thesis did not call hunting.
+  // K_theta 0, K_w 455.2 at 27 ft/s: flange contact in the transient, none in the last window.
+  const auto setup = makeNonlinearSetup(setupOf(0.0, 455.2), {});
+  HuntingSettings s;
+  const HuntingRun r = classifyHunting(*setup.model, 27 * kFt, s);
+  ASSERT_TRUE(r.first_flange_contact.has_value());
+  ASSERT_TRUE(r.last_flange_contact.has_value());
+  EXPECT_LT(*r.last_flange_contact, r.end_time - s.window);
+  EXPECT_FALSE(hasFlangeContact(r.cls)) << huntingClassName(r.cls);
+}
+
+TEST(Table8Nonlinear, FrequencyRisesAtTheOnsetOfFlangeContact) {
+  // Chapter 5: "the nonlinear model simulates the experimentally observed increase in oscillation
+  // frequency that accompanies the onset of flange contact". Thesis truck (K_theta 350, K_w
+  // 455.2): the flange-free cycle just below the flange-contact speed against the flange-contact
+  // cycle at it and above. Past the onset the frequency also exceeds the linear natural
+  // frequency at the same speed (the flange's steep contact angles stiffen the truck).
+  const Parameters p = thesisParameterSet().values;
+  const auto setup = makeNonlinearSetup(p, {});
+  const HuntingSearch h = huntingSpeedSearch(*setup.model, 36 * kFt, 45 * kFt, 1 * kFt, {});
+  ASSERT_TRUE(h.flange_contact_speed.has_value());
+  const HuntingRun* below = nullptr;
+  const HuntingRun* at = nullptr;
+  for (const HuntingRun& r : h.runs) {
+    if (r.speed < *h.flange_contact_speed && r.cls == HuntingClass::SmallAmplitudeLimitCycle)
+      below = &r;
+    if (!at && r.cls == HuntingClass::FlangeContactHunting) at = &r;
+  }
+  ASSERT_NE(below, nullptr) << "no flange-free cycle below the flange-contact speed";
+  ASSERT_NE(at, nullptr);
+  std::printf("  flange-free %.3f rad/s at %.0f ft/s; flange contact %.3f rad/s at %.0f ft/s\n",
+              below->frequency, below->speed / kFt, at->frequency, at->speed / kFt);
+  // A rise well beyond the speed's own share: the linear model's frequency grows in proportion
+  // to speed (kinematic), so compare per unit speed.
+  EXPECT_GT(at->frequency / at->speed, 1.02 * below->frequency / below->speed);
+  const HuntingRun& last = h.runs.back();
+  ASSERT_EQ(last.cls, HuntingClass::FlangeContactHunting);
+  const ModalAnalysis m = analyseModes(p, last.speed);
+  EXPECT_GT(last.frequency, 1.05 * m.modes[static_cast<std::size_t>(m.hunting_mode)].natural_frequency);
+}
