@@ -110,6 +110,10 @@ void BM_SevenSetupHuntingTable(benchmark::State& state) {
     if (p.name != kDefaultPreset) setups.push_back(makeNonlinearSetup(findPreset(p.name)->values, {}));
   HuntingSettings s;
   s.threads = 2;
+  // The table is the seven hunting speeds: the speeds above each one's first flange-contact
+  // hunting are left out (as `validate` does); every speed below it runs its 20 s or until its
+  // class is settled.
+  s.stop_at_flange_contact_speed = true;
   double cpu = 0;
   for (auto _ : state) {
     const double c0 = processCpuSeconds();

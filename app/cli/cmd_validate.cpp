@@ -112,8 +112,9 @@ void run(const ValidateOptions& o) {
     if (!o.skip_nonlinear) {
       const NonlinearSetup s = makeSetup(o.nonlinear, o.common, p);
       geometry = s.geometry->describe();
-      const HuntingSearch h = huntingSpeedSearch(*s.model, 10 * ft, 55 * ft, 1 * ft,
-                                                 o.nonlinear.huntingSettings(o.duration));
+      HuntingSettings hs = o.nonlinear.huntingSettings(o.duration);
+      hs.stop_at_flange_contact_speed = true;  // the table needs the speeds, not the runs above
+      const HuntingSearch h = huntingSpeedSearch(*s.model, 10 * ft, 55 * ft, 1 * ft, hs);
       auto inFt = [&](const std::optional<double>& v) {
         return v ? std::optional(*v / ft) : std::nullopt;
       };
@@ -175,12 +176,12 @@ void run(const ValidateOptions& o) {
   std::printf("  %d of %zu rows within tolerance\n\n", t6pass, t6.size());
 
   std::printf("Table 8 hunting speeds (ft/s): LINMOD beside the linear critical speed "
-              "(tolerance %.0f ft/s); NLINMOD beside the nonlinear model's first sustained\n"
-              "  flange-contact hunting (tolerance %.0f ft/s)\n",
+              "(tolerance %.0f ft/s);\n  NLINMOD beside the nonlinear model's first sustained "
+              "flange-contact hunting (tolerance %.0f ft/s)\n",
               kLinmodSpeedTolerance, kNlinmodSpeedTolerance);
   if (!o.skip_nonlinear) std::printf("  nonlinear geometry: %s\n", geometry.c_str());
-  std::printf("  %6s %6s | %6s %7s %6s | %7s %7s %6s | %5s\n", "K_th", "K_w", "LINMOD", "here",
-              "diff", "NLINMOD", "here", "diff", "");
+  std::printf("  %6s %6s | %6s %7s %6s | %7s %7s %6s | %s\n", "K_th", "K_w", "LINMOD", "here",
+              "diff", "NLINMOD", "here", "diff", "within (LINMOD, NLINMOD)");
   // "-" for a missing number, else the number with `decimals` places (signed if `sign`).
   auto num = [](const nlohmann::ordered_json& v, int decimals, bool sign, char* buf) {
     if (v.is_null()) std::snprintf(buf, 32, "%s", "-");

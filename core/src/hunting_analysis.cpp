@@ -207,7 +207,21 @@ HuntingSearch huntingSpeedSearch(const NonlinearModel& m, double from, double to
   const std::vector<double> v = speedGrid(from, to, step);
   HuntingSearch out;
   out.runs.resize(v.size());
-  parallelFor(v.size(), s.threads, [&](std::size_t i) { out.runs[i] = classifyHunting(m, v[i], s); });
+  // Workers take speeds in increasing order, so when a speed is skipped (above a known flange-
+  // contact speed) every speed below that one has run or is running: the first flange-contact
+  // speed comes out the same as without skipping.
+  std::atomic<std::size_t> firstFlange{v.size()};
+  parallelFor(v.size(), s.threads, [&](std::size_t i) {
+    if (s.stop_at_flange_contact_speed && i > firstFlange.load()) return;
+    out.runs[i] = classifyHunting(m, v[i], s);
+    if (s.stop_at_flange_contact_speed && hasFlangeContact(out.runs[i].cls)) {
+      std::size_t cur = firstFlange.load();
+      while (i < cur && !firstFlange.compare_exchange_weak(cur, i)) {
+      }
+    }
+  });
+  if (s.stop_at_flange_contact_speed && firstFlange.load() < v.size())
+    out.runs.resize(firstFlange.load() + 1);
   for (const HuntingRun& r : out.runs) {
     if (!out.onset_speed && isSustained(r.cls)) out.onset_speed = r.speed;
     if (!out.flange_contact_speed && hasFlangeContact(r.cls)) out.flange_contact_speed = r.speed;

@@ -130,9 +130,17 @@ TEST(Cli, HuntingPrintsTheIssuesJsonShape) {
   }
   EXPECT_NEAR(j["runs"][0]["speed_ft_s"].get<double>(), 24.0, 1e-9);
   EXPECT_EQ(j["runs"][0]["class"], "decaying");
-  EXPECT_EQ(j["runs"][3]["class"], "derailment");
+  // The default is NLINMOD's contact table (a flange, not the cone's derailing edge): at 42 ft/s
+  // the thesis truck hunts in flange contact to the end of the run.
+  EXPECT_EQ(j["runs"][3]["class"], "flange-contact-hunting");
+  EXPECT_GE(j["runs"][3]["last_flange_contact_s"].get<double>(),
+            j["runs"][3]["end_time_s"].get<double>() - 2.0);
   EXPECT_NEAR(j["flange_contact_speed_ft_s"].get<double>(), 42.0, 1e-9);
   EXPECT_EQ(j["model_options"]["listing_mode"], false);
+  EXPECT_NE(j["model_options"]["geometry"].get<std::string>().find("contact table"),
+            std::string::npos);
+  EXPECT_NE(j["model_options"]["creep_coefficients"].get<std::string>().find("Hertz/Kalker"),
+            std::string::npos);
 }
 
 TEST(Cli, SimulateNonlinearWritesDiagnosticColumns) {
@@ -156,8 +164,9 @@ TEST(Cli, SimulateNonlinearWritesDiagnosticColumns) {
 }
 
 TEST(Cli, SimulateNonlinearRk4ListingModeAndStatus) {
+  // On the cone (no flange: its clearance is the end of the range) hunting at 45 ft/s derails.
   const auto j = json(cli("simulate --model nonlinear --speed 45 --duration 2 --listing-mode "
-                          "--step 2e-4 --json"));
+                          "--geometry conical --creep constant --step 2e-4 --json"));
   EXPECT_EQ(j["model_options"]["integrator"], "rk4");
   EXPECT_EQ(j["model_options"]["listing_mode"], true);
   EXPECT_EQ(j["status"], "flange-climb-derailment");

@@ -39,9 +39,10 @@ TEST(Table8Nonlinear, FlangeContactHuntingSpeedsAgainstNlinmod) {
   // the corrected model sits systematically lower than NLINMOD (by 1-3 ft/s, mean 1.9; see
   // docs/nonlinear-model.md for the investigation): its large-amplitude cycle from x0 = -0.011
   // ft, which starts 0.02 in full size from the flange, exists a little below the linear
-  // critical speed where NLINMOD's sat a little above it. The search scans 10 ft/s up to 4 past
-  // the thesis value; the first flange-contact speed must fall inside, or the test fails.
+  // critical speed where NLINMOD's sat a little above it. The search scans from 10 ft/s up to 4
+  // past the thesis value; the first flange-contact speed must fall inside, or the test fails.
   HuntingSettings s;  // x0 = -0.011 ft, 20 s, the adaptive integrator
+  s.stop_at_flange_contact_speed = true;
   double sum = 0;
   int n = 0;
   for (const auto& row : thesis::table8Hunting()) {
@@ -109,4 +110,42 @@ TEST(Table8Nonlinear, FrequencyRisesAtTheOnsetOfFlangeContact) {
   ASSERT_EQ(last.cls, HuntingClass::FlangeContactHunting);
   const ModalAnalysis m = analyseModes(p, last.speed);
   EXPECT_GT(last.frequency, 1.05 * m.modes[static_cast<std::size_t>(m.hunting_mode)].natural_frequency);
+}
+
+TEST(Table8Nonlinear, StoppingAtTheHuntingSpeedFindsTheSameSpeeds) {
+  // The table's shortcut (leave out the speeds above the first flange contact) must give the
+  // full search's speeds and, below them, its runs.
+  const auto setup = makeNonlinearSetup(thesisParameterSet().values, {});
+  HuntingSettings s;
+  s.duration = 10;
+  const HuntingSearch full = huntingSpeedSearch(*setup.model, 34 * kFt, 46 * kFt, 2 * kFt, s);
+  s.stop_at_flange_contact_speed = true;
+  const HuntingSearch cut = huntingSpeedSearch(*setup.model, 34 * kFt, 46 * kFt, 2 * kFt, s);
+  ASSERT_TRUE(full.flange_contact_speed.has_value());
+  EXPECT_EQ(cut.flange_contact_speed, full.flange_contact_speed);
+  EXPECT_EQ(cut.onset_speed, full.onset_speed);
+  ASSERT_LT(cut.runs.size(), full.runs.size());
+  EXPECT_EQ(cut.runs.back().speed, *full.flange_contact_speed);
+  for (std::size_t i = 0; i < cut.runs.size(); ++i) {
+    EXPECT_EQ(cut.runs[i].cls, full.runs[i].cls);
+    EXPECT_EQ(cut.runs[i].amplitude, full.runs[i].amplitude);
+  }
+}
+
+TEST(Table8Nonlinear, ListingModeReproducesFigure21AndItsTable8Row) {
+  // Thesis 5.4, Figure 21: NLINMOD "simulates small amplitude hunting" at 40 ft/s with K_theta
+  // 350 and K_w 455.2, and Table 8 puts that truck's hunting speed at 42 ft/s. The listing mode
+  // (NLINMOD's printed choices, RK4 at h = 1e-4 s) must give both: a flange-free cycle at 40 and
+  // the first sustained flange contact within 2 ft/s of 42 (here scanned from 40; the full scan
+  // from 10 ft/s is in docs/nonlinear-model.md).
+  const auto setup = makeNonlinearSetup(thesisParameterSet().values, {.listing_mode = true});
+  HuntingSettings s;
+  s.stop_at_flange_contact_speed = true;
+  const HuntingSearch h = huntingSpeedSearch(*setup.model, 40 * kFt, 44 * kFt, 1 * kFt, s);
+  ASSERT_FALSE(h.runs.empty());
+  EXPECT_EQ(h.runs.front().cls, HuntingClass::SmallAmplitudeLimitCycle)
+      << huntingClassName(h.runs.front().cls);
+  EXPECT_GT(h.runs.front().amplitude, 1e-3 * kFt);  // hunting, not a residual ripple
+  ASSERT_TRUE(h.flange_contact_speed.has_value());
+  EXPECT_NEAR(*h.flange_contact_speed / kFt, 42.0, 2.0 + 1e-9);
 }

@@ -51,6 +51,10 @@ struct HuntingSettings {
   // windows (a limit cycle).
   bool stop_early = true;
   unsigned threads = 0;  // 0: one per hardware thread
+  // huntingSpeedSearch: leave out the speeds above the first with flange contact (the hunting
+  // speed is then known; every speed below it still runs). What a hunting-speed table needs; the
+  // runs above it, each hunting to its settled cycle, are most of a full search's cost.
+  bool stop_at_flange_contact_speed = false;
 };
 
 struct HuntingRun {
@@ -77,7 +81,9 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
 struct HuntingSearch {
   std::optional<double> onset_speed;          // m/s: first sustained oscillation
   std::optional<double> flange_contact_speed;  // m/s: first flange contact or derailment
-  std::vector<HuntingRun> runs;               // one per speed, in speed order
+  // One per speed, in speed order (up to the flange-contact speed with
+  // stop_at_flange_contact_speed).
+  std::vector<HuntingRun> runs;
 };
 // Speeds from, from + step, ... up to `to` (inclusive within round-off). Throws InputError on a
 // bad range.
