@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "rrw/hunting_analysis.hpp"
@@ -62,6 +63,26 @@ void BM_DerivativeEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_DerivativeEvaluation)->Unit(benchmark::kNanosecond);
 
+// The sources' share of the cost: 0 the default (table, Hertz/Kalker per wheel), 1 the table with
+// constant coefficients (the same Table 8 speeds, docs/nonlinear-model.md), 2 the linear model's
+// cone with constant coefficients.
+GeometryChoice configuration(std::int64_t k) {
+  if (k == 1) return {.kind = GeometryKind::ContactTable, .creep = CreepKind::Constant};
+  if (k == 2) return {.kind = GeometryKind::Conical, .creep = CreepKind::Constant};
+  return {};
+}
+void BM_DerivativeEvaluationBySources(benchmark::State& state) {
+  const NonlinearSetup s = makeNonlinearSetup(thesisParameterSet().values, {},
+                                              configuration(state.range(0)));
+  State q;
+  q << 0.002, 0.01, 0.003, -0.02, 0.001, 0.05;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(derivatives(*s.model, 6.05, q, SliderState{}));
+  }
+}
+BENCHMARK(BM_DerivativeEvaluationBySources)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kNanosecond);
+
 void runTenSeconds(benchmark::State& state, IntegratorKind kind) {
   NonlinearRunSettings s = thesisRun(10);
   s.integrator = kind;
@@ -107,7 +128,9 @@ BENCHMARK(BM_AccuracyAgainstReference)->Iterations(1)->Unit(benchmark::kMillisec
 void BM_SevenSetupHuntingTable(benchmark::State& state) {
   std::vector<NonlinearSetup> setups;
   for (const PresetInfo& p : presets())
-    if (p.name != kDefaultPreset) setups.push_back(makeNonlinearSetup(findPreset(p.name)->values, {}));
+    if (p.name != kDefaultPreset)
+      setups.push_back(
+          makeNonlinearSetup(findPreset(p.name)->values, {}, configuration(state.range(0))));
   HuntingSettings s;
   s.threads = 2;
   // The table is the seven hunting speeds: the speeds above each one's first flange-contact
@@ -125,6 +148,12 @@ void BM_SevenSetupHuntingTable(benchmark::State& state) {
   // CPU seconds over both threads: half of it is the wall time on two idle cores.
   state.counters["process_cpu_s"] = cpu / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_SevenSetupHuntingTable)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SevenSetupHuntingTable)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
