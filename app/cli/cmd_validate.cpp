@@ -16,9 +16,9 @@ namespace {
 constexpr double kZetaTolerance = 0.002;  // Table 6 rows (issue 2)
 constexpr double kFrequencyTolerance = 0.01;
 constexpr double kLinmodSpeedTolerance = 1.0;  // ft/s, Table 8 LINMOD column
-// ft/s, Table 8 NLINMOD column (issue 3): the corrected model sits 1-3 ft/s below it (see
-// docs/nonlinear-model.md); the thesis-listing mode is held to 2 ft/s by the issue, reported.
-constexpr double kNlinmodSpeedTolerance = 3.0;
+// ft/s, Table 8 NLINMOD column (issue 3): 3 for the corrected model, which sits 1-3 ft/s below
+// it, 2 for the thesis-listing mode (see docs/nonlinear-model.md).
+double nlinmodSpeedTolerance(bool listing_mode) { return listing_mode ? 2.0 : 3.0; }
 
 struct ValidateOptions {
   CommonOptions common;
@@ -123,7 +123,8 @@ void run(const ValidateOptions& o) {
       r["nonlinear_flange_contact_ft_s"] = orNull(flange);
       r["nlinmod_difference_ft_s"] =
           flange ? nlohmann::ordered_json(*flange - row.nlinmod_ft_s) : nullptr;
-      const bool nlOk = flange && std::abs(*flange - row.nlinmod_ft_s) <= kNlinmodSpeedTolerance;
+      const bool nlOk = flange && std::abs(*flange - row.nlinmod_ft_s) <=
+                                      nlinmodSpeedTolerance(o.nonlinear.listing_mode);
       r["nlinmod_within_tolerance"] = nlOk;
       t8nlPass += nlOk;
     }
@@ -148,7 +149,8 @@ void run(const ValidateOptions& o) {
                     {"tolerances", {{"zeta", kZetaTolerance},
                                     {"wn_relative", kFrequencyTolerance},
                                     {"linmod_ft_s", kLinmodSpeedTolerance},
-                                    {"nlinmod_ft_s", kNlinmodSpeedTolerance}}},
+                                    {"nlinmod_ft_s",
+                                     nlinmodSpeedTolerance(o.nonlinear.listing_mode)}}},
                     {"nonlinear_geometry", o.skip_nonlinear ? nlohmann::ordered_json(nullptr)
                                                             : nlohmann::ordered_json(geometry)},
                     {"nonlinear_comparable_with_nlinmod", o.nonlinear.geometry_kind == "table"},
@@ -178,7 +180,7 @@ void run(const ValidateOptions& o) {
   std::printf("Table 8 hunting speeds (ft/s): LINMOD beside the linear critical speed "
               "(tolerance %.0f ft/s);\n  NLINMOD beside the nonlinear model's first sustained "
               "flange-contact hunting (tolerance %.0f ft/s)\n",
-              kLinmodSpeedTolerance, kNlinmodSpeedTolerance);
+              kLinmodSpeedTolerance, nlinmodSpeedTolerance(o.nonlinear.listing_mode));
   if (!o.skip_nonlinear) std::printf("  nonlinear geometry: %s\n", geometry.c_str());
   std::printf("  %6s %6s | %6s %7s %6s | %7s %7s %6s | %s\n", "K_th", "K_w", "LINMOD", "here",
               "diff", "NLINMOD", "here", "diff", "within (LINMOD, NLINMOD)");
