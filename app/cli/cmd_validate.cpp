@@ -116,7 +116,8 @@ void run(const ValidateOptions& o) {
       hs.stop_at_flange_contact_speed = true;  // the table needs the speeds, not the runs above
       const HuntingSearch h = huntingSpeedSearch(*s.model, 10 * ft, 55 * ft, 1 * ft, hs);
       auto inFt = [&](const std::optional<double>& v) {
-        return v ? std::optional(*v / ft) : std::nullopt;
+        // Speeds come back through m/s: round off the conversion's last bits (no "-0" diffs).
+        return v ? std::optional(std::round(*v / ft * 1e9) / 1e9) : std::nullopt;
       };
       const auto flange = inFt(h.flange_contact_speed);
       r["nonlinear_onset_ft_s"] = orNull(inFt(h.onset_speed));
