@@ -144,6 +144,7 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
   out.message = r.message;
   out.end_time = r.end_time;
   out.first_flange_contact = r.first_flange_contact;
+  out.last_flange_contact = r.last_flange_contact;
   out.final_state = r.final_state;
   out.final_slider = r.final_slider;
 
@@ -177,7 +178,10 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
     if (n >= 7 && windows[n - 7] > 0)
       decelerating = ratio > 0.95 && ratio > std::cbrt(windows[n - 4] / windows[n - 7]) + 0.005;
   }
-  if (r.first_flange_contact) {
+  // Flange contact counts when it lasts into the last window (see HuntingClass): the first
+  // swings from the thesis's x0 may touch the flange on their way to decay or to a flange-free
+  // cycle.
+  if (r.last_flange_contact && *r.last_flange_contact >= tEnd - hs.window) {
     out.cls = HuntingClass::FlangeContactHunting;
   } else if (!diedOut && !settled && ratio > 1.02 && before.amplitude > 0) {
     out.cls = HuntingClass::Growing;  // however small yet: it is on its way out of the centre
@@ -203,7 +207,21 @@ HuntingSearch huntingSpeedSearch(const NonlinearModel& m, double from, double to
   const std::vector<double> v = speedGrid(from, to, step);
   HuntingSearch out;
   out.runs.resize(v.size());
-  parallelFor(v.size(), s.threads, [&](std::size_t i) { out.runs[i] = classifyHunting(m, v[i], s); });
+  // Workers take speeds in increasing order, so when a speed is skipped (above a known flange-
+  // contact speed) every speed below that one has run or is running: the first flange-contact
+  // speed comes out the same as without skipping.
+  std::atomic<std::size_t> firstFlange{v.size()};
+  parallelFor(v.size(), s.threads, [&](std::size_t i) {
+    if (s.stop_at_flange_contact_speed && i > firstFlange.load()) return;
+    out.runs[i] = classifyHunting(m, v[i], s);
+    if (s.stop_at_flange_contact_speed && hasFlangeContact(out.runs[i].cls)) {
+      std::size_t cur = firstFlange.load();
+      while (i < cur && !firstFlange.compare_exchange_weak(cur, i)) {
+      }
+    }
+  });
+  if (s.stop_at_flange_contact_speed && firstFlange.load() < v.size())
+    out.runs.resize(firstFlange.load() + 1);
   for (const HuntingRun& r : out.runs) {
     if (!out.onset_speed && isSustained(r.cls)) out.onset_speed = r.speed;
     if (!out.flange_contact_speed && hasFlangeContact(r.cls)) out.flange_contact_speed = r.speed;

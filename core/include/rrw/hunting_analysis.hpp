@@ -21,7 +21,12 @@ enum class HuntingClass {
   Decaying,                  // the oscillation dies out (fitted zeta, omega_n)
   SmallAmplitudeLimitCycle,  // sustained, steady amplitude, no flange contact
   Growing,                   // sustained and still growing when the run ends, no flange contact
-  FlangeContactHunting,      // sustained with flange contact
+  // Sustained with flange contact: the flange is still touched in the run's last window. A run
+  // that touches the flange only on its first swings (x0 = -0.011 ft starts within 0.02 in full
+  // size of the flange) and then settles is classed by what it settles to: the thesis recorded
+  // the hunting speed where the truck "continuously oscillated laterally and flange contact
+  // occurred" (4.3), not where a transient touched the flange.
+  FlangeContactHunting,
   Derailment,                // left the geometry's range (flange climb)
   Failed,                    // the run could not be classified (blow-up, bad input)
 };
@@ -46,6 +51,10 @@ struct HuntingSettings {
   // windows (a limit cycle).
   bool stop_early = true;
   unsigned threads = 0;  // 0: one per hardware thread
+  // huntingSpeedSearch: leave out the speeds above the first with flange contact (the hunting
+  // speed is then known; every speed below it still runs). What a hunting-speed table needs; the
+  // runs above it, each hunting to its settled cycle, are most of a full search's cost.
+  bool stop_at_flange_contact_speed = false;
 };
 
 struct HuntingRun {
@@ -59,7 +68,8 @@ struct HuntingRun {
   std::string message;
   double end_time = 0;
   bool stopped_early = false;  // the class was settled before the duration ran out
-  std::optional<double> first_flange_contact;  // s
+  std::optional<double> first_flange_contact;  // s (may be a transient's)
+  std::optional<double> last_flange_contact;   // s
   State final_state = State::Zero();
   SliderState final_slider;
 };
@@ -71,7 +81,9 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
 struct HuntingSearch {
   std::optional<double> onset_speed;          // m/s: first sustained oscillation
   std::optional<double> flange_contact_speed;  // m/s: first flange contact or derailment
-  std::vector<HuntingRun> runs;               // one per speed, in speed order
+  // One per speed, in speed order (up to the flange-contact speed with
+  // stop_at_flange_contact_speed).
+  std::vector<HuntingRun> runs;
 };
 // Speeds from, from + step, ... up to `to` (inclusive within round-off). Throws InputError on a
 // bad range.
