@@ -117,6 +117,11 @@ class TestLiveRig : public QObject {
     QVERIFY(waitFor([&] { return panel.lastStatus().setup == "vt-1989-yaw350-warp227.6"; }, 10000));
     QVERIFY(panel.isRunning());
     QCOMPARE(panel.criticalText(), QStringLiteral("34.4 ft/s"));  // Table 8 LINMOD: 34
+    // Centred first, as the experimenters did (4.3): a push on a truck already swinging at its
+    // flange can carry a wheelset past the contact table's edge, a derailment, not the point here.
+    const std::uint64_t applied = panel.lastStatus().applied_count;
+    panel.recentre();
+    QVERIFY(waitFor([&] { return panel.lastStatus().applied_count > applied; }, 10000));
     panel.kick();
     const double t = panel.lastStatus().t;
     QVERIFY(waitFor([&] { return panel.lastStatus().t > t + 8; }, 60000));
