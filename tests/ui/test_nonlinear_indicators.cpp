@@ -26,6 +26,11 @@ rrw::State moving() {
   return q;
 }
 
+// The cone with constant creep coefficients: the geometry the hand calculations are made on (the
+// GUI's default, core's GeometryChoice{}, is the Appendix C table with Hertz/Kalker creep).
+const rrw::GeometryChoice kCone{rrw::GeometryKind::Conical, rrw::kDefaultFlangeClearance,
+                                rrw::CreepKind::Constant};
+
 }  // namespace
 
 class TestNonlinearIndicators : public QObject {
@@ -40,7 +45,7 @@ class TestNonlinearIndicators : public QObject {
     // and its roll phi = lambda y / a (3.2.1-3.2.8 and the conical geometry's roll).
     rrw::Parameters p = p_;
     p.creep_factor = 0;
-    const NonlinearIndicators model(p, kSpeed);
+    const NonlinearIndicators model(p, kSpeed, {}, kCone);
     rrw::State q = rrw::State::Zero();
     q[rrw::kX] = 0.002;  // both wheelsets 2 mm towards +y
     const auto w = model.at(q);
@@ -112,7 +117,7 @@ class TestNonlinearIndicators : public QObject {
   }
 
   void conicalFlangeIsTheEndOfTheRangeOnThatWheelsSide() {
-    const NonlinearIndicators model(p_, kSpeed);
+    const NonlinearIndicators model(p_, kSpeed, {}, kCone);
     const double edge = model.model().geometry().maxLateral();
     QVERIFY(std::abs(edge - 0.685 / 5 * 0.0254) < 1e-12);  // the default flange clearance
     const double arm = 0.0005;

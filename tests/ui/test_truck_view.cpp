@@ -126,6 +126,11 @@ QVector3D onBody(const rrw::BodyPose& b, double s, double n, double dz) {
                    static_cast<float>(b.y + s * sn + n * c), static_cast<float>(b.z + dz));
 }
 
+// The cone with constant creep: its flange is the end of its lateral range (the GUI's default,
+// core's GeometryChoice{}, is the Appendix C table).
+const rrw::GeometryChoice kCone{rrw::GeometryKind::Conical, rrw::kDefaultFlangeClearance,
+                                rrw::CreepKind::Constant};
+
 }  // namespace
 
 class TestTruckView : public QObject {
@@ -454,7 +459,7 @@ class TestTruckView : public QObject {
 
   void nonlinearFlangeContactShowsOnTheTouchingWheelOnly() {
     view_->setCameraPreset(CameraPreset::Top);
-    const rrw::ui::NonlinearIndicators model(p_, kSpeed);
+    const rrw::ui::NonlinearIndicators model(p_, kSpeed, {}, kCone);
     const double edge = model.model().geometry().maxLateral();
     // The leading wheelset against its +y (left, wheel 1) flange, the trailing one 1 mm short of
     // its own, the truck moving sideways at 5 cm/s so that creep loads all four wheels.
@@ -467,7 +472,7 @@ class TestTruckView : public QObject {
     QCOMPARE(expected.flange_contact, (rrw::ui::PerWheelFlag{true, false, false, false}));
     QVERIFY(expected.lateral_force);
 
-    view_->setWheelIndicatorSource(rrw::ui::nonlinearIndicatorSource(p_, kSpeed));
+    view_->setWheelIndicatorSource(rrw::ui::nonlinearIndicatorSource(p_, kSpeed, {}, kCone));
     view_->setRun(still(q), kSpeed);
     const QImage img = render();
     QVERIFY(img.save(artifactPath("truck_view_top_nonlinear_flange.png")));
@@ -583,7 +588,7 @@ class TestTruckView : public QObject {
     view->setCameraPreset(CameraPreset::Top);
 
     // A run whose only sample has the leading wheelset against its +y flange (wheel 1).
-    const rrw::ui::NonlinearIndicators model(p_, kSpeed);
+    const rrw::ui::NonlinearIndicators model(p_, kSpeed, {}, kCone);
     const double arm = 0.0005;
     rrw::State q = rrw::State::Zero();
     q[rrw::kYaw] = std::asin(arm / p_.half_wheelbase);
@@ -595,6 +600,7 @@ class TestTruckView : public QObject {
       r.model = kind;
       r.parameters = rrw::thesisParameterSet();
       r.speed = kSpeed;
+      r.geometry = kCone;  // the view must take the run's own geometry, not the default
       const int id = window.runStore().add(r);
       window.runStore().append(id, rrw::TimeHistory{{0.0, q}});
       emit window.currentRunChanged(id);

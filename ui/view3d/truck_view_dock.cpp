@@ -19,7 +19,8 @@ double runSpeed(const RunStore& store, int id) {
 WheelIndicatorSource indicatorsFor(const RunStore& store, int id) {
   const RunRecord* r = store.find(id);
   if (!r || r->request.model != ModelKind::Nonlinear) return {};
-  return nonlinearIndicatorSource(r->request.parameters.values, r->request.speed);
+  return nonlinearIndicatorSource(r->request.parameters.values, r->request.speed,
+                                  r->request.nonlinearOptions, r->request.geometry);
 }
 
 }  // namespace
