@@ -26,5 +26,5 @@ shoot() {
 shoot main-window
 shoot linear-run --run linear --speed 19.85 --duration 5
 shoot linear-unstable --run linear --speed 45 --duration 5
-shoot nonlinear-run --run nonlinear --speed 45 --duration 10 --cursor 9.5
+shoot nonlinear-run --run nonlinear --speed 45 --duration 3 --cursor 2.5
 echo "docs regenerated from $build"
