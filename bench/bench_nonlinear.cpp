@@ -63,12 +63,15 @@ void BM_DerivativeEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_DerivativeEvaluation)->Unit(benchmark::kNanosecond);
 
-// The sources' share of the cost: 0 the default (table, Hertz/Kalker per wheel), 1 the table with
-// constant coefficients (the same Table 8 speeds, docs/nonlinear-model.md), 2 the linear model's
-// cone with constant coefficients.
+// The sources' share of the cost: 0 the default (table, Hertz/Kalker per wheel tabulated in the
+// rolling curvature), 1 the table with constant coefficients (the same Table 8 speeds,
+// docs/nonlinear-model.md), 2 the linear model's cone with constant coefficients, 3 the table
+// with Hertz/Kalker recomputed per wheel and evaluation (NLINMOD's way, the tabulation's
+// reference).
 GeometryChoice configuration(std::int64_t k) {
   if (k == 1) return {.kind = GeometryKind::ContactTable, .creep = CreepKind::Constant};
   if (k == 2) return {.kind = GeometryKind::Conical, .creep = CreepKind::Constant};
+  if (k == 3) return {.kind = GeometryKind::ContactTable, .creep = CreepKind::HertzKalkerExact};
   return {};
 }
 void BM_DerivativeEvaluationBySources(benchmark::State& state) {
@@ -81,7 +84,7 @@ void BM_DerivativeEvaluationBySources(benchmark::State& state) {
     benchmark::DoNotOptimize(derivatives(*s.model, 6.05, q, SliderState{}));
   }
 }
-BENCHMARK(BM_DerivativeEvaluationBySources)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_DerivativeEvaluationBySources)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kNanosecond);
 
 void runTenSeconds(benchmark::State& state, IntegratorKind kind) {
   NonlinearRunSettings s = thesisRun(10);
@@ -152,6 +155,7 @@ BENCHMARK(BM_SevenSetupHuntingTable)
     ->Arg(0)
     ->Arg(1)
     ->Arg(2)
+    ->Arg(3)
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

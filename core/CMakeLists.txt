@@ -34,6 +34,7 @@ add_library(rrw_core STATIC
   src/hertz_contact.cpp
   src/kalker_coefficients.cpp
   src/hertz_kalker_creep.cpp
+  src/tabulated_creep.cpp
   src/truck_kinematics.cpp
   src/history_interpolation.cpp
   src/live_intents.cpp

@@ -15,6 +15,7 @@ add_executable(rrw_core_tests
   core/test_table8_nonlinear.cpp
   core/test_contact_table.cpp
   core/test_contact_mechanics.cpp
+  core/test_tabulated_creep.cpp
   core/test_truck_kinematics.cpp
   core/test_history_interpolation.cpp
   core/test_live_simulation.cpp

@@ -13,7 +13,9 @@ NonlinearOptions NonlinearCliOptions::modelOptions() const {
 GeometryChoice NonlinearCliOptions::geometry(const CommonOptions& c) const {
   GeometryChoice g;
   g.kind = geometry_kind == "table" ? GeometryKind::ContactTable : GeometryKind::Conical;
-  g.creep = creep_kind == "hertz-kalker" ? CreepKind::HertzKalker : CreepKind::Constant;
+  g.creep = creep_kind == "hertz-kalker"         ? CreepKind::HertzKalker
+            : creep_kind == "hertz-kalker-exact" ? CreepKind::HertzKalkerExact
+                                                 : CreepKind::Constant;
   if (flange_clearance != 0) {
     if (!std::isfinite(flange_clearance) || flange_clearance < 0)
       throw InputError("--flange-clearance: must be a finite length > 0");
@@ -44,9 +46,12 @@ nlohmann::ordered_json NonlinearCliOptions::describe(const NonlinearSetup& s) co
   nlohmann::ordered_json j;
   j["geometry"] = s.geometry->describe();
   j["flange_clearance_ft"] = s.geometry->maxLateral() / kMetresPerFoot;
-  j["creep_coefficients"] = creep_kind == "hertz-kalker"
-                                ? "Hertz/Kalker per wheel and evaluation, times creep_factor"
-                                : "constant (parameter set's f11..f33 times creep_factor)";
+  j["creep_coefficients"] =
+      creep_kind == "hertz-kalker"
+          ? "Hertz/Kalker per wheel, tabulated in the rolling curvature, times creep_factor"
+      : creep_kind == "hertz-kalker-exact"
+          ? "Hertz/Kalker per wheel and evaluation, times creep_factor"
+          : "constant (parameter set's f11..f33 times creep_factor)";
   j["saturation"] = !no_saturation;
   j["bearing_friction"] = !no_bearing_friction;
   j["listing_mode"] = listing_mode;
@@ -83,8 +88,10 @@ void addNonlinearOptions(CLI::App& cmd, NonlinearCliOptions& o, const std::strin
       ->capture_default_str()
       ->group(g);
   cmd.add_option("--creep", o.creep_kind,
-                 "constant: the parameter set's f11..f33; hertz-kalker: per wheel from the contact")
-      ->check(CLI::IsMember({"constant", "hertz-kalker"}))
+                 "constant: the parameter set's f11..f33; hertz-kalker: per wheel from the contact "
+                 "(tabulated in its rolling curvature); hertz-kalker-exact: recomputed per "
+                 "wheel and evaluation as NLINMOD does")
+      ->check(CLI::IsMember({"constant", "hertz-kalker", "hertz-kalker-exact"}))
       ->capture_default_str()
       ->group(g);
   cmd.add_flag("--no-saturation", o.no_saturation, "Linear (unsaturated) creep forces")->group(g);

@@ -24,8 +24,14 @@ HertzKalkerCreep::HertzKalkerCreep(const Parameters& p, double wheel_profile_cur
 CreepCoefficients HertzKalkerCreep::at(const WheelContact& contact, double normal_load) const {
   if (std::isnan(normal_load)) throw std::domain_error("normal load is NaN");
   if (normal_load <= 0) return {0, 0, 0, 0};  // a lifted wheel has no contact patch
-  const PrincipalCurvatures k =
-      wheelRollerCurvatures(contact, wheel_profile_curvature_, crown_radius_);
+  return atCurvatures(wheelRollerCurvatures(contact, wheel_profile_curvature_, crown_radius_),
+                      normal_load);
+}
+
+CreepCoefficients HertzKalkerCreep::atCurvatures(const PrincipalCurvatures& k,
+                                                 double normal_load) const {
+  if (std::isnan(normal_load)) throw std::domain_error("normal load is NaN");
+  if (normal_load <= 0) return {0, 0, 0, 0};
   const ContactEllipse e = hertzEllipse(k, normal_load, youngs_modulus_, poisson_ratio_);
   const KalkerCoefficients c = kalkerCoefficients(e.a / e.b, poisson_ratio_);
   // FAST1: G = 2/(1/G1 + 1/G2) = E/(2 (1 + nu)) for one material. The listing's inputs are

@@ -20,16 +20,28 @@ std::array<double, 4> groundContactAngles(const TruckContact& c) {
 }
 
 ContactTrig contactTrig(const TruckContact& c) {
+  // Six sine/cosine pairs (the four contact angles, the two roll angles) instead of ten separate
+  // calls: the ground contact angles delta_i +- phi (groundContactAngles) by the addition
+  // theorems, sin(d +- p) = sin d cos p +- cos d sin p, cos(d +- p) = cos d cos p -+ sin d sin p,
+  // which differ from sin/cos of the sum by a rounding (1e-16 relative). Trig was a third of an
+  // evaluation on the contact table.
   ContactTrig t;
-  const auto g = groundContactAngles(c);
+  const double sf = std::sin(c.roll_front), cf = std::cos(c.roll_front);
+  const double sr = std::sin(c.roll_rear), cr = std::cos(c.roll_rear);
   for (std::size_t i = 0; i < 4; ++i) {
-    t.sin_ground[i] = std::sin(g[i]);
-    t.cos_ground[i] = std::cos(g[i]);
+    const double d = c.wheels[i].contact_angle;
+    const double sd = std::sin(d), cd = std::cos(d);
+    const bool front = i < 2;
+    const double sp = front ? sf : sr, cp = front ? cf : cr;
+    const double side = (i % 2 == 0) ? 1.0 : -1.0;  // left wheels delta + phi, right delta - phi
+    t.sin_ground[i] = sd * cp + side * (cd * sp);
+    t.cos_ground[i] = cd * cp - side * (sd * sp);
     t.tan_ground[i] = t.sin_ground[i] / t.cos_ground[i];
-    t.sin_contact[i] = std::sin(c.wheels[i].contact_angle);
+    t.sin_contact[i] = sd;
+    t.cos_contact[i] = cd;
   }
-  t.sin_roll_front = std::sin(c.roll_front);
-  t.sin_roll_rear = std::sin(c.roll_rear);
+  t.sin_roll_front = sf;
+  t.sin_roll_rear = sr;
   return t;
 }
 
@@ -62,7 +74,12 @@ ContactForces kalkerForces(const Creepage& g, const CreepCoefficients& f) {
           f.f12 * g.lateral - f.f22 * g.spin};  // 3.3.21
 }
 
-double saturationFactor(double r) { return r < 3.0 ? 1.0 - r / 3.0 + r * r / 27.0 : 1.0 / r; }
+double saturationFactor(double r) {
+  // Horner with the constants' reciprocals: two divisions fewer per wheel and evaluation than
+  // 1 - r/3 + r^2/27 (the same to a rounding).
+  constexpr double third = 1.0 / 3.0, twentyseventh = 1.0 / 27.0;
+  return r < 3.0 ? 1.0 + r * (r * twentyseventh - third) : 1.0 / r;
+}
 
 SaturatedForces saturate(const ContactForces& F, double limit) {
   if (!(limit > 0)) return {F, 0.0};

@@ -56,7 +56,7 @@ Eigen::Vector3d appliedForces(const NonlinearModel& m, double V, const State& q,
   std::array<ContactForces, 4> F;
   out.flange_contact = false;
   for (std::size_t i = 0; i < 4; ++i) {
-    const CreepCoefficients f100 = m.creep().at(c.wheels[i], N);
+    const CreepCoefficients f100 = m.creep().atWithCosine(c.wheels[i], trig.cos_contact[i], N);
     const double k = p.creep_factor;
     const ContactForces linear =
         kalkerForces(gamma[i], {k * f100.f11, k * f100.f12, k * f100.f22, k * f100.f33});

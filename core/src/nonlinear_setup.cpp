@@ -2,6 +2,7 @@
 
 #include "rrw/contact_mechanics.hpp"
 #include "rrw/contact_table.hpp"
+#include "rrw/tabulated_creep.hpp"
 
 namespace rrw {
 
@@ -17,6 +18,7 @@ std::string_view creepKindName(CreepKind k) {
   switch (k) {
     case CreepKind::Constant: return "constant";
     case CreepKind::HertzKalker: return "hertz-kalker";
+    case CreepKind::HertzKalkerExact: return "hertz-kalker-exact";
   }
   return "unknown";
 }
@@ -34,10 +36,12 @@ std::unique_ptr<WheelRailGeometry> makeGeometry(const Parameters& p, const Geome
   throw InputError("unknown geometry kind");
 }
 
-std::unique_ptr<CreepCoefficientSource> makeCreepSource(const Parameters& p, CreepKind k) {
+std::unique_ptr<CreepCoefficientSource> makeCreepSource(const Parameters& p, CreepKind k,
+                                                        const WheelRailGeometry& g) {
   switch (k) {
     case CreepKind::Constant: return std::make_unique<ConstantCreepCoefficients>(p);
-    case CreepKind::HertzKalker: return std::make_unique<HertzKalkerCreep>(p);
+    case CreepKind::HertzKalker: return makeTabulatedCreep(p, g);
+    case CreepKind::HertzKalkerExact: return std::make_unique<HertzKalkerCreep>(p);
   }
   throw InputError("unknown creep coefficient source");
 }
@@ -46,7 +50,7 @@ NonlinearSetup makeNonlinearSetup(const Parameters& p, const NonlinearOptions& o
                                   const GeometryChoice& g) {
   NonlinearSetup s;
   s.geometry = makeGeometry(p, g, o.listing_mode);
-  s.creep = makeCreepSource(p, g.creep);
+  s.creep = makeCreepSource(p, g.creep, *s.geometry);
   s.model = std::make_unique<NonlinearModel>(p, *s.geometry, *s.creep, o);
   return s;
 }

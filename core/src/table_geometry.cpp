@@ -102,6 +102,7 @@ TableGeometry::TableGeometry(const ContactTable& table, const Parameters& p,
                    &ContactTableRow::yl, &ContactTableRow::mr, &ContactTableRow::ml,
                    &ContactTableRow::wr})
       columns_.push_back(column(m));
+    packed_ = MonotoneCubicColumns(columns_);
     rr0_ = columns_[0](0.0);
     yr0_ = columns_[1](0.0);
     rl0_ = columns_[2](0.0);
@@ -154,15 +155,17 @@ GeometrySample TableGeometry::at(double y) const {
 GeometrySample TableGeometry::corrected(double x) const {
   if (!(x >= x_first_ && x <= x_last_)) return {GeometryStatus::OutOfRange, {}};
   const double to_model = kMetresPerInch / options_.scale;
+  double v[7];  // rr, yr, rl, yl, mr, ml, wr at x
+  packed_(x, v);
   GeometrySample s;
   WheelsetContact& c = s.contact;
-  c.right.wheel_radius = wheel_radius_ + (columns_[0](x) - rr0_) * to_model;
-  c.right.roller_radius = roller_radius_ + (columns_[1](x) - yr0_) * to_model;
-  c.left.wheel_radius = wheel_radius_ + (columns_[2](x) - rl0_) * to_model;
-  c.left.roller_radius = roller_radius_ + (columns_[3](x) - yl0_) * to_model;
-  c.right.contact_angle = columns_[4](x);
-  c.left.contact_angle = columns_[5](x);
-  c.roll_angle = columns_[6](x);
+  c.right.wheel_radius = wheel_radius_ + (v[0] - rr0_) * to_model;
+  c.right.roller_radius = roller_radius_ + (v[1] - yr0_) * to_model;
+  c.left.wheel_radius = wheel_radius_ + (v[2] - rl0_) * to_model;
+  c.left.roller_radius = roller_radius_ + (v[3] - yl0_) * to_model;
+  c.right.contact_angle = v[4];
+  c.left.contact_angle = v[5];
+  c.roll_angle = v[6];
   return s;
 }
 

@@ -72,6 +72,42 @@ double MonotoneCubic::derivative(double x) const {
   return (g00 * y_[k] + g01 * y_[k + 1]) / step_ + g10 * d_[k] + g11 * d_[k + 1];
 }
 
+MonotoneCubicColumns::MonotoneCubicColumns(const std::vector<MonotoneCubic>& columns)
+    : n_(columns.size()) {
+  if (columns.empty()) throw std::invalid_argument("MonotoneCubicColumns: no columns");
+  x0_ = columns.front().x0();
+  step_ = columns.front().step();
+  size_ = columns.front().size();
+  for (const MonotoneCubic& c : columns)
+    if (c.x0() != x0_ || c.step() != step_ || c.size() != size_)
+      throw std::invalid_argument("MonotoneCubicColumns: the columns' grids differ");
+  yd_.resize(size_ * 2 * n_);
+  for (std::size_t k = 0; k < size_; ++k)
+    for (std::size_t j = 0; j < n_; ++j) {
+      yd_[(2 * k) * n_ + j] = columns[j].values()[k];
+      // MonotoneCubic forms h10 * step_ * d_[k]: (h10 * step_) * d, kept in that order below.
+      yd_[(2 * k + 1) * n_ + j] = columns[j].nodeDerivatives()[k];
+    }
+}
+
+void MonotoneCubicColumns::operator()(double x, double* out) const {
+  // MonotoneCubic::segment and operator(), term for term.
+  const double s = (x - x0_) / step_;
+  const double last = static_cast<double>(size_ - 2);
+  const double kk = std::clamp(std::floor(s), 0.0, last);
+  const double t = s - kk;
+  const auto k = static_cast<std::size_t>(kk);
+  const double t2 = t * t, t3 = t2 * t;
+  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t;
+  const double h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+  const double* y0 = &yd_[2 * k * n_];
+  const double* d0 = y0 + n_;
+  const double* y1 = d0 + n_;
+  const double* d1 = y1 + n_;
+  for (std::size_t j = 0; j < n_; ++j)
+    out[j] = h00 * y0[j] + h10 * step_ * d0[j] + h01 * y1[j] + h11 * step_ * d1[j];
+}
+
 double listingInterp(double z, double z0, double z1, double z2, double f0, double f1, double f2,
                      double step) {
   // As printed (B0..B2 Newton coefficients, A0..A2 their monomial expansion); z2 only enters

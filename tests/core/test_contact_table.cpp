@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 #include "rrw/contact_table.hpp"
@@ -333,4 +335,26 @@ TEST(MonotoneCubic, ExactOnLinesMonotoneOnStepsC1AtNodes) {
   EXPECT_NEAR(wiggly.derivative(1.5), 2.0 / (1 / 1.4 + 1 / 1.6), 1e-9);
   // A local extremum keeps a zero derivative.
   EXPECT_NEAR(wiggly.derivative(0.5), 0.0, 1e-12);
+}
+
+TEST(MonotoneCubicColumns, AreTheSeparateInterpolantsEvaluatedTogether) {
+  // TableGeometry evaluates its seven columns through one MonotoneCubicColumns; each value must
+  // be its column's MonotoneCubic value (the same expression: equal to the last bit or two).
+  const std::vector<MonotoneCubic> cols{MonotoneCubic(-1.0, 0.25, {3.0, 3.5, 4.0, 4.5, 5.0}),
+                                        MonotoneCubic(-1.0, 0.25, {0, 0, 1, 1, 1}),
+                                        MonotoneCubic(-1.0, 0.25, {1.0, 1.3, 1.1, 1.8, 2.6})};
+  const MonotoneCubicColumns packed(cols);
+  ASSERT_EQ(packed.columns(), 3u);
+  for (int i = 0; i <= 1000; ++i) {
+    const double x = -1.0 + i / 1000.0;
+    double v[3];
+    packed(x, v);
+    for (std::size_t j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(v[j], cols[j](x)) << x << " " << j;
+  }
+  EXPECT_THROW(MonotoneCubicColumns({MonotoneCubic(0.0, 1.0, {1, 2, 3}),
+                                     MonotoneCubic(0.0, 0.5, {1, 2, 3})}),
+               std::invalid_argument);
+  // The contact table through it: the centred wheel's angle as the thesis table has it.
+  const TableGeometry g(bundledContactTable(), thesisParameterSet().values);
+  EXPECT_NEAR(g.at(0.0).contact.left.contact_angle, 0.04995, 1e-12);
 }

@@ -192,3 +192,23 @@ TEST(ConicalGeometry, Reproduces3_2_1To3_2_8AndEndsAtTheFlangeClearance) {
   EXPECT_THROW(ConicalGeometry(p, 0.0), InputError);
   EXPECT_THROW(ConicalGeometry(p, std::nan("")), InputError);
 }
+
+TEST(NonlinearForces, ContactTrigIsTheTrigonometryOfTheGroundContactAngles) {
+  // contactTrig forms sin and cos of delta_i +- phi by the addition theorems: against sin and cos
+  // of groundContactAngles itself, flange-contact angles and a large roll included.
+  TruckContact c;
+  c.wheels = {WheelContact{0.09, 0.16, 0.05}, WheelContact{0.09, 0.16, 1.1},
+              WheelContact{0.09, 0.16, -0.3}, WheelContact{0.09, 0.16, 0.7}};
+  c.roll_front = 0.02;
+  c.roll_rear = -0.35;
+  const ContactTrig t = contactTrig(c);
+  const auto g = groundContactAngles(c);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(t.sin_ground[i], std::sin(g[i]), 1e-15) << i;
+    EXPECT_NEAR(t.cos_ground[i], std::cos(g[i]), 1e-15) << i;
+    EXPECT_NEAR(t.tan_ground[i], std::tan(g[i]), 1e-14) << i;
+    EXPECT_EQ(t.sin_contact[i], std::sin(c.wheels[i].contact_angle));
+    EXPECT_EQ(t.cos_contact[i], std::cos(c.wheels[i].contact_angle));
+  }
+  EXPECT_EQ(t.sin_roll_rear, std::sin(-0.35));
+}

@@ -91,6 +91,10 @@ class HertzKalkerCreep final : public CreepCoefficientSource {
   // coefficients. Throws std::domain_error for a non-finite load or a contact outside the Hertz
   // and Kalker tables.
   CreepCoefficients at(const WheelContact& contact, double normal_load) const override;
+  // The same from the principal curvature sums directly (what at() computes them into).
+  CreepCoefficients atCurvatures(const PrincipalCurvatures& k, double normal_load) const;
+  double wheelProfileCurvature() const { return wheel_profile_curvature_; }
+  double crownRadius() const { return crown_radius_; }
 
  private:
   double youngs_modulus_, poisson_ratio_, crown_radius_, wheel_profile_curvature_;

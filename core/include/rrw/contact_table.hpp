@@ -112,6 +112,7 @@ class TableGeometry final : public WheelRailGeometry {
   double x_first_ = 0, x_last_ = 0, step_ = 0;
   // Corrected mode: one interpolant per column, and the centred values.
   std::vector<MonotoneCubic> columns_;
+  MonotoneCubicColumns packed_;  // the same seven, evaluated together (one segment search)
   double rl0_ = 0, rr0_ = 0, yl0_ = 0, yr0_ = 0;
   double wheel_radius_ = 0, roller_radius_ = 0;  // R_o, R_r, m
   bool symmetrised_ = false;

@@ -15,6 +15,13 @@ class CreepCoefficientSource {
   // The 100% coefficients (before creep_factor) of one wheel: f11, f33 in N, f12 in N m,
   // f22 in N m^2, for the wheel's current contact and normal load (N).
   virtual CreepCoefficients at(const WheelContact& contact, double normal_load) const = 0;
+  // The same when the caller has cos(contact.contact_angle) at hand (the model's ContactTrig):
+  // a source that needs it may skip recomputing it.
+  virtual CreepCoefficients atWithCosine(const WheelContact& contact, double cos_contact_angle,
+                                         double normal_load) const {
+    (void)cos_contact_angle;
+    return at(contact, normal_load);
+  }
 };
 
 // The parameter set's constant f11, f12, f22, f33 (what LINMOD uses).

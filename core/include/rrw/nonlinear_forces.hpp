@@ -37,7 +37,7 @@ std::array<double, 4> groundContactAngles(const TruckContact& c);
 // creepages and the equations of motion (it is most of an evaluation's cost).
 struct ContactTrig {
   std::array<double, 4> sin_ground, cos_ground, tan_ground;  // of groundContactAngles
-  std::array<double, 4> sin_contact;                         // sin(delta_i)
+  std::array<double, 4> sin_contact, cos_contact;            // sin(delta_i), cos(delta_i)
   double sin_roll_front = 0, sin_roll_rear = 0;
 };
 ContactTrig contactTrig(const TruckContact& c);

@@ -24,7 +24,13 @@ std::string_view geometryKindName(GeometryKind k);
 
 enum class CreepKind {
   Constant,     // the parameter set's f11..f33 (what LINMOD uses)
-  HertzKalker,  // recomputed per wheel and evaluation from the contact (NLINMOD CREEP/FAST1)
+  // NLINMOD CREEP/FAST1's per-wheel Hertz/Kalker coefficients, tabulated when the setup is built
+  // against the contact's rolling curvature (tabulated_creep.hpp: the same numbers to < 2e-6
+  // relative, a fifth of the cost).
+  HertzKalker,
+  // The same recomputed from the contact at every wheel and evaluation, as NLINMOD does (the
+  // reference the tabulation is tested against; `--creep hertz-kalker-exact`).
+  HertzKalkerExact,
 };
 std::string_view creepKindName(CreepKind k);
 
@@ -42,7 +48,9 @@ struct GeometryChoice {
 // `listing_mode` is forwarded to sources that have printed-listing choices of their own.
 std::unique_ptr<WheelRailGeometry> makeGeometry(const Parameters& p, const GeometryChoice& g,
                                                 bool listing_mode);
-std::unique_ptr<CreepCoefficientSource> makeCreepSource(const Parameters& p, CreepKind k);
+// The tabulated Hertz/Kalker source covers the rolling curvatures `g`'s contacts reach.
+std::unique_ptr<CreepCoefficientSource> makeCreepSource(const Parameters& p, CreepKind k,
+                                                        const WheelRailGeometry& g);
 
 // A model with the sources it refers to, owned together (movable; the model's references stay
 // valid because the sources live on the heap).

@@ -26,12 +26,35 @@ class MonotoneCubic {
   double operator()(double x) const;
   double derivative(double x) const;
   std::size_t size() const { return y_.size(); }
+  double x0() const { return x0_; }
+  double step() const { return step_; }
+  const std::vector<double>& values() const { return y_; }
+  const std::vector<double>& nodeDerivatives() const { return d_; }
 
  private:
   // Segment index and local coordinate t in [0, 1] of x.
   std::size_t segment(double x, double& t) const;
   double x0_, step_;
   std::vector<double> y_, d_;  // values and node derivatives (per unit x)
+};
+
+// Several MonotoneCubic interpolants on one grid evaluated together: the segment and the Hermite
+// basis are found once for all columns (the contact table's seven columns at every lookup), and
+// each column's value is formed by the same expression as MonotoneCubic::operator(), so the
+// results are those of the separate interpolants bit for bit.
+class MonotoneCubicColumns {
+ public:
+  MonotoneCubicColumns() = default;
+  // All on the same grid (x0, step, size); at least one.
+  explicit MonotoneCubicColumns(const std::vector<MonotoneCubic>& columns);
+  std::size_t columns() const { return n_; }
+  // out[j] = columns[j](x), j < columns(); the same range requirement as MonotoneCubic.
+  void operator()(double x, double* out) const;
+
+ private:
+  double x0_ = 0, step_ = 0;
+  std::size_t n_ = 0, size_ = 0;
+  std::vector<double> yd_;  // per node: the n values, then the n derivatives times step
 };
 
 // The printed INTERP subroutine of NLINMOD (thesis Appendix B), term for term: the Newton form
