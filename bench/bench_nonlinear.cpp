@@ -84,7 +84,12 @@ void BM_DerivativeEvaluationBySources(benchmark::State& state) {
     benchmark::DoNotOptimize(derivatives(*s.model, 6.05, q, SliderState{}));
   }
 }
-BENCHMARK(BM_DerivativeEvaluationBySources)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_DerivativeEvaluationBySources)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Unit(benchmark::kNanosecond);
 
 void runTenSeconds(benchmark::State& state, IntegratorKind kind) {
   NonlinearRunSettings s = thesisRun(10);

@@ -4,6 +4,7 @@
 #include "cli_runner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -171,6 +172,25 @@ TEST(Cli, SimulateNonlinearRk4ListingModeAndStatus) {
   EXPECT_EQ(j["model_options"]["listing_mode"], true);
   EXPECT_EQ(j["status"], "flange-climb-derailment");
   EXPECT_LT(j["end_time_s"].get<double>(), 2.0);
+}
+
+TEST(Cli, CreepHertzKalkerExactIsTheTabulatedDefaultsReference) {
+  // --creep hertz-kalker (the default, tabulated) and hertz-kalker-exact (per evaluation): the
+  // same run to the tabulation's accuracy, and each says which it is.
+  const auto t = json(cli("simulate --model nonlinear --speed 25 --duration 0.3 --json"));
+  const auto e = json(cli("simulate --model nonlinear --speed 25 --duration 0.3 --creep "
+                          "hertz-kalker-exact --json"));
+  EXPECT_NE(t["model_options"]["creep_coefficients"].get<std::string>().find("tabulated"),
+            std::string::npos);
+  EXPECT_NE(e["model_options"]["creep_coefficients"].get<std::string>().find("per wheel and "
+                                                                            "evaluation"),
+            std::string::npos);
+  EXPECT_EQ(t["status"], "completed");
+  EXPECT_EQ(e["status"], "completed");
+  for (const char* k : {"x", "yaw", "warp"})
+    EXPECT_NEAR(t["final"][k].get<double>(), e["final"][k].get<double>(),
+                1e-5 * std::abs(e["final"][k].get<double>()))
+        << k;
 }
 
 TEST(Cli, NonlinearBadSpeedIsAnErrorWithAMessage) {

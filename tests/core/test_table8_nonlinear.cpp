@@ -33,7 +33,11 @@ TEST(Table8Nonlinear, DefaultsAreNlinmodsGeometryAndCreep) {
   EXPECT_EQ(g.creep, CreepKind::HertzKalker);
 }
 
-TEST(Table8Nonlinear, FlangeContactHuntingSpeedsAgainstNlinmod) {
+// One test per Table 8 row (each about 30 s in a Debug build instead of one of 190 s; ctest
+// runs them side by side).
+class Table8Row : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(Table8Row, FlangeContactHuntingSpeedAgainstNlinmod) {
   // Tolerance 3 ft/s, the for the corrected model, and what it can defend: the thesis
   // stepped the speed by whole ft/s (a reading is +-1 ft/s of quantisation on each side), and
   // the corrected model sits systematically lower than NLINMOD (by 1-3 ft/s, mean 1.9; see
@@ -41,33 +45,31 @@ TEST(Table8Nonlinear, FlangeContactHuntingSpeedsAgainstNlinmod) {
   // ft, which starts 0.02 in full size from the flange, exists a little below the linear
   // critical speed where NLINMOD's sat a little above it. The search scans from 10 ft/s up to 4
   // past the thesis value; the first flange-contact speed must fall inside, or the test fails.
+  const thesis::HuntingRow& row = thesis::table8Hunting()[GetParam()];
   HuntingSettings s;  // x0 = -0.011 ft, 20 s, the adaptive integrator
   s.stop_at_flange_contact_speed = true;
-  double sum = 0;
-  int n = 0;
-  for (const auto& row : thesis::table8Hunting()) {
-    const Parameters p = setupOf(row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
-    const auto setup = makeNonlinearSetup(p, {});
-    const HuntingSearch h =
-        huntingSpeedSearch(*setup.model, 10 * kFt, (row.nlinmod_ft_s + 4) * kFt, 1 * kFt, s);
-    ASSERT_TRUE(h.flange_contact_speed.has_value())
-        << row.yaw_stiffness_lbft << "/" << row.warp_stiffness_lbft;
-    const double v = *h.flange_contact_speed / kFt;
-    std::printf("  K_theta %6.1f K_w %6.1f: flange-contact hunting %4.0f ft/s, NLINMOD %4.0f\n",
-                row.yaw_stiffness_lbft, row.warp_stiffness_lbft, v, row.nlinmod_ft_s);
-    EXPECT_LE(std::abs(v - row.nlinmod_ft_s), 3.0 + 1e-9)
-        << row.yaw_stiffness_lbft << "/" << row.warp_stiffness_lbft << ": " << v;
-    // Hunting is sustained: the onset of sustained oscillation is at or below it.
-    ASSERT_TRUE(h.onset_speed.has_value());
-    EXPECT_LE(*h.onset_speed, *h.flange_contact_speed + 1e-9);
-    sum += v - row.nlinmod_ft_s;
-    ++n;
-  }
-  // The thesis: stiffer setups hunt faster, and so does this program (checked row by row
-  // through the tolerance); the mean difference is the bias the docs explain.
-  EXPECT_LT(sum / n, 0.0);
-  EXPECT_GT(sum / n, -3.0);
+  const Parameters p = setupOf(row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+  const auto setup = makeNonlinearSetup(p, {});
+  const HuntingSearch h =
+      huntingSpeedSearch(*setup.model, 10 * kFt, (row.nlinmod_ft_s + 4) * kFt, 1 * kFt, s);
+  ASSERT_TRUE(h.flange_contact_speed.has_value())
+      << row.yaw_stiffness_lbft << "/" << row.warp_stiffness_lbft;
+  const double v = *h.flange_contact_speed / kFt;
+  std::printf("  K_theta %6.1f K_w %6.1f: flange-contact hunting %4.0f ft/s, NLINMOD %4.0f\n",
+              row.yaw_stiffness_lbft, row.warp_stiffness_lbft, v, row.nlinmod_ft_s);
+  EXPECT_LE(std::abs(v - row.nlinmod_ft_s), 3.0 + 1e-9)
+      << row.yaw_stiffness_lbft << "/" << row.warp_stiffness_lbft << ": " << v;
+  // The bias the docs explain, row by row (the seven rows' mean used to be checked to lie in
+  // (-3, 0); every row at or below NLINMOD and within 3 of it implies that): never above.
+  EXPECT_LE(v, row.nlinmod_ft_s + 1e-9);
+  // Hunting is sustained: the onset of sustained oscillation is at or below it.
+  ASSERT_TRUE(h.onset_speed.has_value());
+  EXPECT_LE(*h.onset_speed, *h.flange_contact_speed + 1e-9);
 }
+
+TEST(Table8Nonlinear, HasSevenRows) { EXPECT_EQ(thesis::table8Hunting().size(), 7u); }
+
+INSTANTIATE_TEST_SUITE_P(Table8Nonlinear, Table8Row, ::testing::Range<std::size_t>(0, 7));
 
 TEST(Table8Nonlinear, AFirstSwingThatTouchesTheFlangeIsNotHunting) {
   // x0 = -0.011 ft starts within 0.02 in (full size) of the flange: below the hunting speed the

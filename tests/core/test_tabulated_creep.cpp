@@ -28,8 +28,8 @@ double relativeError(const CreepCoefficients& a, const CreepCoefficients& e) {
   return std::max({rel(a.f11, e.f11), rel(a.f12, e.f12), rel(a.f22, e.f22), rel(a.f33, e.f33)});
 }
 
-// The measured worst case of the default grid (4096 cells) on the thesis table: 1.3e-6 (the
-// cells holding a kink of FAST1's linear Hertz and Kalker tables; elsewhere below 1e-8).
+// The measured worst case of the default grid (4096 cells) on the thesis table: 3.8e-6 (in the
+// cells holding a kink of FAST1's linear Hertz and Kalker tables; 2e-9 on the tread).
 constexpr double kTolerance = 5e-6;
 
 }  // namespace

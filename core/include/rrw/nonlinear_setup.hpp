@@ -25,8 +25,8 @@ std::string_view geometryKindName(GeometryKind k);
 enum class CreepKind {
   Constant,     // the parameter set's f11..f33 (what LINMOD uses)
   // NLINMOD CREEP/FAST1's per-wheel Hertz/Kalker coefficients, tabulated when the setup is built
-  // against the contact's rolling curvature (tabulated_creep.hpp: the same numbers to < 2e-6
-  // relative, a fifth of the cost).
+  // against the contact's rolling curvature (tabulated_creep.hpp: the same numbers to < 4e-6
+  // relative, the derivative evaluation 2.4 times faster).
   HertzKalker,
   // The same recomputed from the contact at every wheel and evaluation, as NLINMOD does (the
   // reference the tabulation is tested against; `--creep hertz-kalker-exact`).

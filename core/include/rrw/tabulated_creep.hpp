@@ -17,7 +17,8 @@
 // The exact function is smooth between the kinks of FAST1's own linear interpolations (Hertz m, n
 // in theta; Kalker's columns in a/b), so a fine grid's error is O(h^2 f'') away from them and
 // O(h |jump of f'|) in the cells that contain one; measured in tests/core/test_tabulated_creep.cpp
-// and docs/nonlinear-model.md (below 2e-6 relative with the default grid on the thesis set).
+// and docs/nonlinear-model.md (3.8e-6 relative at worst with the default grid on the thesis set,
+// 2e-9 on the tread).
 // Outside the tabulated range, or for a load that is not finite and positive, it asks the exact
 // source, so its domain errors and the lifted wheel's zero coefficients are the exact source's.
 #pragma once
@@ -35,7 +36,8 @@ class TabulatedHertzKalkerCreep final : public CreepCoefficientSource {
  public:
   // Tabulates k in [k_min, k_max] (1/m) in `cells` uniform cells at the parameter set's
   // load_per_wheel. Throws InputError as HertzKalkerCreep does, and when the range is empty or
-  // the exact coefficients are not defined over all of it (a Hertz angle or a/b off FAST1's tables).
+  // the exact coefficients are not defined over all of it (a Hertz angle or an a/b off FAST1's
+  // tables).
   TabulatedHertzKalkerCreep(const Parameters& p, double k_min, double k_max,
                             std::size_t cells = kDefaultCells, double wheel_profile_curvature = 0);
 
