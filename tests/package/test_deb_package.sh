@@ -52,8 +52,10 @@ mkdir -p "$XDG_DATA_HOME" "$XDG_CONFIG_HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$X
 type="$(gio info -a standard::content-type "$work/setup.rrp.json" | sed -n 's/.*content-type: //p')"
 echo "content type of setup.rrp.json: $type"
 [ "$type" = "application/x-rollerrig-params+json" ] || { echo "the MIME glob does not match"; exit 1; }
-gio mime application/x-rollerrig-params+json | grep -q "Default application.*rollerrig.desktop" ||
-  { gio mime application/x-rollerrig-params+json; echo "rollerrig.desktop is not the default"; exit 1; }
+# Captured first: `gio ... | grep -q` under pipefail fails when grep's early exit breaks the pipe.
+handlers="$(gio mime application/x-rollerrig-params+json)"
+grep -q "Default application.*rollerrig.desktop" <<<"$handlers" ||
+  { echo "$handlers"; echo "rollerrig.desktop is not the default"; exit 1; }
 if [ -n "${DISPLAY:-}" ]; then
   # The double-click: gio launches the entry's Exec line.
   gio open "$work/setup.rrp.json"
