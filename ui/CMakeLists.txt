@@ -34,6 +34,7 @@ add_library(rrw_ui STATIC
   plot/root_locus_plot.cpp plot/root_locus_plot.hpp
   plot/plot_palette.cpp plot/plot_palette.hpp
   plot/wheel_history_plot.cpp plot/wheel_history_plot.hpp
+  plot/min_max_envelope.hpp
   # Recordings (issue 6): import in a worker, the overlay, the residual panel, the fit points.
   background_jobs.cpp background_jobs.hpp
   recording_loader.cpp recording_loader.hpp

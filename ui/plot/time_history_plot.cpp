@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 
+#include "min_max_envelope.hpp"
 #include "plot_palette.hpp"
 
 namespace rrw::ui {
@@ -36,36 +37,8 @@ QString panelLabel(int panel, UnitSystem units) {
   }
 }
 
-struct Extent {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
-  void add(double v) {
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  bool valid() const { return lo <= hi; }
-};
-
-// Min and max of one time bucket of one panel, kept in time order when flushed.
-struct Bucket {
-  long long index = -1;
-  double tMin = 0, vMin = 0, tMax = 0, vMax = 0;
-  void start(long long i, double t, double v) {
-    index = i;
-    tMin = tMax = t;
-    vMin = vMax = v;
-  }
-  void add(double t, double v) {
-    if (v < vMin) { vMin = v; tMin = t; }
-    if (v > vMax) { vMax = v; tMax = t; }
-  }
-  void flushTo(QVector<double>& keys, QVector<double>& values) const {
-    if (index < 0) return;
-    const bool minFirst = tMin <= tMax;
-    keys << (minFirst ? tMin : tMax) << (minFirst ? tMax : tMin);
-    values << (minFirst ? vMin : vMax) << (minFirst ? vMax : vMin);
-  }
-};
+using envelope::Bucket;
+using envelope::Extent;
 
 struct RunTraces {
   std::array<QCPGraph*, TimeHistoryPlot::PanelCount> graphs{};

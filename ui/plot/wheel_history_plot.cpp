@@ -12,6 +12,8 @@
 #include <map>
 #include <numbers>
 
+#include "min_max_envelope.hpp"
+
 namespace rrw::ui {
 
 namespace {
@@ -57,36 +59,8 @@ QString label(int panel, UnitSystem u) {
   }
 }
 
-struct Extent {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
-  void add(double v) {
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  bool valid() const { return lo <= hi; }
-};
-
-// Min and max of one time bucket of one trace, flushed in time order (as the truck's panels).
-struct Bucket {
-  long long index = -1;
-  double tMin = 0, vMin = 0, tMax = 0, vMax = 0;
-  void start(long long i, double t, double v) {
-    index = i;
-    tMin = tMax = t;
-    vMin = vMax = v;
-  }
-  void add(double t, double v) {
-    if (v < vMin) { vMin = v; tMin = t; }
-    if (v > vMax) { vMax = v; tMax = t; }
-  }
-  void flushTo(QVector<double>& keys, QVector<double>& values) const {
-    if (index < 0) return;
-    const bool minFirst = tMin <= tMax;
-    keys << (minFirst ? tMin : tMax) << (minFirst ? tMax : tMin);
-    values << (minFirst ? vMin : vMax) << (minFirst ? vMax : vMin);
-  }
-};
+using envelope::Bucket;
+using envelope::Extent;
 
 // The wheels' line styles, explained once in a strip above the panels (each panel is too short
 // to give up a corner); the runs' colours are explained by the truck panels' legend above.
