@@ -32,6 +32,8 @@ add_library(rrw_ui STATIC
   plot/live_scroll_plot.cpp plot/live_scroll_plot.hpp
   plot/time_history_plot.cpp plot/time_history_plot.hpp
   plot/root_locus_plot.cpp plot/root_locus_plot.hpp
+  plot/panel_rows.cpp plot/panel_rows.hpp
+  plot/plot_canvas.cpp plot/plot_canvas.hpp
   plot/plot_palette.cpp plot/plot_palette.hpp
   plot/wheel_history_plot.cpp plot/wheel_history_plot.hpp
   plot/min_max_envelope.hpp

@@ -421,6 +421,13 @@ void MainWindow::connectParts() {
   });
   connect(timePlot_, &TimeHistoryPlot::timeCursorMoved, wheelPlot_,
           &WheelHistoryPlot::setTimeCursor);
+  // One time axis for the whole column: zooming the truck's panels zooms the wheels' and back.
+  connect(timePlot_, &TimeHistoryPlot::userTimeRangeChanged, wheelPlot_,
+          &WheelHistoryPlot::followTimeRange);
+  connect(wheelPlot_, &WheelHistoryPlot::userTimeRangeChanged, timePlot_,
+          &TimeHistoryPlot::followTimeRange);
+  connect(timePlot_, &TimeHistoryPlot::viewResetByUser, wheelPlot_, &WheelHistoryPlot::resetView);
+  connect(wheelPlot_, &WheelHistoryPlot::viewResetByUser, timePlot_, &TimeHistoryPlot::resetView);
 }
 
 void MainWindow::setUnits(UnitSystem units) {
@@ -701,7 +708,7 @@ void MainWindow::applyDefaultSizes() {
   if (wheelPlot_->isHidden())
     central_->setSizes({45, 0, 55});
   else  // a nonlinear run's wheel panels are up: they need the most height (six panels)
-    central_->setSizes({30, 45, 25});
+    central_->setSizes({38, 44, 18});
 }
 
 bool MainWindow::saveScreenshot(const QString& path) {

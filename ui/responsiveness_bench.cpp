@@ -8,9 +8,13 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "main_window.hpp"
+#include "plot/root_locus_plot.hpp"
+#include "plot/time_history_plot.hpp"
 #include "plot/wheel_history_plot.hpp"
 #include "locus_view.hpp"
 #include "rrw/modal_analysis.hpp"
@@ -41,8 +45,9 @@ class StallProbe {
       const double now = static_cast<double>(clock_.nsecsElapsed()) / 1e6;
       stalls_.push_back(std::max(0.0, now - last_ - 1.0));
       times_.push_back(now);
-      if (now - last_ > 50 && qEnvironmentVariableIsSet("RRW_BENCH_TRACE"))
-        std::printf("    stall of %.0f ms ending at %.0f ms\n", now - last_, now);
+      if (now - last_ > 30 && qEnvironmentVariableIsSet("RRW_BENCH_TRACE"))
+        std::printf("    stall of %.0f ms ending at %.0f ms%s\n", now - last_, now,
+                    context_ ? context_().c_str() : "");
       last_ = now;
     });
   }
@@ -52,6 +57,8 @@ class StallProbe {
     timer_.start();
   }
   void stop() { timer_.stop(); }
+  // What the trace prints beside each long stall (the plots' last redraw times).
+  void setContext(std::function<std::string()> context) { context_ = std::move(context); }
   const std::vector<double>& stalls() const { return stalls_; }
   double now() const { return static_cast<double>(clock_.nsecsElapsed()) / 1e6; }
   // The stalls of the ticks that ended in [from, to) ms after start().
@@ -65,6 +72,7 @@ class StallProbe {
  private:
   QTimer timer_;
   QElapsedTimer clock_;
+  std::function<std::string()> context_;
   double last_ = 0;
   std::vector<double> stalls_;
   std::vector<double> times_;
@@ -119,6 +127,13 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
   panel->setDuration(kNonlinearSeconds);
   panel->setPace(1.0);
   StallProbe probe;
+  probe.setContext([&window] {
+    char text[160];
+    std::snprintf(text, sizeof text, "; last redraws: truck %.1f, wheels %.1f, locus %.1f ms",
+                  window.timeHistoryPlot()->lastReplotMs(), window.wheelHistoryPlot()->lastReplotMs(),
+                  window.rootLocusPlot()->lastReplotMs());
+    return std::string(text);
+  });
   QTimer drag;
   drag.setInterval(16);
   int step = 0;

@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QSplitter>
+#include <algorithm>
 
 #include "plot/wheel_history_plot.hpp"
 #include "run_store.hpp"
@@ -41,11 +42,14 @@ void WheelPanelsLink::updateShown() {
   const bool show = shown();
   plot_->setVisible(show);
   if (show && !sizedOnce_ && splitter_->count() == 3) {
-    // First appearance: the wheel panels take the most room (six panels), the truck's three
-    // keep a readable strip, and the root locus (less telling for a nonlinear run) the rest.
+    // First appearance: the truck's three panels keep whole axis labels (38%, at least ~80 px
+    // each), the root locus, the linear model's and less telling for a nonlinear run, shrinks
+    // to its smallest, and the six wheel panels take the rest.
     sizedOnce_ = true;
     const int h = splitter_->height();
-    splitter_->setSizes({h * 30 / 100, h * 45 / 100, h * 25 / 100});
+    const int truck = std::max(h * 38 / 100, 250);
+    const int locus = splitter_->widget(2)->minimumSizeHint().height();
+    splitter_->setSizes({truck, std::max(h - truck - locus, 0), locus});
   }
 }
 

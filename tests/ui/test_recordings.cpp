@@ -129,9 +129,10 @@ class TestRecordings : public QObject {
     const QList<QRect> areas = plot->panelAreas();
     for (int p = 0; p < ui::TimeHistoryPlot::PanelCount; ++p) {
       // Tolerance 30: the 1 px trace is antialiased; the black axis box (34 away) stays out.
+      // At the test window's 800x600 each panel is ~40 px high, the decaying x trace ~110 px.
       const int was = test::countColour(before, areas[p], kFirstRecordingColour, 30);
       const int now = test::countColour(after, areas[p], kFirstRecordingColour, 30);
-      QVERIFY2(now > was + 150, qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(was).arg(now)));
+      QVERIFY2(now > was + 80, qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(was).arg(now)));
     }
     // Shift + drag slides the recording: 100 px to the right on a time axis of about 5 s
     // (-0.5 .. 4.5 s, the shifted recording's span) over the panel's width.

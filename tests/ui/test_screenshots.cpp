@@ -2,6 +2,8 @@
 // that the curves are really drawn: the curve colours inside each plot's axis rectangle, and a
 // change between two states.
 #include <QSlider>
+#include <cmath>
+#include <numbers>
 
 #include "plot/plot_palette.hpp"
 #include "plot/root_locus_plot.hpp"
@@ -58,6 +60,36 @@ class TestScreenshots : public QObject {
                             .arg(plane.x()).arg(plane.y()).arg(plane.width()).arg(plane.height())));
     // ...and it is drawn there: the critical colour inside the label's box.
     QVERIFY(test::countColour(shot, inWindow(w.get(), locus, label), ui::criticalColour(), 40) > 10);
+  }
+
+  // A plot resized several times between two paints (one layout pass of a splitter) knows its
+  // new geometry at once and draws its curve at the final size when it is painted.
+  void aResizedPlotIsDrawnAtItsNewSize() {
+    QWidget host;
+    host.resize(900, 600);
+    auto* plot = new ui::TimeHistoryPlot(UnitSystem::Imperial, &host);
+    plot->setGeometry(0, 0, 400, 300);
+    host.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&host));
+    const QColor colour(0x1f, 0x77, 0xb4);
+    plot->addRun(1, QStringLiteral("sine"), colour, 2.0, 1e-3);
+    TimeHistory h;
+    for (int i = 0; i <= 2000; ++i) {
+      Sample s;
+      s.t = i * 1e-3;
+      s.q[kX] = 0.01 * std::sin(2 * std::numbers::pi * 2 * s.t);
+      h.push_back(s);
+    }
+    plot->appendSamples(1, h);
+    QCoreApplication::processEvents();
+    for (int width : {500, 600, 700, 850}) plot->resize(width, 550);
+    const QRect area = plot->panelAreas()[ui::TimeHistoryPlot::LateralPanel];
+    QVERIFY2(area.right() > 700 && area.right() < 850,
+             qPrintable(QStringLiteral("lateral panel ends at x = %1").arg(area.right())));
+    const QImage shot = plot->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QCOMPARE(shot.width(), 850);
+    QVERIFY2(test::countColour(shot, area.adjusted(area.width() * 3 / 4, 0, 0, 0), colour, 40) > 30,
+             "no curve in the right quarter of the resized panel");
   }
 
   void mainStates() {

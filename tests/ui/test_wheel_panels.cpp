@@ -6,6 +6,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QFile>
+#include <QWheelEvent>
 #include <numbers>
 
 #include "plot/time_history_plot.hpp"
@@ -213,6 +214,48 @@ class TestWheelPanels : public QObject {
     QVERIFY(w->wheelHistoryPlot()->isHidden());
     const QString shot = QDir(test::artifactsDir()).filePath("wheel-panels-absent-linear.png");
     QVERIFY(w->saveScreenshot(shot));
+  }
+
+  // The truck's and the wheels' panels share one time axis: a wheel-zoom over either moves both,
+  // a double-click on either refits both, and the truck's panels keep a readable height.
+  void zoomIsLinkedBetweenTruckAndWheelPanels() {
+    auto w = test::makeWindow(dir_.filePath("autosave"));
+    QVERIFY(w);
+    const int id = w->runController().submit(nonlinearRequest(thesisInitialState(), 2.0));
+    QVERIFY(test::waitForRun(*w, id));
+    QCoreApplication::processEvents();
+    ui::TimeHistoryPlot* truck = w->timeHistoryPlot();
+    WheelHistoryPlot* wheels = w->wheelHistoryPlot();
+    QVERIFY(wheels->isVisible());
+    for (const QRect& r : truck->panelAreas())
+      QVERIFY2(r.height() >= 60, qPrintable(QStringLiteral("truck panel %1 px high").arg(r.height())));
+    const auto fitted = truck->timeRange();
+    QCOMPARE(wheels->timeRange(), fitted);
+
+    QWidget* truckCanvas = truck->findChild<QWidget*>(QStringLiteral("timeHistoryCanvas"));
+    QWidget* wheelCanvas = wheels->findChild<QWidget*>(QStringLiteral("wheelHistoryCanvas"));
+    QVERIFY(truckCanvas && wheelCanvas);
+    auto zoomIn = [](QWidget* plot, QWidget* canvas, const QRect& area) {
+      const QPointF at = canvas->mapFrom(plot, area.center());
+      QWheelEvent e(at, canvas->mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+      QApplication::sendEvent(canvas, &e);
+    };
+    zoomIn(truck, truckCanvas, truck->panelAreas()[0]);
+    const auto zoomed = truck->timeRange();
+    QVERIFY2(zoomed.second - zoomed.first < 0.9 * (fitted.second - fitted.first),
+             qPrintable(QStringLiteral("%1..%2").arg(zoomed.first).arg(zoomed.second)));
+    QCOMPARE(wheels->timeRange(), zoomed);
+
+    zoomIn(wheels, wheelCanvas, wheels->panelAreas()[WheelHistoryPlot::SaturationPanel]);
+    const auto again = wheels->timeRange();
+    QVERIFY(again.second - again.first < 0.9 * (zoomed.second - zoomed.first));
+    QCOMPARE(truck->timeRange(), again);
+
+    QTest::mouseDClick(wheelCanvas, Qt::LeftButton, Qt::NoModifier,
+                       wheelCanvas->mapFrom(wheels, wheels->panelAreas()[0].center()));
+    QCOMPARE(truck->timeRange(), fitted);
+    QCOMPARE(wheels->timeRange(), fitted);
   }
 
   void geometryChoiceReachesTheModel() {

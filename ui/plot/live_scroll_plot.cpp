@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "plot_canvas.hpp"
 #include "plot_palette.hpp"
 
 namespace rrw::ui {
@@ -30,7 +31,7 @@ QColor LiveScrollPlot::referenceColour() { return criticalColour(); }
 LiveScrollPlot::LiveScrollPlot(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  d_->plot = new QCustomPlot(this);
+  d_->plot = new PlotCanvas(this);
   layout->addWidget(d_->plot);
   QCustomPlot* plot = d_->plot;
   plot->plotLayout()->clear();

@@ -1,5 +1,6 @@
 #include "residual_plot.hpp"
 
+#include "plot_canvas.hpp"
 #include <qcustomplot.h>
 
 #include <QVBoxLayout>
@@ -15,7 +16,7 @@ struct ResidualPlot::Impl {
 };
 
 ResidualPlot::ResidualPlot(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
-  d_->plot = new QCustomPlot(this);
+  d_->plot = new PlotCanvas(this);
   d_->plot->setObjectName(QStringLiteral("residualCanvas"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);

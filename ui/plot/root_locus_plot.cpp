@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 
+#include "plot_canvas.hpp"
 #include "plot_palette.hpp"
 
 namespace rrw::ui {
@@ -453,7 +454,7 @@ void RootLocusPlot::Impl::placeCriticalText() {
 }
 
 RootLocusPlot::RootLocusPlot(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
-  d_->plot = new QCustomPlot(this);
+  d_->plot = new PlotCanvas(this);
   d_->plot->setObjectName(QStringLiteral("rootLocusCanvas"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -520,5 +521,7 @@ QCPAxisRect* RootLocusPlot::panelRect(int panel) const { return d_->rect(panel);
 QCPLegend* RootLocusPlot::legend() const { return d_->legend; }
 
 void RootLocusPlot::replotNow() { d_->plot->replot(QCustomPlot::rpImmediateRefresh); }
+
+double RootLocusPlot::lastReplotMs() const { return d_->plot->replotTime(false); }
 
 }  // namespace rrw::ui

@@ -10,6 +10,8 @@
 #include <map>
 
 #include "min_max_envelope.hpp"
+#include "panel_rows.hpp"
+#include "plot_canvas.hpp"
 #include "plot_palette.hpp"
 
 namespace rrw::ui {
@@ -30,10 +32,12 @@ double panelValue(const Sample& s, int panel, UnitSystem units) {
 QString panelLabel(int panel, UnitSystem units) {
   switch (panel) {
     case TimeHistoryPlot::LateralPanel:
-      return QObject::tr("lateral x (%1)")
+      // The thesis's symbols (x_T, theta_T, theta_w), as the 3D view's readout: short enough to
+      // stay whole when the wheel panels below leave each truck panel only ~80 px.
+      return QObject::tr("x_T (%1)")
           .arg(QString::fromUtf8(unitLabel(Dimension::Length, units).data()));
-    case TimeHistoryPlot::YawPanel: return QObject::tr("truck yaw (mrad)");
-    default: return QObject::tr("warp (mrad)");
+    case TimeHistoryPlot::YawPanel: return QObject::tr("\u03b8_T (mrad)");
+    default: return QObject::tr("\u03b8_w (mrad)");
   }
 }
 
@@ -67,6 +71,7 @@ struct TimeHistoryPlot::Impl {
   bool cursorSet = false;  // no cursor line until someone (user, playback) places it
   bool userView = false;  // the user zoomed or panned: live data no longer refits the view
   bool syncing = false;
+  bool following = false;  // followTimeRange is moving the axis: not the user's own zoom
   QPoint pressPos;
 
   QCPAxis* timeAxis(int panel) const { return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atBottom); }
@@ -111,6 +116,7 @@ void TimeHistoryPlot::Impl::build() {
     if (!bottom) rect->setMinimumMargins(QMargins(0, 4, 0, 2));
   }
   plot->plotLayout()->setRowSpacing(2);
+  keepPanelRowsEqual(plot, std::vector<QCPAxisRect*>(rects.begin(), rects.end()));
 
   // One time axis: dragging or zooming any panel moves all three.
   for (int p = 0; p < PanelCount; ++p) {
@@ -263,7 +269,7 @@ TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
     : QWidget(parent), d_(std::make_unique<Impl>()) {
   d_->owner = this;
   d_->units = units;
-  d_->plot = new QCustomPlot(this);
+  d_->plot = new PlotCanvas(this);
   d_->plot->setObjectName(QStringLiteral("timeHistoryCanvas"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -289,7 +295,15 @@ TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
     setTimeCursor(t);
     emit timeCursorMoved(t);
   });
-  connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { resetView(); });
+  connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) {
+    resetView();
+    emit viewResetByUser();
+  });
+  // Panel 0's axis carries every panel's change (they are synced above).
+  connect(d_->timeAxis(0), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+          [this](const QCPRange& r) {
+            if (d_->userView && !d_->following) emit userTimeRangeChanged(r.lower, r.upper);
+          });
 }
 
 TimeHistoryPlot::~TimeHistoryPlot() = default;
@@ -420,6 +434,20 @@ void TimeHistoryPlot::setUnits(UnitSystem units) {
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
+QPair<double, double> TimeHistoryPlot::timeRange() const {
+  const QCPRange r = d_->timeAxis(0)->range();
+  return {r.lower, r.upper};
+}
+
+void TimeHistoryPlot::followTimeRange(double lo, double hi) {
+  if (!(hi > lo)) return;
+  d_->userView = true;
+  d_->following = true;
+  d_->timeAxis(0)->setRange(lo, hi);
+  d_->following = false;
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
 void TimeHistoryPlot::resetView() {
   d_->userView = false;
   d_->fit();
@@ -472,5 +500,7 @@ void TimeHistoryPlot::setTimeCursor(double t) {
   d_->cursorSet = true;
   d_->placeCursor();
 }
+
+double TimeHistoryPlot::lastReplotMs() const { return d_->plot->replotTime(false); }
 
 }  // namespace rrw::ui

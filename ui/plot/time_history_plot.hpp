@@ -5,6 +5,7 @@
 
 #include <QColor>
 #include <QList>
+#include <QPair>
 #include <QRect>
 #include <QWidget>
 #include <array>
@@ -54,6 +55,7 @@ class TimeHistoryPlot : public QWidget {
   // this widget's coordinates.
   int pointCount(int id) const;
   QList<QRect> panelAreas() const;
+  QPair<double, double> timeRange() const;  // the time axis shown, s
   double timeCursor() const;
 
   // For overlays in ui/plot (recording_overlay.cpp): the canvas, a panel's axis rect, the
@@ -69,12 +71,24 @@ class TimeHistoryPlot : public QWidget {
   void setOverlayExtent(const OverlayExtent& extent);
 
  public slots:
+  // Shows times lo..hi (s) as a user zoom would, without emitting userTimeRangeChanged: the
+  // truck's and the wheels' panels follow each other's zoom (MainWindow links them).
+  void followTimeRange(double lo, double hi);
   // Moves the time cursor (a playback position) without emitting timeCursorMoved.
   void setTimeCursor(double t);
 
  signals:
+  // The user zoomed or panned the time axis (live data refitting the view do not count).
+  void userTimeRangeChanged(double lo, double hi);
+  // The user asked for the fitted view again (a double-click on a panel).
+  void viewResetByUser();
   // The user put the time cursor somewhere (a click on a panel).
   void timeCursorMoved(double t);
+
+
+ public:
+  // Milliseconds the last redraw took (the responsiveness benchmark's trace names the slow one).
+  double lastReplotMs() const;
 
  private:
   struct Impl;

@@ -13,6 +13,8 @@
 #include <numbers>
 
 #include "min_max_envelope.hpp"
+#include "panel_rows.hpp"
+#include "plot_canvas.hpp"
 
 namespace rrw::ui {
 
@@ -117,6 +119,7 @@ struct WheelHistoryPlot::Impl {
   bool cursorSet = false;
   bool userView = false;
   bool syncing = false;
+  bool following = false;  // followTimeRange is moving the axis: not the user's own zoom
   QPoint pressPos;
   // Live data redraw the panels at most this often: six panels of 24 traces a run cost several
   // times the truck's three, and 10 redraws a second read as smooth growth.
@@ -161,6 +164,8 @@ void WheelHistoryPlot::Impl::build() {
     name->setBrush(QColor(255, 255, 255, 200));
     name->setPadding(QMargins(3, 0, 3, 0));
     name->setText(label(static_cast<int>(p), units));
+    // Above the traces: a panel whose traces fill it (the contact angle's) still shows its name.
+    name->setLayer(QStringLiteral("legend"));
     names[p] = name;
     y->setTickLabelFont(labelFont);
     y->setRange(-1, 1);
@@ -178,6 +183,7 @@ void WheelHistoryPlot::Impl::build() {
     if (!bottom) rect->setMinimumMargins(QMargins(0, 3, 0, 1));
   }
   plot->plotLayout()->setRowSpacing(1);
+  keepPanelRowsEqual(plot, std::vector<QCPAxisRect*>(rects.begin(), rects.end()));
 
   // One time axis for the six panels, as the truck's panels share theirs.
   for (std::size_t p = 0; p < kPanels; ++p) {
@@ -252,7 +258,7 @@ Qt::PenStyle WheelHistoryPlot::wheelPenStyle(int wheel) {
 WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
     : QWidget(parent), d_(std::make_unique<Impl>()) {
   d_->units = units;
-  d_->plot = new QCustomPlot(this);
+  d_->plot = new PlotCanvas(this);
   d_->plot->setObjectName(QStringLiteral("wheelHistoryCanvas"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -280,7 +286,15 @@ WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
     setTimeCursor(t);
     emit timeCursorMoved(t);
   });
-  connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { resetView(); });
+  connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) {
+    resetView();
+    emit viewResetByUser();
+  });
+  // Panel 0's axis carries every panel's change (they are synced above).
+  connect(d_->timeAxis(0), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+          [this](const QCPRange& r) {
+            if (d_->userView && !d_->following) emit userTimeRangeChanged(r.lower, r.upper);
+          });
 }
 
 WheelHistoryPlot::~WheelHistoryPlot() = default;
@@ -295,10 +309,14 @@ void WheelHistoryPlot::addRun(int id, const QString& runLabel, const QColor& col
     for (int w = 0; w < 4; ++w) {
       QCPGraph* g = d_->plot->addGraph(d_->timeAxis(p), d_->valueAxis(p));
       g->setName(runLabel);
-      g->setPen(QPen(colour, 1.5, wheelPenStyle(w)));
+      // 24 traces a run, three of them dashed. Qt's raster engine strokes a pen wider than one
+      // pixel through QStroker/QDashStroker (polygon fills): antialiased that cost ~90 ms a
+      // redraw, aliased at 1.5 px still 15-45 ms growing with the run (perf, 2026-12-17). A
+      // one-pixel cosmetic, aliased pen takes the cosmetic stroker's fast path, dashes included.
+      QPen pen(colour, 1, wheelPenStyle(w));
+      pen.setCosmetic(true);
+      g->setPen(pen);
       g->setAdaptiveSampling(true);
-      // 24 traces a run, three of them dashed: antialiased dash stroking made a redraw cost
-      // ~90 ms; aliased polylines draw these thin, busy traces in a few.
       g->setAntialiased(false);
       g->removeFromLegend();
       r.graphs[p][static_cast<std::size_t>(w)] = g;
@@ -423,6 +441,20 @@ void WheelHistoryPlot::setUnits(UnitSystem units) {
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
+QPair<double, double> WheelHistoryPlot::timeRange() const {
+  const QCPRange r = d_->timeAxis(0)->range();
+  return {r.lower, r.upper};
+}
+
+void WheelHistoryPlot::followTimeRange(double lo, double hi) {
+  if (!(hi > lo)) return;
+  d_->userView = true;
+  d_->following = true;
+  d_->timeAxis(0)->setRange(lo, hi);
+  d_->following = false;
+  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
 void WheelHistoryPlot::resetView() {
   d_->userView = false;
   d_->fit();
@@ -461,5 +493,7 @@ void WheelHistoryPlot::setTimeCursor(double t) {
   d_->cursorSet = true;
   d_->placeCursor();
 }
+
+double WheelHistoryPlot::lastReplotMs() const { return d_->plot->replotTime(false); }
 
 }  // namespace rrw::ui

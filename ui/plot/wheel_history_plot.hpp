@@ -6,6 +6,7 @@
 
 #include <QColor>
 #include <QList>
+#include <QPair>
 #include <QRect>
 #include <QWidget>
 #include <memory>
@@ -55,15 +56,28 @@ class WheelHistoryPlot : public QWidget {
   int pointCount(int id, int panel = LateralForcePanel, int wheel = 0) const;
   double lastValue(int id, int panel, int wheel) const;
   QList<QRect> panelAreas() const;
+  QPair<double, double> timeRange() const;  // the time axis shown, s
   QString panelLabel(int panel) const;
   // Milliseconds of the last redraws, averaged (the responsiveness benchmark reports it).
   double averageReplotMs() const;
 
  public slots:
+  // Shows times lo..hi (s) as a user zoom would, without emitting userTimeRangeChanged: the
+  // truck's and the wheels' panels follow each other's zoom (MainWindow links them).
+  void followTimeRange(double lo, double hi);
   void setTimeCursor(double t);
 
  signals:
+  // The user zoomed or panned the time axis (live data refitting the view do not count).
+  void userTimeRangeChanged(double lo, double hi);
+  // The user asked for the fitted view again (a double-click on a panel).
+  void viewResetByUser();
   void timeCursorMoved(double t);
+
+
+ public:
+  // Milliseconds the last redraw took (the responsiveness benchmark's trace names the slow one).
+  double lastReplotMs() const;
 
  private:
   struct Impl;
