@@ -133,34 +133,58 @@ void BM_AccuracyAgainstReference(benchmark::State& state) {
 }
 BENCHMARK(BM_AccuracyAgainstReference)->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// range(0): the sources (configuration above); range(1): 1 the table's settings (the scan
+// tolerance kHuntingScanRtol, no decay fits, all seven setups' runs in one pool of two threads,
+// what `validate` does), 0 the search's defaults (rtol 1e-7, fits, one search per setup after
+// another), for comparison.
 void BM_SevenSetupHuntingTable(benchmark::State& state) {
   std::vector<NonlinearSetup> setups;
   for (const PresetInfo& p : presets())
     if (p.name != kDefaultPreset)
       setups.push_back(
           makeNonlinearSetup(findPreset(p.name)->values, {}, configuration(state.range(0))));
+  std::vector<const NonlinearModel*> models;
+  for (const NonlinearSetup& n : setups) models.push_back(n.model.get());
+  const bool table = state.range(1) == 1;
   HuntingSettings s;
   s.threads = 2;
   // The table is the seven hunting speeds: the speeds above each one's first flange-contact
   // hunting are left out (as `validate` does); every speed below it runs its 20 s or until its
   // class is settled.
   s.stop_at_flange_contact_speed = true;
-  double cpu = 0;
+  if (table) {
+    s.rtol = kHuntingScanRtol;
+    s.fit_decay = false;
+  }
+  double cpu = 0, runs = 0, evaluations = 0;
   for (auto _ : state) {
     const double c0 = processCpuSeconds();
-    for (const NonlinearSetup& n : setups)
-      benchmark::DoNotOptimize(huntingSpeedSearch(*n.model, 10 * kFt, 55 * kFt, 1 * kFt, s));
+    std::vector<HuntingSearch> h;
+    if (table) {
+      h = huntingSpeedSearches(models, 10 * kFt, 55 * kFt, 1 * kFt, s);
+    } else {
+      for (const NonlinearModel* m : models)
+        h.push_back(huntingSpeedSearch(*m, 10 * kFt, 55 * kFt, 1 * kFt, s));
+    }
     cpu += processCpuSeconds() - c0;
+    for (const HuntingSearch& x : h) {
+      runs += static_cast<double>(x.runs.size());
+      for (const HuntingRun& r : x.runs) evaluations += static_cast<double>(r.evaluations);
+    }
+    benchmark::DoNotOptimize(h);
   }
+  const double n = static_cast<double>(state.iterations());
   state.counters["setups"] = static_cast<double>(setups.size());
   // CPU seconds over both threads: half of it is the wall time on two idle cores.
-  state.counters["process_cpu_s"] = cpu / static_cast<double>(state.iterations());
+  state.counters["process_cpu_s"] = cpu / n;
+  // The runs the table keeps (up to each setup's hunting speed) and their evaluations; the CPU
+  // per run includes the runs abandoned above a hunting speed.
+  state.counters["runs"] = runs / n;
+  state.counters["evaluations_per_run"] = evaluations / runs;
+  state.counters["cpu_ms_per_run"] = 1e3 * cpu / runs;
 }
 BENCHMARK(BM_SevenSetupHuntingTable)
-    ->Arg(0)
-    ->Arg(1)
-    ->Arg(2)
-    ->Arg(3)
+    ->ArgsProduct({{0, 1, 2, 3}, {1, 0}})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

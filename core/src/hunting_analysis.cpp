@@ -85,10 +85,11 @@ std::vector<double> speedGrid(double from, double to, double step) {
   return v;
 }
 
-}  // namespace
-
-HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingSettings& hs,
-                           std::optional<SliderState> slider) {
+// classifyHunting, with `abandon` polled at every output sample: true ends the run at once (its
+// result, classed Failed, is to be thrown away).
+template <class Abandon>
+HuntingRun classify(const NonlinearModel& m, double speed, const HuntingSettings& hs,
+                    std::optional<SliderState> slider, Abandon&& abandon) {
   HuntingRun out;
   out.speed = speed;
   NonlinearRunSettings s;
@@ -118,7 +119,12 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
       if (std::abs(windows[k] / windows[n - 1] - 1) > 0.02) return false;
     return true;
   };
+  bool abandoned = false;
   const auto r = runNonlinear(m, s, SampleSink([&](const Sample& q) {
+                                if (abandon()) {
+                                  abandoned = true;
+                                  return false;
+                                }
                                 t.push_back(q.t);
                                 x.push_back(q.q[kX]);
                                 lo = std::min(lo, q.q[kX]);
@@ -139,6 +145,12 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
                                 }
                                 return true;
                               }));
+  out.evaluations = r.evaluations;
+  if (abandoned) {
+    out.status = RunStatus::Cancelled;
+    out.message = "abandoned";
+    return out;  // Failed
+  }
   out.stopped_early = diedOut || settled;
   out.status = out.stopped_early ? RunStatus::Completed : r.status;
   out.message = r.message;
@@ -190,43 +202,67 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
     out.amplitude = 0;
     DecayFitOptions window;
     window.from = std::min(0.3, tEnd / 4);
-    try {
-      out.fit = fitDecayingSinusoid(t, x, window);
-      out.frequency = out.fit->value.wn;
-    } catch (const InputError&) {
-      // Too few swings left to fit (died out at once): the class stands without a fit.
-    }
+    if (hs.fit_decay) try {
+        out.fit = fitDecayingSinusoid(t, x, window);
+        out.frequency = out.fit->value.wn;
+      } catch (const InputError&) {
+        // Too few swings left to fit (died out at once): the class stands without a fit.
+      }
   } else {
     out.cls = HuntingClass::SmallAmplitudeLimitCycle;
   }
   return out;
 }
 
-HuntingSearch huntingSpeedSearch(const NonlinearModel& m, double from, double to, double step,
-                                 const HuntingSettings& s) {
+}  // namespace
+
+HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingSettings& hs,
+                           std::optional<SliderState> slider) {
+  return classify(m, speed, hs, slider, [] { return false; });
+}
+
+std::vector<HuntingSearch> huntingSpeedSearches(const std::vector<const NonlinearModel*>& models,
+                                                double from, double to, double step,
+                                                const HuntingSettings& s) {
   const std::vector<double> v = speedGrid(from, to, step);
-  HuntingSearch out;
-  out.runs.resize(v.size());
-  // Workers take speeds in increasing order, so when a speed is skipped (above a known flange-
-  // contact speed) every speed below that one has run or is running: the first flange-contact
+  const std::size_t n = v.size();
+  std::vector<HuntingSearch> out(models.size());
+  for (HuntingSearch& h : out) h.runs.resize(n);
+  // Per model, the index of its first speed with flange contact found so far.
+  std::vector<std::atomic<std::size_t>> firstFlange(models.size());
+  for (auto& f : firstFlange) f.store(n);
+  const bool cut = s.stop_at_flange_contact_speed;
+  // Workers take the (model, speed) tasks in increasing order, model by model and each model's
+  // speeds upwards, so when a speed is skipped or abandoned (above a known flange-contact speed
+  // of its model) every speed below that one has run or is running: the first flange-contact
   // speed comes out the same as without skipping.
-  std::atomic<std::size_t> firstFlange{v.size()};
-  parallelFor(v.size(), s.threads, [&](std::size_t i) {
-    if (s.stop_at_flange_contact_speed && i > firstFlange.load()) return;
-    out.runs[i] = classifyHunting(m, v[i], s);
-    if (s.stop_at_flange_contact_speed && hasFlangeContact(out.runs[i].cls)) {
-      std::size_t cur = firstFlange.load();
-      while (i < cur && !firstFlange.compare_exchange_weak(cur, i)) {
+  parallelFor(models.size() * n, s.threads, [&](std::size_t task) {
+    const std::size_t k = task / n, i = task % n;
+    std::atomic<std::size_t>& first = firstFlange[k];
+    if (cut && i > first.load()) return;
+    HuntingRun r = classify(*models[k], v[i], s, std::nullopt,
+                            [&] { return cut && i > first.load(std::memory_order_relaxed); });
+    if (cut && hasFlangeContact(r.cls)) {
+      std::size_t cur = first.load();
+      while (i < cur && !first.compare_exchange_weak(cur, i)) {
       }
     }
+    out[k].runs[i] = std::move(r);
   });
-  if (s.stop_at_flange_contact_speed && firstFlange.load() < v.size())
-    out.runs.resize(firstFlange.load() + 1);
-  for (const HuntingRun& r : out.runs) {
-    if (!out.onset_speed && isSustained(r.cls)) out.onset_speed = r.speed;
-    if (!out.flange_contact_speed && hasFlangeContact(r.cls)) out.flange_contact_speed = r.speed;
+  for (std::size_t k = 0; k < models.size(); ++k) {
+    HuntingSearch& h = out[k];
+    if (cut && firstFlange[k].load() < n) h.runs.resize(firstFlange[k].load() + 1);
+    for (const HuntingRun& r : h.runs) {
+      if (!h.onset_speed && isSustained(r.cls)) h.onset_speed = r.speed;
+      if (!h.flange_contact_speed && hasFlangeContact(r.cls)) h.flange_contact_speed = r.speed;
+    }
   }
   return out;
+}
+
+HuntingSearch huntingSpeedSearch(const NonlinearModel& m, double from, double to, double step,
+                                 const HuntingSettings& s) {
+  return std::move(huntingSpeedSearches({&m}, from, to, step, s).front());
 }
 
 BifurcationDiagram bifurcationDiagram(const NonlinearModel& m, double from, double to,

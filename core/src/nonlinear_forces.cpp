@@ -2,10 +2,12 @@
 
 #include <cmath>
 
+#include "rrw/fast_trig.hpp"
+
 namespace rrw {
 
 WheelsetPositions wheelsetPositions(const Parameters& p, const State& q) {
-  const double arm = p.half_wheelbase * std::sin(q[kYaw]);
+  const double arm = p.half_wheelbase * fast_trig::sin(q[kYaw]);
   return {q[kX] + arm, q[kX] - arm};
 }
 
@@ -24,13 +26,13 @@ ContactTrig contactTrig(const TruckContact& c) {
   // calls: the ground contact angles delta_i +- phi (groundContactAngles) by the addition
   // theorems, sin(d +- p) = sin d cos p +- cos d sin p, cos(d +- p) = cos d cos p -+ sin d sin p,
   // which differ from sin/cos of the sum by a rounding (1e-16 relative). Trig was a third of an
-  // evaluation on the contact table.
+  // evaluation on the contact table; the pairs are fast_trig's inlined kernels (within an ulp of
+  // libm's, a fifth of an evaluation less).
   ContactTrig t;
-  const double sf = std::sin(c.roll_front), cf = std::cos(c.roll_front);
-  const double sr = std::sin(c.roll_rear), cr = std::cos(c.roll_rear);
+  const auto [sf, cf] = fast_trig::sinCos(c.roll_front);
+  const auto [sr, cr] = fast_trig::sinCos(c.roll_rear);
   for (std::size_t i = 0; i < 4; ++i) {
-    const double d = c.wheels[i].contact_angle;
-    const double sd = std::sin(d), cd = std::cos(d);
+    const auto [sd, cd] = fast_trig::sinCos(c.wheels[i].contact_angle);
     const bool front = i < 2;
     const double sp = front ? sf : sr, cp = front ? cf : cr;
     const double side = (i % 2 == 0) ? 1.0 : -1.0;  // left wheels delta + phi, right delta - phi
@@ -68,27 +70,6 @@ std::array<Creepage, 4> creepages(const Parameters& p, double V, const State& q,
   return out;
 }
 
-ContactForces kalkerForces(const Creepage& g, const CreepCoefficients& f) {
-  return {-f.f11 * g.lateral - f.f12 * g.spin,  // 3.3.19
-          f.f33 * g.longitudinal,               // 3.3.20 (sign: see the header)
-          f.f12 * g.lateral - f.f22 * g.spin};  // 3.3.21
-}
-
-double saturationFactor(double r) {
-  // Horner with the constants' reciprocals: two divisions fewer per wheel and evaluation than
-  // 1 - r/3 + r^2/27 (the same to a rounding).
-  constexpr double third = 1.0 / 3.0, twentyseventh = 1.0 / 27.0;
-  return r < 3.0 ? 1.0 + r * (r * twentyseventh - third) : 1.0 / r;
-}
-
-SaturatedForces saturate(const ContactForces& F, double limit) {
-  if (!(limit > 0)) return {F, 0.0};
-  // sqrt, not hypot: these magnitudes cannot overflow, and hypot is a tenth of an evaluation.
-  const double r = std::sqrt(F.lateral * F.lateral + F.longitudinal * F.longitudinal) / limit;
-  const double k = saturationFactor(r);
-  return {{k * F.lateral, k * F.longitudinal, k * F.spin_moment}, r};
-}
-
 SaturatedForces saturateAsListed(const ContactForces& F, const Creepage& g, double limit) {
   if (!(limit > 0)) return {F, 0.0};
   const double r = std::hypot(F.lateral, F.longitudinal) / limit;
@@ -119,7 +100,7 @@ WheelsetPair normalForceLateral(const ContactTrig& trig, double N) {
 }
 
 double gravitationalMoment(const Parameters& p, const State& q, double b, double e) {
-  const double a = p.half_gauge, sinPsi = std::sin(q[kYaw] + q[kWarp]);
+  const double a = p.half_gauge, sinPsi = fast_trig::sin(q[kYaw] + q[kWarp]);
   return a * sinPsi * b + p.load_per_wheel * a * a * sinPsi * e;
 }
 

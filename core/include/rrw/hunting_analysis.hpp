@@ -35,11 +35,19 @@ std::string_view huntingClassName(HuntingClass c);
 bool isSustained(HuntingClass c);
 bool hasFlangeContact(HuntingClass c);
 
+// The adaptive tolerance of a hunting-speed table (`validate`, the seven-setup benchmark): the
+// table needs each run's class, not its trajectory to 1e-7. At this tolerance every class of the
+// seven Table 8 setups' 1 ft/s scans from 10 to 55 ft/s, and so every onset and flange-contact
+// speed, is the one of the default 1e-7 (tests/core/test_table8_nonlinear.cpp checks it run by
+// run; 1e-4 still gave the same classes when it was chosen, so it has a factor of 3 in hand).
+// About half the evaluations of 1e-7.
+inline constexpr double kHuntingScanRtol = 3e-5;
+
 struct HuntingSettings {
   double duration = 20;            // s per run (stops early once decided)
   State initial = thesisInitialState();  // x0 = -0.011 ft (5.2)
   IntegratorKind integrator = IntegratorKind::DormandPrince;
-  double rtol = 1e-7;
+  double rtol = 1e-7;  // kHuntingScanRtol for a table of hunting speeds
   double rk4_step = 1e-4;
   double output_interval = 2e-3;  // s, for the amplitude, the extrema and the fit
   // Below this fraction of the reference amplitude (half peak-to-peak over a window) the
@@ -50,6 +58,10 @@ struct HuntingSettings {
   // Stop a run once its class is settled: died out, or its amplitude held within 2% over three
   // windows (a limit cycle).
   bool stop_early = true;
+  // Fit a decaying sinusoid to each decaying run (its zeta and omega_n; HuntingRun::fit). The
+  // class does not depend on it; a table of hunting speeds can leave it out (a Levenberg-Marquardt
+  // fit over the whole run was a sixth of such a table's time).
+  bool fit_decay = true;
   unsigned threads = 0;  // 0: one per hardware thread
   // huntingSpeedSearch: leave out the speeds above the first with flange contact (the hunting
   // speed is then known; every speed below it still runs). What a hunting-speed table needs; the
@@ -68,6 +80,7 @@ struct HuntingRun {
   std::string message;
   double end_time = 0;
   bool stopped_early = false;  // the class was settled before the duration ran out
+  long long evaluations = 0;   // of the model's right-hand side
   std::optional<double> first_flange_contact;  // s (may be a transient's)
   std::optional<double> last_flange_contact;   // s
   State final_state = State::Zero();
@@ -89,6 +102,13 @@ struct HuntingSearch {
 // bad range.
 HuntingSearch huntingSpeedSearch(const NonlinearModel& m, double from, double to, double step,
                                  const HuntingSettings& s);
+// The same search on several models (the setups of a table), their (model, speed) runs in one
+// pool so that no thread waits at the end of each model's search. With
+// stop_at_flange_contact_speed a run above a model's known flange-contact speed is also abandoned
+// once that speed is found (it would be left out anyway). One result per model, in order.
+std::vector<HuntingSearch> huntingSpeedSearches(const std::vector<const NonlinearModel*>& models,
+                                                double from, double to, double step,
+                                                const HuntingSettings& s);
 
 struct BifurcationPoint {
   double speed = 0;      // m/s

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 
 #include "rrw/contact_geometry.hpp"
 #include "rrw/linear_model.hpp"  // CreepCoefficients
@@ -63,20 +64,38 @@ struct ContactForces {
 // of 3.3.1-3.3.4 and the moment arm a(F_lo2 + F_lo4 - F_lo1 - F_lo3) of 3.4.6-3.4.7, this is the
 // sign that makes longitudinal creep damp the wheelset yaw (the +4 a^2 f33 / V of 3.4.9-3.4.10);
 // 3.3.20's printed minus sign would make it anti-damping.
-ContactForces kalkerForces(const Creepage& g, const CreepCoefficients& f);
+// Inline (with the saturation below), so that the compiler interleaves the four wheels' chains
+// of multiplications, square roots and divisions in an evaluation instead of calling out per
+// wheel (the saturation's sqrt and division were the largest item of an evaluation's profile).
+inline ContactForces kalkerForces(const Creepage& g, const CreepCoefficients& f) {
+  return {-f.f11 * g.lateral - f.f12 * g.spin,  // 3.3.19
+          f.f33 * g.longitudinal,               // 3.3.20 (sign: see above)
+          f.f12 * g.lateral - f.f22 * g.spin};  // 3.3.21
+}
 
 // Shen, Hedrick and Elkins (8th IAVSD, 1983) heuristic: with r = |F| / (mu N) the resultant of
 // the linear lateral and longitudinal forces over its limit, the saturated resultant is
 // mu N (r - r^2/3 + r^3/27) for r < 3 and mu N beyond. Returns the factor that scales every
 // component (the spin moment too): 1 - r/3 + r^2/27 below 3, 1/r above (C2 at r = 3).
-double saturationFactor(double ratio);
+inline double saturationFactor(double r) {
+  // Horner with the constants' reciprocals: two divisions fewer per wheel and evaluation than
+  // 1 - r/3 + r^2/27 (the same to a rounding).
+  constexpr double third = 1.0 / 3.0, twentyseventh = 1.0 / 27.0;
+  return r < 3.0 ? 1.0 + r * (r * twentyseventh - third) : 1.0 / r;
+}
 
 struct SaturatedForces {
   ContactForces forces;
   double ratio = 0;  // r = |F_linear| / (mu N)
 };
 // `limit` = mu N (N); a limit <= 0 leaves the forces unsaturated (ratio 0).
-SaturatedForces saturate(const ContactForces& linear, double limit);
+inline SaturatedForces saturate(const ContactForces& F, double limit) {
+  if (!(limit > 0)) return {F, 0.0};
+  // sqrt, not hypot: these magnitudes cannot overflow, and hypot is a tenth of an evaluation.
+  const double r = std::sqrt(F.lateral * F.lateral + F.longitudinal * F.longitudinal) / limit;
+  const double k = saturationFactor(r);
+  return {{k * F.lateral, k * F.longitudinal, k * F.spin_moment}, r};
+}
 
 // NLINMOD CREEP's printed saturation, kept for the thesis-listing mode: for r >= 3 it points the
 // force along the creepage (gamma_la, gamma_lo) instead of along the linear force, which jumps at
