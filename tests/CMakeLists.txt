@@ -12,6 +12,7 @@ add_executable(rrw_core_tests
   core/test_nonlinear_model.cpp
   core/test_nonlinear_simulation.cpp
   core/test_hunting_analysis.cpp
+  core/test_fast_trig.cpp
   core/test_table8_nonlinear.cpp
   core/test_contact_table.cpp
   core/test_contact_mechanics.cpp

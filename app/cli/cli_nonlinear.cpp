@@ -74,9 +74,12 @@ void addNonlinearOptions(CLI::App& cmd, NonlinearCliOptions& o, const std::strin
       ->group(g);
   if (!step_flag.empty())
     cmd.add_option(step_flag, o.step, "RK4 step, s")->capture_default_str()->group(g);
-  cmd.add_option("--tolerance", o.tolerance, "Adaptive integrator's relative tolerance")
-      ->capture_default_str()
-      ->group(g);
+  o.tolerance_option =
+      cmd.add_option("--tolerance", o.tolerance,
+                     "Adaptive integrator's relative tolerance (validate's hunting-speed table: "
+                     "1e-5 unless given, which gives the speeds of 1e-7)")
+          ->capture_default_str()
+          ->group(g);
   cmd.add_option("--flange-clearance", o.flange_clearance,
                  "Conical geometry's lateral range, in --units (default 0.137 in model scale: "
                  "the contact table's flange jump, 0.685 in full size)")

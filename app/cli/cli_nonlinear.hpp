@@ -17,6 +17,10 @@ struct NonlinearCliOptions {
   std::string integrator = "adaptive";
   double step = 1e-4;       // RK4 step, s
   double tolerance = 1e-7;  // adaptive rtol
+  // Set by addNonlinearOptions: whether --tolerance was on the command line (a hunting-speed
+  // table otherwise takes kHuntingScanRtol).
+  const CLI::Option* tolerance_option = nullptr;
+  bool toleranceGiven() const { return tolerance_option && tolerance_option->count() > 0; }
   double flange_clearance = 0;  // in --units lengths; 0: the default
   // Core's defaults (GeometryChoice{}): the contact table, Hertz/Kalker per wheel.
   std::string geometry_kind{geometryKindName(GeometryChoice{}.kind)};

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "cli_nonlinear.hpp"
 #include "rrw/modal_analysis.hpp"
@@ -92,6 +93,26 @@ void run(const ValidateOptions& o) {
   nlohmann::ordered_json t8 = nlohmann::ordered_json::array();
   int t8pass = 0, t8nlPass = 0;
   std::string geometry;
+  // The seven setups' hunting-speed searches, all runs in one pool of threads, with the table's
+  // shortcuts (the scan tolerance unless --tolerance is given, no decay fits; the speeds are
+  // those of the default tolerance, tests/core/test_table8_nonlinear.cpp).
+  std::vector<HuntingSearch> searches;
+  if (!o.skip_nonlinear) {
+    std::vector<NonlinearSetup> setups;
+    std::vector<const NonlinearModel*> models;
+    for (const auto& row : thesis::table8Hunting()) {
+      setups.push_back(makeSetup(o.nonlinear, o.common,
+                                 setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft)));
+      models.push_back(setups.back().model.get());
+      geometry = setups.back().geometry->describe();
+    }
+    HuntingSettings hs = o.nonlinear.huntingSettings(o.duration);
+    hs.stop_at_flange_contact_speed = true;  // the table needs the speeds, not the runs above
+    hs.fit_decay = false;
+    if (!o.nonlinear.toleranceGiven()) hs.rtol = kHuntingScanRtol;
+    searches = huntingSpeedSearches(models, 10 * ft, 55 * ft, 1 * ft, hs);
+  }
+  std::size_t rowIndex = 0;
   for (const auto& row : thesis::table8Hunting()) {
     const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
     const CriticalSpeed c = linearCriticalSpeed(p, 1 * ft, 100 * ft);
@@ -110,11 +131,7 @@ void run(const ValidateOptions& o) {
                              {"thesis_nlinmod_ft_s", row.nlinmod_ft_s},
                              {"experiment_ft_s", row.experiment_ft_s}};
     if (!o.skip_nonlinear) {
-      const NonlinearSetup s = makeSetup(o.nonlinear, o.common, p);
-      geometry = s.geometry->describe();
-      HuntingSettings hs = o.nonlinear.huntingSettings(o.duration);
-      hs.stop_at_flange_contact_speed = true;  // the table needs the speeds, not the runs above
-      const HuntingSearch h = huntingSpeedSearch(*s.model, 10 * ft, 55 * ft, 1 * ft, hs);
+      const HuntingSearch& h = searches[rowIndex];
       auto inFt = [&](const std::optional<double>& v) {
         // Speeds come back through m/s: round off the conversion's last bits (no "-0" diffs).
         return v ? std::optional(std::round(*v / ft * 1e9) / 1e9) : std::nullopt;
@@ -135,6 +152,7 @@ void run(const ValidateOptions& o) {
     r["linear_above_experiment"] =
         hasLin ? nlohmann::ordered_json(linFt / row.experiment_ft_s - 1) : nullptr;
     t8.push_back(std::move(r));
+    ++rowIndex;
   }
 
   if (o.common.json) {

@@ -51,8 +51,12 @@ std::array<Creepage, 4> creepages(const Parameters& p, double V, const State& q,
                                   const TruckContact& c, const ContactTrig& trig) {
   const double a = p.half_gauge, l1 = p.half_wheelbase;
   const double Ro = p.wheel_radius, Rr = p.roller_radius;
+  // Multiplications by the reciprocals instead of sixteen divisions per evaluation (rounding-
+  // level differences).
+  const double invV = 1.0 / V, invRr = 1.0 / Rr, invRo = 1.0 / Ro;
   const double psi = q[kYaw] + q[kWarp];
-  const double psiRate = (q[kYawDot] + q[kWarpDot]) / V;
+  const double psiRate = (q[kYawDot] + q[kWarpDot]) * invV;
+  const double drift = q[kXDot] * invV - psi, yawRate = q[kYawDot] * invV;
   std::array<Creepage, 4> out;
   for (int i = 0; i < 4; ++i) {
     const WheelContact& w = c.wheels[static_cast<std::size_t>(i)];
@@ -60,12 +64,12 @@ std::array<Creepage, 4> creepages(const Parameters& p, double V, const State& q,
     const double arm = (i < 2) ? l1 : -l1;            // front wheelset: +l1; rear: -l1
     Creepage& k = out[static_cast<std::size_t>(i)];
     // 3.3.1-3.3.4
-    k.longitudinal = -w.roller_radius / Rr + w.wheel_radius / Ro + side * a * psiRate;
+    k.longitudinal = -w.roller_radius * invRr + w.wheel_radius * invRo + side * a * psiRate;
     // 3.3.5-3.3.6
-    k.lateral = q[kXDot] / V - psi + arm * q[kYawDot] / V;
+    k.lateral = drift + arm * yawRate;
     // 3.3.7-3.3.10
-    k.spin = -side * trig.sin_ground[static_cast<std::size_t>(i)] / Rr + psiRate -
-             side * trig.sin_contact[static_cast<std::size_t>(i)] / Ro;
+    k.spin = -side * trig.sin_ground[static_cast<std::size_t>(i)] * invRr + psiRate -
+             side * trig.sin_contact[static_cast<std::size_t>(i)] * invRo;
   }
   return out;
 }

@@ -63,6 +63,53 @@ TEST(HuntingAnalysis, ParallelRunsGiveTheSerialAnswer) {
   EXPECT_EQ(serial.flange_contact_speed, parallel.flange_contact_speed);
 }
 
+TEST(HuntingAnalysis, SeveralModelsInOnePoolGiveEachModelsOwnSearch) {
+  // huntingSpeedSearches (a table's setups in one pool, runs above a found hunting speed
+  // abandoned) against each model's search on its own, serial and unabandoned.
+  Parameters soft = thesisParameterSet().values;
+  soft.yaw_stiffness = 0;
+  const auto a = makeNonlinearSetup(thesisParameterSet().values, {}, kCone);
+  const auto b = makeNonlinearSetup(soft, {}, kCone);
+  HuntingSettings s;
+  s.duration = 6;
+  s.threads = 1;
+  const HuntingSearch alone[] = {huntingSpeedSearch(*a.model, 16 * kFt, 56 * kFt, 4 * kFt, s),
+                                 huntingSpeedSearch(*b.model, 16 * kFt, 56 * kFt, 4 * kFt, s)};
+  s.threads = 2;
+  s.stop_at_flange_contact_speed = true;
+  const auto pooled = huntingSpeedSearches({a.model.get(), b.model.get()}, 16 * kFt, 56 * kFt,
+                                           4 * kFt, s);
+  ASSERT_EQ(pooled.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    ASSERT_TRUE(alone[k].flange_contact_speed.has_value()) << k;
+    EXPECT_EQ(pooled[k].flange_contact_speed, alone[k].flange_contact_speed) << k;
+    EXPECT_EQ(pooled[k].onset_speed, alone[k].onset_speed) << k;
+    ASSERT_LT(pooled[k].runs.size(), alone[k].runs.size()) << k;  // the speeds above: left out
+    EXPECT_EQ(pooled[k].runs.back().speed, *alone[k].flange_contact_speed);
+    for (std::size_t i = 0; i < pooled[k].runs.size(); ++i) {
+      EXPECT_EQ(pooled[k].runs[i].cls, alone[k].runs[i].cls) << k << " " << i;
+      EXPECT_EQ(pooled[k].runs[i].amplitude, alone[k].runs[i].amplitude) << k << " " << i;
+      EXPECT_GT(pooled[k].runs[i].evaluations, 0);
+    }
+  }
+  // The two models' hunting speeds differ, so each was cut at its own.
+  EXPECT_NE(pooled[0].flange_contact_speed, pooled[1].flange_contact_speed);
+}
+
+TEST(HuntingAnalysis, TheDecayFitCanBeLeftOut) {
+  const auto setup = makeNonlinearSetup(thesisParameterSet().values, {}, kCone);
+  HuntingSettings s;
+  s.duration = 6;
+  const HuntingRun with = classifyHunting(*setup.model, 20 * kFt, s);
+  s.fit_decay = false;
+  const HuntingRun without = classifyHunting(*setup.model, 20 * kFt, s);
+  ASSERT_EQ(with.cls, HuntingClass::Decaying);
+  EXPECT_TRUE(with.fit.has_value());
+  EXPECT_EQ(without.cls, HuntingClass::Decaying);
+  EXPECT_FALSE(without.fit.has_value());
+  EXPECT_EQ(without.end_time, with.end_time);
+}
+
 TEST(HuntingAnalysis, StuckBearingsGiveSmallAmplitudeHuntingBelowTheLinearCriticalSpeed) {
   // Thesis 4.3 and 5.4: continuous oscillation without flange contact. With the bearings'
   // friction, at small amplitude they stick, lock the warp, and the locked truck is less stable

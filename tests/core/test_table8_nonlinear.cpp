@@ -65,6 +65,20 @@ TEST_P(Table8Row, FlangeContactHuntingSpeedAgainstNlinmod) {
   // Hunting is sustained: the onset of sustained oscillation is at or below it.
   ASSERT_TRUE(h.onset_speed.has_value());
   EXPECT_LE(*h.onset_speed, *h.flange_contact_speed + 1e-9);
+
+  // The hunting-speed table's shortcuts (`validate`, the benchmark): the scan tolerance and no
+  // decay fits must give this row's scan unchanged, the class of every speed and so both speeds.
+  HuntingSettings table = s;
+  table.rtol = kHuntingScanRtol;
+  table.fit_decay = false;
+  const HuntingSearch t =
+      huntingSpeedSearch(*setup.model, 10 * kFt, (row.nlinmod_ft_s + 4) * kFt, 1 * kFt, table);
+  EXPECT_EQ(t.flange_contact_speed, h.flange_contact_speed);
+  EXPECT_EQ(t.onset_speed, h.onset_speed);
+  ASSERT_EQ(t.runs.size(), h.runs.size());
+  for (std::size_t i = 0; i < h.runs.size(); ++i)
+    EXPECT_EQ(huntingClassName(t.runs[i].cls), huntingClassName(h.runs[i].cls))
+        << h.runs[i].speed / kFt << " ft/s";
 }
 
 TEST(Table8Nonlinear, HasSevenRows) { EXPECT_EQ(thesis::table8Hunting().size(), 7u); }

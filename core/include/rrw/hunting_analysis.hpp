@@ -39,9 +39,10 @@ bool hasFlangeContact(HuntingClass c);
 // table needs each run's class, not its trajectory to 1e-7. At this tolerance every class of the
 // seven Table 8 setups' 1 ft/s scans from 10 to 55 ft/s, and so every onset and flange-contact
 // speed, is the one of the default 1e-7 (tests/core/test_table8_nonlinear.cpp checks it run by
-// run; 1e-4 still gave the same classes when it was chosen, so it has a factor of 3 in hand).
-// About half the evaluations of 1e-7.
-inline constexpr double kHuntingScanRtol = 3e-5;
+// run). Chosen with a factor of 30 in hand: 3e-5, 1e-4 and 3e-4 gave the same classes too. It
+// takes 54% of the evaluations of 1e-7; looser ones save little more (49% at 1e-4), as the steps
+// are then bounded by the creep forces' stiff modes rather than by the tolerance.
+inline constexpr double kHuntingScanRtol = 1e-5;
 
 struct HuntingSettings {
   double duration = 20;            // s per run (stops early once decided)
