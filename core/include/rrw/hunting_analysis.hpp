@@ -40,7 +40,7 @@ bool hasFlangeContact(HuntingClass c);
 // seven Table 8 setups' 1 ft/s scans from 10 to 55 ft/s, and so every onset and flange-contact
 // speed, is the one of the default 1e-7 (tests/core/test_table8_nonlinear.cpp checks it run by
 // run). Chosen with a factor of 30 in hand: 3e-5, 1e-4 and 3e-4 gave the same classes too. It
-// takes 54% of the evaluations of 1e-7; looser ones save little more (49% at 1e-4), as the steps
+// takes 54% of the evaluations of 1e-7; looser ones save little more (45% at 1e-4), as the steps
 // are then bounded by the creep forces' stiff modes rather than by the tolerance.
 inline constexpr double kHuntingScanRtol = 1e-5;
 
