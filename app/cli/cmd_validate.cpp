@@ -101,8 +101,8 @@ void run(const ValidateOptions& o) {
     std::vector<NonlinearSetup> setups;
     std::vector<const NonlinearModel*> models;
     for (const auto& row : thesis::table8Hunting()) {
-      setups.push_back(makeSetup(o.nonlinear, o.common,
-                                 setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft)));
+      const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+      setups.push_back(makeSetup(o.nonlinear, o.common, p));
       models.push_back(setups.back().model.get());
       geometry = setups.back().geometry->describe();
     }

@@ -202,12 +202,14 @@ HuntingRun classify(const NonlinearModel& m, double speed, const HuntingSettings
     out.amplitude = 0;
     DecayFitOptions window;
     window.from = std::min(0.3, tEnd / 4);
-    if (hs.fit_decay) try {
+    if (hs.fit_decay) {
+      try {
         out.fit = fitDecayingSinusoid(t, x, window);
         out.frequency = out.fit->value.wn;
       } catch (const InputError&) {
         // Too few swings left to fit (died out at once): the class stands without a fit.
       }
+    }
   } else {
     out.cls = HuntingClass::SmallAmplitudeLimitCycle;
   }
