@@ -100,12 +100,17 @@ void MonotoneCubicColumns::operator()(double x, double* out) const {
   const double t2 = t * t, t3 = t2 * t;
   const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t;
   const double h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-  const double* y0 = &yd_[2 * k * n_];
-  const double* d0 = y0 + n_;
-  const double* y1 = d0 + n_;
-  const double* d1 = y1 + n_;
-  for (std::size_t j = 0; j < n_; ++j)
-    out[j] = h00 * y0[j] + h10 * step_ * d0[j] + h01 * y1[j] + h11 * step_ * d1[j];
+  // Members and the basis times the step in locals: `out` might alias them, so the compiler
+  // would otherwise reload step_ after every store (h10 * step_ * d is (h10 * step_) * d, so the
+  // values are unchanged bit for bit).
+  const std::size_t n = n_;
+  const double h10s = h10 * step_, h11s = h11 * step_;
+  const double* y0 = &yd_[2 * k * n];
+  const double* d0 = y0 + n;
+  const double* y1 = d0 + n;
+  const double* d1 = y1 + n;
+  for (std::size_t j = 0; j < n; ++j)
+    out[j] = h00 * y0[j] + h10s * d0[j] + h01 * y1[j] + h11s * d1[j];
 }
 
 double listingInterp(double z, double z0, double z1, double z2, double f0, double f1, double f2,
