@@ -24,6 +24,8 @@ add_library(rrw_ui STATIC
   locus_view.cpp locus_view.hpp
   whatif_panel.cpp whatif_panel.hpp
   responsiveness_bench.cpp responsiveness_bench.hpp
+  frame_rate_bench.cpp frame_rate_bench.hpp
+  cpu_usage.cpp cpu_usage.hpp
   # The live rig: the worker thread, the panel, the guided demo, its window.
   live_rig_worker.cpp live_rig_worker.hpp
   live_rig_panel.cpp live_rig_panel.hpp
@@ -48,9 +50,11 @@ add_library(rrw_ui STATIC
   view3d/osg_widget.cpp view3d/osg_widget.hpp
   view3d/osg_viewer_host.cpp view3d/osg_viewer_host.hpp
   view3d/osg_surfaces.cpp view3d/osg_surfaces.hpp
+  view3d/frame_recorder.cpp view3d/frame_recorder.hpp
   view3d/nonlinear_indicators.cpp view3d/nonlinear_indicators.hpp
   view3d/scene_shapes.cpp view3d/scene_shapes.hpp
   view3d/truck_bodies.cpp view3d/truck_bodies.hpp
+  view3d/hud_painter.cpp view3d/hud_painter.hpp
   view3d/truck_hud.cpp view3d/truck_hud.hpp
   view3d/truck_scene.cpp view3d/truck_scene.hpp
   view3d/truck_view.cpp view3d/truck_view.hpp

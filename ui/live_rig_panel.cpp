@@ -224,6 +224,8 @@ void LiveRigPanel::build() {
     view3d_ = new TruckView;
     view3d_->setParameters(thesisParameterSet().values);
     view3d_->setExaggeration(20);
+    // It always shows the rig's newest state: no play/pause, time slider or rate to offer.
+    view3d_->setPlaybackControlsVisible(false);
     view3d_->setMinimumSize(360, 300);
     middle->addWidget(view3d_, 2);
   }

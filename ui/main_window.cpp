@@ -228,7 +228,11 @@ void MainWindow::buildActions() {
   connect(cancelAct_, &QAction::triggered, this, [this] { controller_->cancelAll(); });
 
   fullScreenAct_ = new QAction(tr("&Full Screen"), this);
-  fullScreenAct_->setShortcut(QKeySequence::FullScreen);
+  // F11 always: the platform's own binding is Ctrl+Meta+F on macOS, F11 on Windows and KDE, and
+  // none at all on GNOME and plain X11, where a projector set-up would find no key for it.
+  QList<QKeySequence> fullScreenKeys = QKeySequence::keyBindings(QKeySequence::FullScreen);
+  if (!fullScreenKeys.contains(QKeySequence(Qt::Key_F11))) fullScreenKeys << QKeySequence(Qt::Key_F11);
+  fullScreenAct_->setShortcuts(fullScreenKeys);
   fullScreenAct_->setCheckable(true);
   connect(fullScreenAct_, &QAction::toggled, this,
           [this](bool on) { on ? showFullScreen() : showNormal(); });

@@ -13,12 +13,13 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
-#include <ctime>
+#include <functional>
 #include <memory>
 
 #include "rrw/linear_response.hpp"
 #include "rrw/presets.hpp"
 #include "rrw/units.hpp"
+#include "view3d/frame_recorder.hpp"
 #include "view3d/osg_widget.hpp"
 #include "view3d/truck_view.hpp"
 
@@ -36,19 +37,25 @@ const char* backendName(rrw::ui::OsgBackend b) {
   return b == rrw::ui::OsgBackend::Window ? "QOpenGLWindow" : "QOpenGLWidget";
 }
 
-// Counts frames the view draws over `seconds` of wall time, first while playing (one frame per
-// playback tick, as a user sees it), then with a new frame requested as soon as one is done (what
-// the renderer can do), and prints both.
+// Records the frames the view puts on screen over `seconds` of wall time, first while playing
+// (one frame per playback tick, as a user sees it), then with a new frame requested as soon as one
+// is swapped (what the renderer can do), and prints the figures of both.
 void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
   rrw::ui::OsgWidget* gl = view.osgWidget();
   struct Phase {
     const char* name;
     bool uncapped;
   };
-  static const Phase phases[] = {{"playing (16 ms playback tick)", false},
+  static const Phase phases[] = {{"playing (60 Hz playback ticks)", false},
                                  {"uncapped (next frame requested on each swap)", true}};
+  auto recorder = std::make_shared<rrw::ui::FrameRecorder>(*gl);
+  const QSurfaceFormat f = gl->actualFormat();
+  std::printf("3D view %dx%d px (%s), GL %d.%d with %d samples, depth %d\n",
+              qRound(gl->width() * gl->devicePixelRatioF()),
+              qRound(gl->height() * gl->devicePixelRatioF()), backendName(gl->backend()),
+              f.majorVersion(), f.minorVersion(), std::max(0, f.samples()), f.depthBufferSize());
   auto run = std::make_shared<std::function<void(int)>>();
-  *run = [&view, gl, seconds, run](int phase) {
+  *run = [&view, gl, seconds, run, recorder](int phase) {
     if (phase == 2) {
       QApplication::exit(0);
       return;
@@ -59,23 +66,12 @@ void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
     if (phases[phase].uncapped)
       *conn = QObject::connect(gl, &rrw::ui::OsgWidget::frameSwapped, gl,
                                [gl] { gl->requestFrame(); });
-    const long long f0 = gl->framesDrawn();
-    const std::clock_t cpu0 = std::clock();
-    auto clock = std::make_shared<QElapsedTimer>();
-    clock->start();
+    recorder->start();
     QTimer::singleShot(static_cast<int>(seconds * 1000), gl, [=, &view] {
-      const double elapsed = clock->elapsed() / 1000.0;
-      const auto frames = static_cast<double>(gl->framesDrawn() - f0);
-      // CPU time of all threads (llvmpipe rasterises on its own threads): what a frame costs,
-      // whatever else the machine is doing.
-      const double cpuMs = 1e3 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / frames;
+      const rrw::ui::FrameFigures figures = recorder->stop();
       QObject::disconnect(*conn);
-      std::printf(
-          "3D view %dx%d px (%s): %s: %.1f frames/s over %.1f s, %.1f ms CPU per frame "
-          "(all threads)\n",
-          qRound(gl->width() * gl->devicePixelRatioF()),
-          qRound(gl->height() * gl->devicePixelRatioF()), backendName(gl->backend()),
-          phases[phase].name, frames / elapsed, elapsed, cpuMs);
+      std::printf("  %s:\n%s\n", phases[phase].name,
+                  qPrintable(rrw::ui::describe(figures, QStringLiteral("    "))));
       std::fflush(stdout);
       view.pause();
       (*run)(phase + 1);

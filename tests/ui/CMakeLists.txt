@@ -26,7 +26,7 @@ function(rrw_gl_test name)
                        LABELS gl)
 endfunction()
 
-rrw_gl_test(test_truck_view test_truck_view.cpp)
+rrw_gl_test(test_truck_view test_truck_view.cpp ui_test_support.hpp)
 # The same tests on the QOpenGLWidget surface (the window container is the default).
 add_test(NAME test_truck_view_widget_backend COMMAND test_truck_view)
 set_tests_properties(test_truck_view_widget_backend PROPERTIES
@@ -35,6 +35,13 @@ set_tests_properties(test_truck_view_widget_backend PROPERTIES
 set_tests_properties(test_truck_view test_truck_view_widget_backend PROPERTIES
                      RESOURCE_LOCK x_screen)
 rrw_ui_test(test_nonlinear_indicators test_nonlinear_indicators.cpp)
+rrw_ui_test(test_hud_painter test_hud_painter.cpp ui_test_support.hpp)
+rrw_ui_test(test_frame_figures test_frame_figures.cpp)
+# The scene graph's meshes, checked without a GL context: the test reads OSG's arrays itself.
+rrw_ui_test(test_truck_scene_geometry test_truck_scene_geometry.cpp)
+target_include_directories(test_truck_scene_geometry SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS}
+                           ${CMAKE_SOURCE_DIR}/ui/view3d)
+target_link_libraries(test_truck_scene_geometry PRIVATE ${OPENSCENEGRAPH_LIBRARIES})
 rrw_ui_test(test_parameter_editor test_parameter_editor.cpp ui_test_support.hpp)
 rrw_ui_test(test_parameter_files test_parameter_files.cpp ui_test_support.hpp)
 rrw_ui_test(test_autosave test_autosave.cpp ui_test_support.hpp)

@@ -1,5 +1,7 @@
 // The live rig's 3D view under Xvfb (label gl): it follows the running truck. The view's image
 // must change as the truck hunts, and show the rolling snapshot's newest time.
+#include <QComboBox>
+#include <QSlider>
 #include <QtTest>
 
 #include "live_rig_panel.hpp"
@@ -45,6 +47,34 @@ class TestLiveRigGl : public QObject {
     const int changed = rrw::test::countDifferent(a, b, a.rect());
     QVERIFY2(changed > 200, qPrintable(QString::number(changed)));  // the truck moved
     QVERIFY(panel.grab().save(rrw::test::artifactPath(QStringLiteral("live_rig_gl.png"))));
+  }
+
+  void viewHasNoPlaybackRowAndLeavesTheRigItsKeys() {
+    if (QGuiApplication::platformName() == QLatin1String("offscreen"))
+      QSKIP("needs OpenGL (run under xvfb-run)");
+    LiveRigPanel::Options o;
+    o.clock = std::make_shared<rrw::test::FastLiveClock>(50.0);
+    LiveRigPanel panel(o);
+    panel.resize(1280, 800);
+    panel.show();
+    panel.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&panel));
+    TruckView* view = panel.truckView();
+    QVERIFY(view);
+    // Live, the view always shows the newest state: no play button, time slider or rate.
+    QVERIFY(!view->playbackControlsVisible());
+    for (auto* slider : view->findChildren<QSlider*>()) QVERIFY(!slider->isVisible());
+    for (auto* box : view->findChildren<QComboBox*>()) QVERIFY(!box->isVisible());
+
+    // With the 3D view focused (a click in it), the rig's keys still work: Up raises the speed.
+    auto* osg = view->osgWidget();
+    osg->setFocus(Qt::MouseFocusReason);
+    QTRY_COMPARE(QApplication::focusWidget(), static_cast<QWidget*>(osg));
+    const double before = panel.speedTarget();
+    QTest::keyClick(QGuiApplication::focusWindow(), Qt::Key_Up);
+    QVERIFY2(panel.speedTarget() > before + 0.1,
+             qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(panel.speedTarget())));
+    QVERIFY(panel.grab().save(rrw::test::artifactPath(QStringLiteral("live_rig_gl_controls.png"))));
   }
 };
 

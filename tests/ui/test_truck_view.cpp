@@ -1,9 +1,14 @@
 // The 3D view rendered for real (Mesa under Xvfb): bodies where the kinematics puts them, in
 // their own colours, moving when the state moves; playback and time synchronisation.
 #include <QDir>
+#include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QSlider>
 #include <QMainWindow>
 #include <QOpenGLWidget>
+#include <QOpenGLWindow>
+#include <QTemporaryDir>
 #include <QSignalSpy>
 #include <QVBoxLayout>
 #include <QtTest>
@@ -17,6 +22,7 @@
 #include "view3d/truck_view_dock.hpp"
 #include "view3d/osg_widget.hpp"
 #include "view3d/truck_view.hpp"
+#include "ui_test_support.hpp"
 
 namespace {
 
@@ -130,6 +136,40 @@ QVector3D onBody(const rrw::BodyPose& b, double s, double n, double dz) {
 // core's GeometryChoice{}, is the Appendix C table).
 const rrw::GeometryChoice kCone{rrw::GeometryKind::Conical, rrw::kDefaultFlangeClearance,
                                 rrw::CreepKind::Constant};
+
+// The widget or native window a click on the view's picture lands in.
+QObject* pictureOf(rrw::ui::OsgWidget* osg) {
+  if (osg->backend() == rrw::ui::OsgBackend::Widget) return osg->surfaceWidget();
+  for (QWindow* w : QGuiApplication::allWindows())
+    if (auto* gl = qobject_cast<QOpenGLWindow*>(w); gl && gl->isVisible()) {
+      const QPoint at = gl->mapToGlobal(QPoint(0, 0));
+      if (at == osg->mapToGlobal(QPoint(0, 0))) return gl;
+    }
+  return nullptr;
+}
+
+void clickPicture(rrw::ui::OsgWidget* osg) {
+  QObject* target = pictureOf(osg);
+  QVERIFY(target);
+  const QPoint at(osg->width() / 2, osg->height() / 2);
+  if (auto* w = qobject_cast<QWidget*>(target))
+    QTest::mouseClick(w, Qt::LeftButton, {}, at);
+  else
+    QTest::mouseClick(qobject_cast<QWindow*>(target), Qt::LeftButton, {}, at);
+}
+
+// Counts the key presses that reach a widget (after its children ignored them).
+struct KeySpy : QObject {
+  int presses = 0;
+  int lastKey = 0;
+  bool eventFilter(QObject*, QEvent* e) override {
+    if (e->type() == QEvent::KeyPress) {
+      ++presses;
+      lastKey = static_cast<QKeyEvent*>(e)->key();
+    }
+    return false;
+  }
+};
 
 }  // namespace
 
@@ -616,6 +656,113 @@ class TestTruckView : public QObject {
                          : "wheel 1 of the linear run is not in the wheel colour");
       QVERIFY(share(img, wheel2, Hue::Blue) >= 0.5);
     }
+  }
+
+  void theOverlayShowsTheStatusAndTheLegend() {
+    // The status panel top right (light, with dark text), the legend bottom left with a swatch
+    // in each body's colour; both drawn into the frame the view renders.
+    view_->setCameraPreset(CameraPreset::Top);
+    view_->setRun(still(rrw::State::Zero()), kSpeed);
+    view_->setHudVisible(false);
+    const QImage bare = render();
+    view_->setHudVisible(true);
+    const QImage img = render();
+    QVERIFY(img.save(artifactPath("truck_view_overlay.png")));
+    const int w = img.width(), h = img.height();
+    const QRect statusArea(w / 2, 0, w / 2, h / 5), legendArea(0, h / 2, w / 3, h / 2);
+    QVERIFY(rrw::test::countDifferent(bare, img, statusArea) > 2000);
+    QVERIFY(rrw::test::countDifferent(bare, img, legendArea) > 2000);
+    // Nothing of the overlay in the middle, where the truck is.
+    QCOMPARE(rrw::test::countDifferent(bare, img, QRect(w / 3, h / 3, w / 3, h / 3)), 0);
+    int dark = 0;
+    for (int y = statusArea.top(); y <= statusArea.bottom(); ++y)
+      for (int x = statusArea.left(); x <= statusArea.right(); ++x)
+        dark += img.pixelColor(x, y).lightnessF() < 0.25 ? 1 : 0;
+    QVERIFY2(dark > 300, qPrintable(QString::number(dark)));
+    // The legend's swatches: the bodies' hues inside the legend's area, which the top view of the
+    // bare scene does not have there.
+    for (Hue hue : {Hue::Yellow, Hue::Orange, Hue::Blue, Hue::Green}) {
+      const int n = count(img, legendArea, hue) - count(bare, legendArea, hue);
+      QVERIFY2(n >= 60, qPrintable(QStringLiteral("%1: %2 legend pixels").arg(hueName(hue)).arg(n)));
+    }
+  }
+
+  void keysTheViewDoesNotUseReachTheWindow() {
+    rrw::ui::MainWindow::Options options;
+    options.restoreSettings = false;
+    options.autosaveDirectory = QDir(QDir::tempPath()).filePath("rrw_test_truck_view_keys");
+    rrw::ui::MainWindow window(rrw::thesisParameterSet(), options);
+    TruckView* view = rrw::ui::attachTruckView(window);
+    window.show();
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    if (auto* dock = qobject_cast<QDockWidget*>(view->parentWidget())) dock->raise();
+    QTRY_VERIFY(view->isVisible());
+    rrw::ui::OsgWidget* osg = view->osgWidget();
+
+    // A click in the picture gives the view the keyboard focus, in the widget tree: the main
+    // window stays the focused window (a native child window holding the focus would keep every
+    // key from the window's shortcuts).
+    clickPicture(osg);
+    QTRY_COMPARE(QApplication::focusWidget(), static_cast<QWidget*>(osg));
+    QCOMPARE(QGuiApplication::focusWindow(), window.windowHandle());
+    QWindow* keys = QGuiApplication::focusWindow();
+
+    // The view's own key still works: Space goes back to the home view.
+    view->resetCamera();
+    const QVector3D home = osg->cameraPose().eye;
+    view->setCameraPreset(CameraPreset::Top);
+    QVERIFY((osg->cameraPose().eye - home).length() > 0.1f);
+    QTest::keyClick(keys, Qt::Key_Space);  // the viewer handles it in its next frame
+    QTRY_VERIFY2((osg->cameraPose().eye - home).length() < 1e-4f, "Space did not reset the camera");
+
+    // The main window's shortcuts: Ctrl+S saves (to the file already chosen), F11 full screen.
+    QAction* save = nullptr;
+    QAction* full = nullptr;
+    for (QAction* a : window.findChildren<QAction*>()) {
+      if (a->text() == QLatin1String("&Save")) save = a;
+      if (a->text() == QLatin1String("&Full Screen")) full = a;
+    }
+    QVERIFY(save && full);
+    QTemporaryDir dir;
+    const QString file = dir.filePath("keys.json");
+    QVERIFY(window.saveTo(file));
+    QFile::remove(file);
+    QSignalSpy saved(save, &QAction::triggered);
+    QTest::keyClick(keys, Qt::Key_S, Qt::ControlModifier);
+    QCOMPARE(saved.count(), 1);
+    QVERIFY(QFile::exists(file));
+    QCOMPARE(QApplication::focusWidget(), static_cast<QWidget*>(osg));
+    QSignalSpy toggled(full, &QAction::toggled);
+    QTest::keyClick(keys, Qt::Key_F11);
+    QCOMPARE(toggled.count(), 1);
+    QVERIFY(full->isChecked());
+    QTest::keyClick(QGuiApplication::focusWindow(), Qt::Key_F11);
+    QCOMPARE(toggled.count(), 2);
+    QVERIFY(!full->isChecked());
+
+    // Any other key goes on to the widgets around the view.
+    KeySpy spy;
+    view->installEventFilter(&spy);
+    QTest::keyClick(QGuiApplication::focusWindow(), Qt::Key_A);
+    view->removeEventFilter(&spy);
+    QCOMPARE(spy.presses, 1);
+    QCOMPARE(spy.lastKey, static_cast<int>(Qt::Key_A));
+  }
+
+  void playbackControlsCanBeHidden() {
+    QVERIFY(view_->playbackControlsVisible());
+    const auto sliders = view_->findChildren<QSlider*>();
+    QCOMPARE(sliders.size(), 1);
+    QVERIFY(sliders.front()->isVisible());
+    view_->setPlaybackControlsVisible(false);
+    QVERIFY(!view_->playbackControlsVisible());
+    QVERIFY(!sliders.front()->isVisible());
+    for (auto* box : view_->findChildren<QComboBox*>()) QVERIFY(!box->isVisible());
+    // The camera buttons and the exaggeration stay.
+    QVERIFY(view_->findChild<QDoubleSpinBox*>()->isVisible());
+    view_->setPlaybackControlsVisible(true);
+    QVERIFY(sliders.front()->isVisible());
   }
 
   void cleanupTestCase() { view_.reset(); }

@@ -27,6 +27,7 @@ struct Input {
   Surface& surface;
 
   void press(QMouseEvent* e) {
+    if (hooks.pressed) hooks.pressed();
     if (host.mousePress(*e, surface.devicePixelRatio())) surface.requestFrame();
   }
   void release(QMouseEvent* e) {
@@ -49,17 +50,6 @@ struct Input {
     surface.requestFrame();
     if (hooks.cameraMovedByUser) hooks.cameraMovedByUser();
   }
-  bool keyPress(QKeyEvent* e) {
-    if (!host.keyPress(*e)) return false;
-    surface.requestFrame();
-    if (hooks.cameraMovedByUser) hooks.cameraMovedByUser();
-    return true;
-  }
-  bool keyRelease(QKeyEvent* e) {
-    if (!host.keyRelease(*e)) return false;
-    surface.requestFrame();
-    return true;
-  }
 };
 
 // ---- Widget: QOpenGLWidget, drawn into Qt's FBO and composited by Qt. ----
@@ -68,7 +58,8 @@ class GlWidget final : public QOpenGLWidget {
  public:
   GlWidget(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
       : QOpenGLWidget(parent), host_(host), hooks_(std::move(hooks)) {
-    setFocusPolicy(Qt::StrongFocus);
+    // The keyboard focus is OsgWidget's (it takes it on a click here).
+    setFocusPolicy(Qt::NoFocus);
     setMinimumSize(kMinimumSize);
     connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
       if (hooks_.frameSwapped) hooks_.frameSwapped();
@@ -107,12 +98,6 @@ class GlWidget final : public QOpenGLWidget {
   void mouseMoveEvent(QMouseEvent* e) override { input().move(e); }
   void mouseDoubleClickEvent(QMouseEvent* e) override { input().doubleClick(e); }
   void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
-  void keyPressEvent(QKeyEvent* e) override {
-    if (!input().keyPress(e)) QOpenGLWidget::keyPressEvent(e);
-  }
-  void keyReleaseEvent(QKeyEvent* e) override {
-    if (!input().keyRelease(e)) QOpenGLWidget::keyReleaseEvent(e);
-  }
 
  private:
   Input<GlWidget> input() { return {host_, hooks_, *this}; }
@@ -141,6 +126,9 @@ class WidgetSurface final : public OsgSurface {
   // Renders one extra frame into Qt's FBO and reads it back.
   QImage grabFrame() override { return gl_->grabFramebuffer(); }
   double devicePixelRatio() const override { return gl_->devicePixelRatioF(); }
+  QSurfaceFormat actualFormat() const override {
+    return gl_->context() ? gl_->context()->format() : gl_->format();
+  }
 
  private:
   GlWidget* gl_;
@@ -159,6 +147,12 @@ class GlWindow final : public QOpenGLWindow {
     if (f.depthBufferSize() < 24) f.setDepthBufferSize(24);
     if (f.stencilBufferSize() < 8) f.setStencilBufferSize(8);
     setFormat(f);
+    // The native window never takes the keyboard focus: keys go to the focus widget (OsgWidget)
+    // in the widget tree, so the shortcuts of the view's parents (the main window's F11 and
+    // Ctrl+S, the live rig's arrows) work while the view has focus, and the keys the view does not
+    // use reach its parents. A focused native child window would hold them (QWindowContainer
+    // clears the focus widget when its window is activated).
+    setFlag(Qt::WindowDoesNotAcceptFocus);
     connect(this, &QOpenGLWindow::frameSwapped, this, [this] {
       if (hooks_.frameSwapped) hooks_.frameSwapped();
     });
@@ -214,12 +208,6 @@ class GlWindow final : public QOpenGLWindow {
   void mouseMoveEvent(QMouseEvent* e) override { input().move(e); }
   void mouseDoubleClickEvent(QMouseEvent* e) override { input().doubleClick(e); }
   void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
-  void keyPressEvent(QKeyEvent* e) override {
-    if (!input().keyPress(e)) QOpenGLWindow::keyPressEvent(e);
-  }
-  void keyReleaseEvent(QKeyEvent* e) override {
-    if (!input().keyRelease(e)) QOpenGLWindow::keyReleaseEvent(e);
-  }
 
  private:
   Input<GlWindow> input() { return {host_, hooks_, *this}; }
@@ -240,7 +228,8 @@ class WindowSurface final : public OsgSurface {
   WindowSurface(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
       : window_(new GlWindow(host, std::move(hooks))),
         container_(QWidget::createWindowContainer(window_, parent)) {
-    container_->setFocusPolicy(Qt::StrongFocus);
+    // Focus stays with OsgWidget (a focused container would activate the native window).
+    container_->setFocusPolicy(Qt::NoFocus);
     container_->setMinimumSize(kMinimumSize);
   }
   // The container owns the window; deleting it closes the window, which releases the viewer.
@@ -250,6 +239,9 @@ class WindowSurface final : public OsgSurface {
   void requestFrame() override { window_->requestFrame(); }
   QImage grabFrame() override { return window_->grabFrame(); }
   double devicePixelRatio() const override { return window_->devicePixelRatio(); }
+  QSurfaceFormat actualFormat() const override {
+    return window_->context() ? window_->context()->format() : window_->format();
+  }
 
  private:
   GlWindow* window_;

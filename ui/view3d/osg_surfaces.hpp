@@ -12,6 +12,7 @@
 #pragma once
 
 #include <QImage>
+#include <QSurfaceFormat>
 #include <functional>
 #include <memory>
 
@@ -25,6 +26,9 @@ struct SurfaceHooks {
   std::function<void(int width, int height)> resized;  // device pixels
   std::function<void()> cameraMovedByUser;
   std::function<void()> frameSwapped;
+  // A mouse button went down on the surface: the owner takes the keyboard focus (the native
+  // window of the window backend never holds it; see OsgWidget).
+  std::function<void()> pressed;
 };
 
 class OsgSurface {
@@ -38,6 +42,8 @@ class OsgSurface {
   // context exists yet.
   virtual QImage grabFrame() = 0;
   virtual double devicePixelRatio() const = 0;
+  // The GL format the surface's context really got (samples, depth), once it has one.
+  virtual QSurfaceFormat actualFormat() const = 0;
 };
 
 enum class OsgBackend { Window, Widget };

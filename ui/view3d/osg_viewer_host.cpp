@@ -1,5 +1,6 @@
 #include "osg_viewer_host.hpp"
 
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -39,11 +40,12 @@ int osgButton(Qt::MouseButton b) {
   }
 }
 
-// The manipulator only binds a few keys (space: home); printable keys are enough to forward.
+// The orbit manipulator binds one key, Space (home; osgGA::StandardManipulator::handleKeyDown).
+// Every other key is left to the widgets around the view, so it is not taken here: a key
+// "used" by the viewer but bound to nothing would be lost to the window's shortcuts and panels.
 int osgKey(const QKeyEvent& e) {
-  if (e.key() == Qt::Key_Space) return osgGA::GUIEventAdapter::KEY_Space;
-  const QString text = e.text();
-  if (text.size() == 1 && text[0].unicode() < 128) return text[0].unicode();
+  if (e.key() == Qt::Key_Space && (e.modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier)
+    return osgGA::GUIEventAdapter::KEY_Space;
   return 0;
 }
 
@@ -58,6 +60,8 @@ struct OsgViewerHost::Impl {
   int pixelWidth = 1, pixelHeight = 1;
   long long frames = 0;
   bool headlight = true;
+  const QElapsedTimer* clock = nullptr;
+  double frameStartMs = 0;
 
   osgGA::EventQueue* events() const { return window ? window->getEventQueue() : nullptr; }
 
@@ -124,6 +128,7 @@ int OsgViewerHost::pixelHeight() const { return d_->pixelHeight; }
 
 void OsgViewerHost::frame(unsigned fbo, bool opaqueAlpha) {
   if (!d_->viewer) return;
+  if (d_->clock) d_->frameStartMs = static_cast<double>(d_->clock->nsecsElapsed()) / 1e6;
   // Render-to-texture and OSG's own FBO handling rebind this id after use; Qt may have
   // re-created its framebuffer object since the last frame (every resize of a QOpenGLWidget does).
   d_->window->setDefaultFboId(fbo);
@@ -138,6 +143,10 @@ void OsgViewerHost::frame(unsigned fbo, bool opaqueAlpha) {
 }
 
 long long OsgViewerHost::framesDrawn() const { return d_->frames; }
+
+void OsgViewerHost::setClock(const QElapsedTimer* clock) { d_->clock = clock; }
+
+double OsgViewerHost::lastFrameStartMs() const { return d_->frameStartMs; }
 
 void OsgViewerHost::setSceneData(osg::Node* scene) {
   d_->scene = scene;

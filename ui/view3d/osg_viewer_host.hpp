@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 
+class QElapsedTimer;
 class QKeyEvent;
 class QMouseEvent;
 class QWheelEvent;
@@ -57,6 +58,9 @@ class OsgViewerHost {
   // masked clear is a pass over every pixel.
   void frame(unsigned fbo, bool opaqueAlpha = true);
   long long framesDrawn() const;
+  // The clock frame() reads its start time from (the owner's); lastFrameStartMs() is on it.
+  void setClock(const QElapsedTimer* clock);
+  double lastFrameStartMs() const;
 
   void setSceneData(osg::Node* scene);
   void setHomePose(const CameraPose& pose);
@@ -76,7 +80,7 @@ class OsgViewerHost {
   bool mouseRelease(const QMouseEvent& e, double dpr);
   bool mouseMove(const QMouseEvent& e, double dpr, bool& movedCamera);
   bool wheel(const QWheelEvent& e);
-  // False for keys the manipulator does not bind (the surface passes them on).
+  // False for keys the manipulator does not bind (only Space: home), which the caller passes on.
   bool keyPress(const QKeyEvent& e);
   bool keyRelease(const QKeyEvent& e);
 

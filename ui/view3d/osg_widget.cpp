@@ -1,5 +1,7 @@
 #include "osg_widget.hpp"
 
+#include <QElapsedTimer>
+#include <QKeyEvent>
 #include <QPainter>
 #include <QVBoxLayout>
 
@@ -9,6 +11,9 @@ struct OsgWidget::Impl {
   OsgBackend backend = OsgBackend::Window;
   OsgViewerHost host;
   std::unique_ptr<OsgSurface> surface;
+  QElapsedTimer clock;
+  long long framesAtLastSwap = 0;
+  double lastFrameMs = 0;
 };
 
 OsgWidget::OsgWidget(QWidget* parent, std::optional<OsgBackend> backend)
@@ -17,12 +22,19 @@ OsgWidget::OsgWidget(QWidget* parent, std::optional<OsgBackend> backend)
   SurfaceHooks hooks;
   hooks.resized = [this](int w, int h) { emit viewportResized(w, h); };
   hooks.cameraMovedByUser = [this] { emit cameraMovedByUser(); };
-  hooks.frameSwapped = [this] { emit frameSwapped(); };
+  hooks.frameSwapped = [this] {
+    d_->lastFrameMs = static_cast<double>(d_->clock.nsecsElapsed()) / 1e6 -
+                      d_->host.lastFrameStartMs();
+    emit frameSwapped();
+  };
+  hooks.pressed = [this] { setFocus(Qt::MouseFocusReason); };
+  d_->clock.start();
+  d_->host.setClock(&d_->clock);
   d_->surface = makeOsgSurface(d_->backend, d_->host, std::move(hooks), this);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(d_->surface->widget());
-  setFocusProxy(d_->surface->widget());
+  setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(d_->surface->widget()->minimumSize());
 }
 
@@ -77,6 +89,27 @@ std::optional<QPointF> OsgWidget::project(const QVector3D& point) const {
 }
 
 long long OsgWidget::framesDrawn() const { return d_->host.framesDrawn(); }
+
+double OsgWidget::lastFrameMs() const { return d_->lastFrameMs; }
+
+QSurfaceFormat OsgWidget::actualFormat() const { return d_->surface->actualFormat(); }
+
+void OsgWidget::keyPressEvent(QKeyEvent* e) {
+  if (!d_->host.keyPress(*e)) {
+    QWidget::keyPressEvent(e);  // ignored: the parents get it
+    return;
+  }
+  requestFrame();
+  emit cameraMovedByUser();
+}
+
+void OsgWidget::keyReleaseEvent(QKeyEvent* e) {
+  if (!d_->host.keyRelease(*e)) {
+    QWidget::keyReleaseEvent(e);
+    return;
+  }
+  requestFrame();
+}
 
 QWidget* OsgWidget::surfaceWidget() const { return d_->surface->widget(); }
 

@@ -6,6 +6,12 @@
 // The GL surface underneath is a QOpenGLWindow in a window container by default, or a
 // QOpenGLWidget (osg_surfaces.hpp says why and when). OSG types stay out of this header: callers
 // hand over an osg::Node and talk in Qt vectors.
+//
+// Keyboard: this widget holds the focus (a click on the view gives it), never the GL surface
+// inside. The keys the manipulator binds (Space: back to the home view) go to the viewer; every
+// other key is ignored here and so goes on to the parent widgets, and shortcuts of any context
+// (the main window's, a panel's WidgetWithChildrenShortcut) see a focus widget inside their
+// window as usual.
 #pragma once
 
 #include <QColor>
@@ -63,6 +69,12 @@ class OsgWidget : public QWidget {
 
   // Frames drawn since construction (on screen and for grabs).
   long long framesDrawn() const;
+  // Wall time of the last frame drawn on screen, from the start of its paint to its buffer swap
+  // (the draw, llvmpipe's rasterising and the copy to the window), in ms; 0 before the first.
+  double lastFrameMs() const;
+  // The GL format the surface's context got (multisampling, depth); the requested one before
+  // the context exists.
+  QSurfaceFormat actualFormat() const;
   // The widget the GL surface lives in (the window container, or the QOpenGLWidget).
   QWidget* surfaceWidget() const;
 
@@ -73,6 +85,10 @@ class OsgWidget : public QWidget {
   void cameraMovedByUser();
   // A frame reached the screen (after the buffer swap).
   void frameSwapped();
+
+ protected:
+  void keyPressEvent(QKeyEvent* e) override;
+  void keyReleaseEvent(QKeyEvent* e) override;
 
  private:
   struct Impl;

@@ -1,5 +1,6 @@
 #include "truck_bodies.hpp"
 
+#include <QtGlobal>
 #include <cmath>
 #include <numbers>
 #include <osg/Geometry>
@@ -117,7 +118,7 @@ osg::ref_ptr<osg::Geode> wheel(const Parameters& p, int side) {
   std::vector<Vec2> profile;
   for (const Vec2& v : u_r) profile.push_back({a + v.x(), v.y()});
   const auto& pal = palette();
-  return geodeOf(latheMesh(sided(profile, side), kSegments), materialState(pal.wheel, 40, 0.5f));
+  return geodeOf(latheMesh(sided(profile, side), qEnvironmentVariableIntValue("RRW_TMP_SEG") ? qEnvironmentVariableIntValue("RRW_TMP_SEG") : kSegments), materialState(pal.wheel, 40, 0.5f));
 }
 
 osg::ref_ptr<osg::Geode> axle(const Parameters& p) {
@@ -158,7 +159,7 @@ osg::ref_ptr<osg::Geode> roller(const Parameters& p, int side) {
     u_r.push_back(v);
   std::vector<Vec2> profile;
   for (const Vec2& v : u_r) profile.push_back({a + v.x(), v.y()});
-  return geodeOf(latheMesh(sided(profile, side), 80), materialState(palette().roller, 90, 0.8f));
+  return geodeOf(latheMesh(sided(profile, side), qEnvironmentVariableIntValue("RRW_TMP_RSEG") ? qEnvironmentVariableIntValue("RRW_TMP_RSEG") : 80), materialState(palette().roller, 90, 0.8f));
 }
 
 osg::ref_ptr<osg::Geode> rollerShaft(const Parameters& p) {
@@ -303,6 +304,8 @@ osg::ref_ptr<osg::Group> rig(const Parameters& p) {
   marking->addDrawable(arrow);
   marking->addDrawable(label);
   marking->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  // Flat marks on the table, not closed bodies: drawn whichever way they face.
+  marking->getOrCreateStateSet()->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
   g->addChild(marking);
   return g;
 }

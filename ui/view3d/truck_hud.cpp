@@ -2,59 +2,39 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
+#include <cstring>
 #include <osg/BlendFunc>
-#include <osg/Geometry>
-#include <osgText/Font>
-#include <string>
+#include <osg/Geode>
+#include <vector>
 
-#include "rrw/units.hpp"
+#include "hud_painter.hpp"
 #include "truck_bodies.hpp"
 
 namespace rrw::ui {
 namespace {
 
-const osg::Vec4 kInk(0.08f, 0.09f, 0.12f, 1);
-const osg::Vec4 kEmphasis(0.70f, 0.05f, 0.05f, 1);
-const osg::Vec4 kPanel(1, 1, 1, 0.80f);
+constexpr double kMargin = 14;  // logical pixels from the view's edges
 
-struct LegendEntry {
-  const char* label;
-  osg::Vec4 colour;
-};
+QColor qt(const osg::Vec4& c) { return QColor::fromRgbF(c.r(), c.g(), c.b(), c.a()); }
 
-std::vector<LegendEntry> legendEntries() {
+std::vector<hud::LegendItem> legendItems(bool contact, std::optional<double> metresPerNewton) {
   const auto& p = bodies::palette();
-  return {{"Rollers (the rails)", p.roller}, {"Wheelsets", p.wheel},
-          {"Sideframes", p.sideframe},       {"Bolster", p.bolster},
-          {"Restraining bar", p.bar},        {"Wheel in flange contact", p.contact}};
-}
-
-[[gnu::format(printf, 1, 2)]] std::string format(const char* fmt, ...) {
-  char buf[256];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  return buf;
-}
-
-void addQuad(osg::Geometry* g, float x0, float y0, float x1, float y1, const osg::Vec4& c) {
-  auto* v = static_cast<osg::Vec3Array*>(g->getVertexArray());
-  auto* col = static_cast<osg::Vec4Array*>(g->getColorArray());
-  const auto first = static_cast<GLint>(v->size());
-  for (const osg::Vec3& p :
-       {osg::Vec3(x0, y0, 0), osg::Vec3(x1, y0, 0), osg::Vec3(x1, y1, 0), osg::Vec3(x0, y1, 0)}) {
-    v->push_back(p);
-    col->push_back(c);
-  }
-  g->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, first, 4));
+  std::vector<hud::LegendItem> items = {{QStringLiteral("Rollers (the rails)"), qt(p.roller)},
+                                        {QStringLiteral("Wheelsets"), qt(p.wheel)},
+                                        {QStringLiteral("Sideframes"), qt(p.sideframe)},
+                                        {QStringLiteral("Bolster"), qt(p.bolster)},
+                                        {QStringLiteral("Restraining bar"), qt(p.bar)}};
+  if (contact) items.push_back({QStringLiteral("Wheel in flange contact"), qt(p.contact)});
+  if (metresPerNewton)
+    items.push_back({QStringLiteral("Lateral wheel force (arrow 10 cm = %1 N)")
+                         .arg(0.10 / *metresPerNewton, 0, 'f', 0),
+                     qt(p.force)});
+  return items;
 }
 
 }  // namespace
 
-TruckHud::TruckHud() : camera_(new osg::Camera), panels_(new osg::Geode), texts_(new osg::Geode) {
+TruckHud::TruckHud() : camera_(new osg::Camera) {
   camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
   camera_->setRenderOrder(osg::Camera::POST_RENDER);
   // Nothing to clear: the overlay draws without depth testing. (A mid-frame depth clear makes
@@ -65,40 +45,81 @@ TruckHud::TruckHud() : camera_(new osg::Camera), panels_(new osg::Geode), texts_
   osg::StateSet* s = camera_->getOrCreateStateSet();
   s->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
   s->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+  s->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
   s->setMode(GL_BLEND, osg::StateAttribute::ON);
-  s->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
-  // Backgrounds first, then the text over them.
-  panels_->getOrCreateStateSet()->setRenderBinDetails(10, "RenderBin");
-  texts_->getOrCreateStateSet()->setRenderBinDetails(11, "RenderBin");
-  camera_->addChild(panels_);
-  camera_->addChild(texts_);
-
-  title_ = makeText(17, kInk);
-  title_->setText("Roller rig: 1/5-scale three-piece freight truck");
-  status_ = makeText(14, kInk);
-  exaggeration_ = makeText(16, kEmphasis);
-  values_ = makeText(14, kInk);
-  note_ = makeText(13, kEmphasis);
-  for (const auto& e : legendEntries()) {
-    legend_.push_back(makeText(13, kInk));
-    legend_.back()->setText(e.label);
-  }
-  legend_.push_back(makeText(13, kInk));  // the force arrows' entry, filled in by setForceScale
-  setStatus({});
+  // The panels' images are premultiplied (QImage::Format_RGBA8888_Premultiplied).
+  s->setAttributeAndModes(new osg::BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  status_ = makePanel();
+  legend_ = makePanel();
+  geode->addDrawable(status_.quad);
+  geode->addDrawable(legend_.quad);
+  camera_->addChild(geode);
+  repaintStatus();
+  repaintLegend();
+  layout();
 }
 
-osg::ref_ptr<osgText::Text> TruckHud::makeText(float size, const osg::Vec4& colour) {
-  static const osg::ref_ptr<osgText::Font> font = osgText::readRefFontFile("DejaVuSans.ttf");
-  osg::ref_ptr<osgText::Text> t = new osgText::Text;
-  if (font) t->setFont(font);
-  t->setFontResolution(48, 48);
-  t->setCharacterSize(size);  // rescaled by the device-pixel ratio in layout()
-  sized_.push_back({t, size});
-  t->setColor(colour);
-  t->setAlignment(osgText::Text::LEFT_BASE_LINE);
-  t->setDataVariance(osg::Object::DYNAMIC);
-  texts_->addDrawable(t);
-  return t;
+TruckHud::Panel TruckHud::makePanel() {
+  Panel p;
+  p.texture = new osg::Texture2D;
+  p.texture->setResizeNonPowerOfTwoHint(false);
+  p.texture->setUnRefImageDataAfterApply(false);
+  // One texel per pixel, placed on whole pixels: nearest sampling keeps the text as painted.
+  p.texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+  p.texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+  p.texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+  p.texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+  p.texture->setDataVariance(osg::Object::DYNAMIC);
+
+  p.quad = new osg::Geometry;
+  p.quad->setDataVariance(osg::Object::DYNAMIC);
+  p.quad->setUseDisplayList(false);
+  p.quad->setUseVertexBufferObjects(true);
+  p.quad->setVertexArray(new osg::Vec3Array(4));
+  // The image's first row is its top (QImage order), which GL takes as t = 0.
+  osg::ref_ptr<osg::Vec2Array> tc = new osg::Vec2Array;
+  for (const osg::Vec2& t : {osg::Vec2(0, 1), osg::Vec2(1, 1), osg::Vec2(1, 0), osg::Vec2(0, 0)})
+    tc->push_back(t);
+  p.quad->setTexCoordArray(0, tc, osg::Array::BIND_PER_VERTEX);
+  osg::ref_ptr<osg::Vec4Array> white = new osg::Vec4Array;
+  white->push_back({1, 1, 1, 1});
+  p.quad->setColorArray(white, osg::Array::BIND_OVERALL);
+  p.quad->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, 4));
+  p.quad->getOrCreateStateSet()->setTextureAttributeAndModes(0, p.texture);
+  return p;
+}
+
+void TruckHud::show(Panel& panel, const QImage& img) {
+  if (img == panel.painted) return;
+  osg::Image* current = panel.texture->getImage();
+  const auto bytes = static_cast<std::size_t>(img.sizeInBytes());
+  if (current && current->s() == img.width() && current->t() == img.height()) {
+    std::memcpy(current->data(), img.constBits(), bytes);
+    current->dirty();  // re-uploaded by the next frame's draw
+  } else {
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    auto* data = new unsigned char[bytes];
+    std::memcpy(data, img.constBits(), bytes);
+    image->setImage(img.width(), img.height(), 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, data,
+                    osg::Image::USE_NEW_DELETE);
+    image->setDataVariance(osg::Object::DYNAMIC);
+    panel.texture->setImage(image);
+  }
+  panel.painted = img;
+  ++panel.paints;
+}
+
+void TruckHud::place(Panel& panel, float x, float y) {
+  auto* v = static_cast<osg::Vec3Array*>(panel.quad->getVertexArray());
+  const auto w = static_cast<float>(panel.painted.width());
+  const auto h = static_cast<float>(panel.painted.height());
+  (*v)[0] = {x, y, 0};
+  (*v)[1] = {x + w, y, 0};
+  (*v)[2] = {x + w, y + h, 0};
+  (*v)[3] = {x, y + h, 0};
+  v->dirty();
+  panel.quad->dirtyBound();
 }
 
 void TruckHud::resize(int width, int height, double scale) {
@@ -109,115 +130,46 @@ void TruckHud::resize(int width, int height, double scale) {
   const double dpr = scale > 0 ? scale : 1.0;
   scale_ = dpr * std::clamp(width_ / (900.0 * dpr), 0.6, 1.0);
   camera_->setProjectionMatrixAsOrtho2D(0, width_, 0, height_);
-  statusRight_ = 0;
+  statusWidth_ = 0;
+  repaintStatus();
+  repaintLegend();
   layout();
 }
 
 void TruckHud::setStatus(const HudStatus& s) {
-  // Laying out a text is the expensive part of the overlay: skip texts that did not change.
-  bool changed = false;
-  auto set = [&changed](osgText::Text* t, const std::string& text) {
-    if (t->getText().createUTF8EncodedString() == text) return;
-    t->setText(text, osgText::String::ENCODING_UTF8);
-    changed = true;
-  };
-  const double fps = s.speed / kMetresPerFoot;
-  set(status_.get(), format("t = %.3f s     V = %.2f ft/s (%.2f m/s)     %s %.1f\xc3\x97", s.time,
-                            fps, s.speed, s.playing ? "playing" : "paused", s.playback_rate));
-  set(exaggeration_.get(),
-      format("Displacements drawn \xc3\x97%g (true values below)", s.exaggeration));
-  set(values_.get(), format("x_T = %+.2f mm     yaw \xce\xb8_T = %+.2f mrad     warp \xce\xb8_w = "
-                            "%+.2f mrad",
-                            s.lateral * 1e3, s.yaw * 1e3, s.warp * 1e3));
-  set(note_.get(), s.note);
-  if (s.wheel_indicators != showContact_) {
-    showContact_ = s.wheel_indicators;
-    changed = true;
-  }
-  if (changed) layout();
+  // Painting and uploading a panel is the overlay's whole cost: only when its text changed.
+  const bool statusChanged = hud::statusLines(s) != hud::statusLines(shown_);
+  const bool legendChanged = s.wheel_indicators != shown_.wheel_indicators;
+  shown_ = s;
+  if (statusChanged) repaintStatus();
+  if (legendChanged) repaintLegend();
+  if (statusChanged || legendChanged) layout();
 }
 
 void TruckHud::setForceScale(std::optional<double> metresPerNewton) {
+  if (metresPerNewton == forceScale_) return;
   forceScale_ = metresPerNewton;
-  if (metresPerNewton)
-    legend_.back()->setText(
-        format("Lateral wheel force (arrow 10 cm = %.0f N)", 0.10 / *metresPerNewton));
+  repaintLegend();
   layout();
 }
 
+void TruckHud::repaintStatus() {
+  const QImage img = hud::paintStatus(shown_, scale_, statusWidth_);
+  statusWidth_ = std::max(statusWidth_, img.width());
+  show(status_, img);
+}
+
+void TruckHud::repaintLegend() {
+  show(legend_, hud::paintLegend(legendItems(shown_.wheel_indicators, forceScale_), scale_));
+}
+
 void TruckHud::layout() {
-  const auto px = [this](double v) { return static_cast<float>(v * scale_); };
-  // Resizing a text re-lays out its glyphs: only on a change of scale, not every frame.
-  for (const auto& [t, base] : sized_)
-    if (t->getCharacterHeight() != px(base)) t->setCharacterSize(px(base));
-
-  // Status block, measured from the left edge first.
-  const float left = px(14), pad = px(9);
-  float y = static_cast<float>(height_) - px(14) - pad;
-  float right = left;
-  auto place = [&](osgText::Text* t, float lineHeight, bool shown) {
-    t->setNodeMask(shown ? ~0u : 0u);
-    if (!shown) return;
-    y -= px(lineHeight);
-    t->setPosition({left + pad, y, 0});
-    right = std::max(right, t->getBoundingBox().xMax());
-    y -= px(5);
-  };
-  place(title_.get(), 15, true);
-  place(status_.get(), 13, true);
-  place(exaggeration_.get(), 15, true);
-  place(values_.get(), 13, true);
-  place(note_.get(), 12, !note_->getText().empty());
-  const float statusBottom = y - pad + px(4);
-  const float statusTop = static_cast<float>(height_) - px(14);
-
-  // Legend, bottom left: a swatch per body, then the indicator entries when they are in use.
-  const std::size_t n = legend_.size() - (forceScale_ ? 0 : 1) - (showContact_ ? 0 : 1);
-  const float line = px(19), sw = px(13);
-  float ly = px(14) + pad + static_cast<float>(n - 1) * line;
-  float legendRight = left;
-  auto entries = legendEntries();
-  entries.push_back({"", bodies::palette().force});
-  std::vector<std::pair<float, osg::Vec4>> swatches;
-  for (std::size_t i = 0; i < legend_.size(); ++i) {
-    const bool isContact = i + 2 == legend_.size(), isForce = i + 1 == legend_.size();
-    const bool shown = (!isContact || showContact_) && (!isForce || forceScale_);
-    legend_[i]->setNodeMask(shown ? ~0u : 0u);
-    if (!shown) continue;
-    legend_[i]->setPosition({left + pad + sw + px(8), ly + px(1), 0});
-    legendRight = std::max(legendRight, legend_[i]->getBoundingBox().xMax());
-    swatches.push_back({ly, entries[i].colour});
-    ly -= line;
-  }
-
-  // The status panel only grows (until the next resize), so changing digits do not make it
-  // twitch; the geometry is rebuilt only when a panel changed size.
-  statusRight_ = std::max(statusRight_, right + pad);
-  // The status block sits top right, clear of the rig's stand at the back left of the default
-  // view: shift the texts laid out from `left` so the panel ends a margin from the right edge.
-  const float shift = static_cast<float>(width_) - px(14) - statusRight_;
-  for (auto* t : {title_.get(), status_.get(), exaggeration_.get(), values_.get(), note_.get()}) {
-    const osg::Vec3 at = t->getPosition();
-    t->setPosition({left + pad + shift, at.y(), 0});
-  }
-  const std::vector<float> key = {
-      static_cast<float>(width_), statusBottom, statusTop, statusRight_, legendRight,
-      static_cast<float>(n)};
-  if (key == panelKey_) return;
-  panelKey_ = key;
-  panels_->removeDrawables(0, panels_->getNumDrawables());
-  osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
-  g->setVertexArray(new osg::Vec3Array);
-  g->setColorArray(new osg::Vec4Array, osg::Array::BIND_PER_VERTEX);
-  addQuad(g.get(), left + shift, statusBottom, statusRight_ + shift, statusTop, kPanel);
-  addQuad(g.get(), left, px(14), legendRight + pad,
-          px(14) + 2 * pad + static_cast<float>(n) * line - px(6), kPanel);
-  for (const auto& [sy, colour] : swatches) {
-    addQuad(g.get(), left + pad - px(1), sy - px(3) - px(1), left + pad + sw + px(1),
-            sy - px(3) + sw + px(1), kInk);
-    addQuad(g.get(), left + pad, sy - px(3), left + pad + sw, sy - px(3) + sw, colour);
-  }
-  panels_->addDrawable(g);
+  // Whole pixels, so each texel lands on one pixel. The status block sits top right, clear of
+  // the rig's stand at the back left of the default view; the legend bottom left.
+  const auto margin = static_cast<float>(std::lround(kMargin * scale_));
+  place(status_, static_cast<float>(width_ - status_.painted.width()) - margin,
+        static_cast<float>(height_ - status_.painted.height()) - margin);
+  place(legend_, margin, margin);
 }
 
 }  // namespace rrw::ui

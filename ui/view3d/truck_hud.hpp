@@ -1,15 +1,16 @@
 // The overlay drawn over the 3D view: what is shown (time, speed, playback), by how much the
 // displacements are exaggerated, the true values, and a colour legend of the bodies. An OSG
-// camera in window pixels, drawn after the scene.
+// camera in window pixels, drawn after the scene: two textured quads whose images hud_painter
+// paints with QPainter, re-uploaded only when their content changes.
 #pragma once
 
+#include <QImage>
 #include <optional>
 #include <osg/Camera>
-#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/Image>
+#include <osg/Texture2D>
 #include <osg/ref_ptr>
-#include <osgText/Text>
-#include <utility>
-#include <vector>
 
 #include "truck_scene.hpp"
 
@@ -25,23 +26,33 @@ class TruckHud {
   // Metres of arrow per newton, when force arrows are shown (the legend gives their scale).
   void setForceScale(std::optional<double> metresPerNewton);
 
+  // How many times each panel's image was painted and uploaded (tests check that unchanged
+  // figures cost nothing).
+  int statusPaints() const { return status_.paints; }
+  int legendPaints() const { return legend_.paints; }
+
  private:
-  osg::ref_ptr<osgText::Text> makeText(float size, const osg::Vec4& colour);
+  struct Panel {
+    osg::ref_ptr<osg::Geometry> quad;
+    osg::ref_ptr<osg::Texture2D> texture;
+    QImage painted;  // what the texture holds now
+    int paints = 0;
+  };
+  static Panel makePanel();
+  // Hands `img` to the panel's texture if it differs from what it shows.
+  static void show(Panel& panel, const QImage& img);
+  static void place(Panel& panel, float x, float y);
+  void repaintStatus();
+  void repaintLegend();
   void layout();
 
   osg::ref_ptr<osg::Camera> camera_;
-  osg::ref_ptr<osg::Geode> panels_;  // backgrounds and swatches, rebuilt by layout()
-  osg::ref_ptr<osg::Geode> texts_;
-  osg::ref_ptr<osgText::Text> title_, status_, exaggeration_, values_, note_;
-  std::vector<osg::ref_ptr<osgText::Text>> legend_;
-  // Every text with its size in logical pixels.
-  std::vector<std::pair<osg::ref_ptr<osgText::Text>, float>> sized_;
+  Panel status_, legend_;
+  HudStatus shown_;
   std::optional<double> forceScale_;
-  bool showContact_ = false;
   int width_ = 640, height_ = 480;
-  float statusRight_ = 0;
-  std::vector<float> panelKey_;
   double scale_ = 1;
+  int statusWidth_ = 0;  // the status panel only grows until the next resize: no twitching
 };
 
 }  // namespace rrw::ui

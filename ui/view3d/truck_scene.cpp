@@ -1,5 +1,6 @@
 #include "truck_scene.hpp"
 
+#include <QtGlobal>
 #include <cmath>
 #include <numbers>
 #include <osg/Group>
@@ -87,6 +88,11 @@ struct TruckScene::Impl {
     model->setAmbientIntensity({0.24f, 0.24f, 0.26f, 1});
     model->setLocalViewer(false);
     s->setAttributeAndModes(model);
+    // Every body is a closed mesh wound counter-clockwise seen from outside
+    // (test_truck_scene_geometry checks it), so back faces are never seen: culling them halves
+    // what Mesa's software renderer rasterises, the table's underside under its whole top
+    // included.
+    s->setMode(GL_CULL_FACE, qEnvironmentVariableIsSet("RRW_TMP_NOCULL") ? osg::StateAttribute::OFF : osg::StateAttribute::ON);
   }
 
   void build() {

@@ -35,6 +35,7 @@ struct HudStatus {
   double warp = 0;          // theta_w, rad
   double playback_rate = 1;
   bool playing = false;
+  bool live = false;  // a live rig's view: no playback; the status says "live"
   std::string note;               // e.g. "live" or "no run loaded"
   bool wheel_indicators = false;  // the legend explains the flange-contact colour
 };

@@ -28,7 +28,11 @@ namespace {
 
 constexpr double kMinRate = 0.1, kMaxRate = 10.0;
 constexpr double kRates[] = {0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0};
-constexpr int kTickMs = 16;  // playback timer: one frame per display refresh
+// Playback advances once per display refresh. The ticks are placed on a fixed 60 Hz grid from
+// the start of playback (a plain 16 ms repeating timer drifts: each late tick moves every later
+// one, which gives 55-58 frames a second instead of 60); a tick that is more than a period late
+// (the machine was busy) starts a new grid rather than firing a burst to catch up.
+constexpr double kFramePeriodNs = 1e9 / 60.0;
 
 bool sameRunGrown(const TimeHistory& before, const TimeHistory& after) {
   if (before.empty() || after.size() < before.size()) return false;
@@ -52,9 +56,25 @@ struct TruckView::Impl {
   WheelIndicatorSource indicators;
   double metresPerNewton = 1e-3;
 
-  QTimer* timer = nullptr;
+  QTimer* timer = nullptr;  // single shot: the next playback tick
+  bool playing = false;
   QElapsedTimer wall;
+  QElapsedTimer grid;  // playback ticks fall at multiples of kFramePeriodNs on it
+  double nextTickNs = 0;
   QElapsedTimer sinceHud;  // last overlay text update
+
+  void scheduleTick() {
+    const double now = static_cast<double>(grid.nsecsElapsed());
+    nextTickNs += kFramePeriodNs;
+    if (nextTickNs < now - kFramePeriodNs) nextTickNs = now;  // far behind: a new grid from now
+    // Millisecond timers: round down, so a tick is never late by the rounding (a tick up to 1 ms
+    // early does no harm, the time shown comes from the wall clock).
+    timer->start(static_cast<int>(std::max(0.0, (nextTickNs - now) / 1e6)));
+  }
+
+  QWidget* transportRow = nullptr;  // play, time slider, time
+  QWidget* rateRow = nullptr;       // playback rate and loop
+  QToolButton* sequenceButton = nullptr;
 
   QToolButton* play = nullptr;
   QSlider* slider = nullptr;
@@ -76,8 +96,12 @@ TruckView::TruckView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
 
   d_->timer = new QTimer(this);
   d_->timer->setTimerType(Qt::PreciseTimer);
-  d_->timer->setInterval(kTickMs);
-  connect(d_->timer, &QTimer::timeout, this, &TruckView::advance);
+  d_->timer->setSingleShot(true);
+  connect(d_->timer, &QTimer::timeout, this, [this] {
+    if (!d_->playing) return;
+    d_->scheduleTick();  // first: advance() may pause, which stops the timer
+    advance();
+  });
 
   buildControls();
   resetCamera();
@@ -93,7 +117,8 @@ void TruckView::buildControls() {
   layout->setSpacing(2);
   layout->addWidget(d_->osg, 1);
 
-  auto* transport = new QHBoxLayout;
+  d_->transportRow = new QWidget;
+  auto* transport = new QHBoxLayout(d_->transportRow);
   transport->setContentsMargins(4, 0, 4, 0);
   d_->play = new QToolButton;
   d_->play->setCheckable(true);
@@ -108,7 +133,7 @@ void TruckView::buildControls() {
   transport->addWidget(d_->play);
   transport->addWidget(d_->slider, 1);
   transport->addWidget(d_->timeLabel);
-  layout->addLayout(transport);
+  layout->addWidget(d_->transportRow);
 
   auto* options = new QHBoxLayout;
   options->setContentsMargins(4, 0, 4, 2);
@@ -130,10 +155,14 @@ void TruckView::buildControls() {
       tr("Displacement exaggeration: motions are drawn this many times "
          "larger (they are millimetres)"));
   connect(d_->exaggerationBox, &QDoubleSpinBox::valueChanged, this, &TruckView::setExaggeration);
-  options->addWidget(new QLabel(tr("Rate")));
-  options->addWidget(d_->rateBox);
-  options->addWidget(d_->loopBox);
-  options->addSpacing(8);
+  d_->rateRow = new QWidget;
+  auto* rate = new QHBoxLayout(d_->rateRow);
+  rate->setContentsMargins(0, 0, 0, 0);
+  rate->addWidget(new QLabel(tr("Rate")));
+  rate->addWidget(d_->rateBox);
+  rate->addWidget(d_->loopBox);
+  rate->addSpacing(8);
+  options->addWidget(d_->rateRow);
   options->addWidget(new QLabel(tr("Exaggeration")));
   options->addWidget(d_->exaggerationBox);
   options->addStretch(1);
@@ -160,8 +189,8 @@ void TruckView::buildControls() {
   views->addStretch(1);
   addButton(tr("PNG\u2026"), tr("Save the view as a PNG image"),
             [this] { exportImageInteractively(); });
-  addButton(tr("Sequence\u2026"), tr("Save the whole run as numbered PNG frames"),
-            [this] { exportSequenceInteractively(); });
+  d_->sequenceButton = addButton(tr("Sequence\u2026"), tr("Save the whole run as numbered PNG frames"),
+                                [this] { exportSequenceInteractively(); });
   layout->addLayout(views);
 }
 
@@ -205,7 +234,16 @@ void TruckView::appendLive(std::span<const Sample> samples, double speed) {
 std::shared_ptr<const TimeHistory> TruckView::run() const { return d_->run; }
 double TruckView::time() const { return d_->time; }
 double TruckView::duration() const { return d_->end(); }
-bool TruckView::isPlaying() const { return d_->timer->isActive(); }
+bool TruckView::isPlaying() const { return d_->playing; }
+
+void TruckView::setPlaybackControlsVisible(bool visible) {
+  d_->transportRow->setVisible(visible);
+  d_->rateRow->setVisible(visible);
+  d_->sequenceButton->setVisible(visible);
+  refresh();  // the overlay says "live" instead of the playback state
+}
+
+bool TruckView::playbackControlsVisible() const { return !d_->transportRow->isHidden(); }
 
 void TruckView::setExaggeration(double factor) {
   factor = std::clamp(factor, 1.0, 500.0);
@@ -331,9 +369,13 @@ void TruckView::setPlaying(bool playing) {
   }
   if (playing) {
     if (d_->time >= d_->end() && !d_->live) applyTime(d_->start(), false);  // replay from the start
+    d_->playing = true;
     d_->wall.start();
-    d_->timer->start();
+    d_->grid.start();
+    d_->nextTickNs = 0;
+    d_->scheduleTick();
   } else {
+    d_->playing = false;
     d_->timer->stop();
   }
   updateControls();
@@ -386,6 +428,7 @@ void TruckView::refresh() {
     s.warp = q[kWarp];
     s.playback_rate = d_->rate;
     s.playing = isPlaying();
+    s.live = !playbackControlsVisible();
     s.wheel_indicators = static_cast<bool>(d_->indicators);
     if (!d_->run || d_->run->empty())
       s.note = "No run loaded: the truck is shown centred.";

@@ -85,6 +85,10 @@ class TruckView : public QWidget {
   int exportSequence(const QString& directory, double framesPerSecond);
 
   OsgWidget* osgWidget() const;
+  // The playback rows (play/pause, time slider, rate, loop) and the sequence export. A view that
+  // follows a live rig hides them: it always shows the newest state.
+  void setPlaybackControlsVisible(bool visible);
+  bool playbackControlsVisible() const;
   // The on-screen overlay (title, status, legend); on by default.
   void setHudVisible(bool visible);
 
