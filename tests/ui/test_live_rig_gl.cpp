@@ -7,6 +7,7 @@
 #include "live_rig_panel.hpp"
 #include "live_test_support.hpp"
 #include "ui_test_support.hpp"
+#include "view3d/osg_widget.hpp"
 #include "view3d/truck_view.hpp"
 
 using namespace rrw;

@@ -677,7 +677,7 @@ class TestTruckView : public QObject {
     int dark = 0;
     for (int y = statusArea.top(); y <= statusArea.bottom(); ++y)
       for (int x = statusArea.left(); x <= statusArea.right(); ++x)
-        dark += img.pixelColor(x, y).lightnessF() < 0.25 ? 1 : 0;
+        dark += img.pixelColor(x, y).lightnessF() < 0.25f ? 1 : 0;
     QVERIFY2(dark > 300, qPrintable(QString::number(dark)));
     // The legend's swatches: the bodies' hues inside the legend's area, which the top view of the
     // bare scene does not have there.

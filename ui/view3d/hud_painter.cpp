@@ -6,6 +6,7 @@
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "rrw/units.hpp"
 
@@ -13,14 +14,13 @@ namespace rrw::ui::hud {
 namespace {
 
 // Sizes in logical pixels, as the osgText overlay had them.
-constexpr double kPad = 9, kCorner = 5, kLineGap = 3;
+constexpr double kPad = 9, kCorner = 5, kLineGap = 5;
 constexpr double kTitleSize = 17, kStatusSize = 14, kExaggerationSize = 16, kValuesSize = 14,
                  kNoteSize = 13, kLegendSize = 13, kLegendLine = 19, kSwatch = 13;
 
-QFont font(double pixels, bool bold = false) {
+QFont font(double pixels) {
   QFont f(QStringLiteral("DejaVu Sans"));
   f.setPixelSize(std::max(1, static_cast<int>(std::lround(pixels))));
-  f.setBold(bold);
   f.setHintingPreference(QFont::PreferFullHinting);
   return f;
 }
@@ -79,32 +79,39 @@ std::vector<QString> statusLines(const HudStatus& s) {
 
 QImage paintStatus(const HudStatus& s, double scale, int minWidth) {
   const std::vector<QString> text = statusLines(s);
-  std::vector<Line> lines = {{text[0], font(kTitleSize * scale, true), ink()},
-                             {text[1], font(kStatusSize * scale), ink()},
-                             {text[2], font(kExaggerationSize * scale), emphasis()},
-                             {text[3], font(kValuesSize * scale), ink()}};
-  if (text.size() > 4) lines.push_back({text[4], font(kNoteSize * scale), emphasis()});
-
-  double width = 0, height = 2 * kPad * scale;
-  for (const Line& l : lines) {
-    const QFontMetricsF m(l.font);
-    width = std::max(width, m.horizontalAdvance(l.text));
-    height += m.height();
+  // Each line's baseline sits `rise` below the previous line's baseline plus kLineGap (the
+  // osgText overlay's spacing, tighter than the fonts' own line height: the panel covers less of
+  // a narrow docked view).
+  struct Spec {
+    double size, rise;
+    QColor colour;
+  };
+  const Spec specs[] = {{kTitleSize, 15, ink()},
+                        {kStatusSize, 13, ink()},
+                        {kExaggerationSize, 15, emphasis()},
+                        {kValuesSize, 13, ink()},
+                        {kNoteSize, 12, emphasis()}};
+  std::vector<Line> lines;
+  double width = 0, height = kPad * scale;
+  for (std::size_t i = 0; i < text.size() && i < std::size(specs); ++i) {
+    lines.push_back({text[i], font(specs[i].size * scale), specs[i].colour});
+    width = std::max(width, QFontMetricsF(lines.back().font).horizontalAdvance(text[i]));
+    height += (specs[i].rise + kLineGap) * scale;
   }
-  height += kLineGap * scale * static_cast<double>(lines.size() - 1);
+  height += (kPad - 4) * scale;  // below the last baseline: its descenders and the padding
   width = std::max(width + 2 * kPad * scale, static_cast<double>(minWidth));
 
   QImage img = blank(width, height);
   QPainter p(&img);
   drawPanel(p, img, scale);
   p.setRenderHint(QPainter::TextAntialiasing, true);
-  double y = kPad * scale;
-  for (const Line& l : lines) {
-    const QFontMetricsF m(l.font);
-    p.setFont(l.font);
-    p.setPen(l.colour);
-    p.drawText(QPointF(kPad * scale, y + m.ascent()), l.text);
-    y += m.height() + kLineGap * scale;
+  double baseline = kPad * scale;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    baseline += specs[i].rise * scale;
+    p.setFont(lines[i].font);
+    p.setPen(lines[i].colour);
+    p.drawText(QPointF(kPad * scale, baseline), lines[i].text);
+    baseline += kLineGap * scale;
   }
   return img;
 }

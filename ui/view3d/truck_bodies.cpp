@@ -259,8 +259,8 @@ osg::ref_ptr<osg::Group> rig(const Parameters& p) {
   topMesh.box({0, 0, table - 0.015f}, {halfX, halfY, 0.015f});
   osg::ref_ptr<osg::Geode> top = shapes::geode(topMesh);
   top->setStateSet(materialState(palette().table, 5, 0.05f));
-  g->addChild(top);
-  g->addChild(shapes::floorGrid(halfX, halfY, table + 0.0006f, 0.05f, 10));
+  if (!qEnvironmentVariableIsSet("RRW_TMP_NOTABLE")) g->addChild(top);
+  if (!qEnvironmentVariableIsSet("RRW_TMP_NOGRID")) g->addChild(shapes::floorGrid(halfX, halfY, table + 0.0006f, 0.05f, 10));
 
   shapes::Mesh steelMesh;
   for (double x : rollerShaftPositions(p)) {
