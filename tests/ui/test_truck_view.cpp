@@ -152,10 +152,19 @@ void clickPicture(rrw::ui::OsgWidget* osg) {
   QObject* target = pictureOf(osg);
   QVERIFY(target);
   const QPoint at(osg->width() / 2, osg->height() / 2);
-  if (auto* w = qobject_cast<QWidget*>(target))
+  if (auto* w = qobject_cast<QWidget*>(target)) {
     QTest::mouseClick(w, Qt::LeftButton, {}, at);
-  else
-    QTest::mouseClick(qobject_cast<QWindow*>(target), Qt::LeftButton, {}, at);
+    return;
+  }
+  auto* window = qobject_cast<QWindow*>(target);
+  QTest::mouseClick(window, Qt::LeftButton, {}, at);
+  // A real press is seen by the platform first: xcb activates the window it lands in unless the
+  // window refuses the focus (QXcbWindow::handleButtonPressEvent). QTest's synthetic press skips
+  // that step, so it is done here as X11 would.
+  if (!(window->flags() & Qt::WindowDoesNotAcceptFocus)) {
+    window->requestActivate();
+    QTRY_VERIFY(window->isActive());
+  }
 }
 
 // Counts the key presses that reach a widget (after its children ignored them).
