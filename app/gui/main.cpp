@@ -13,6 +13,7 @@
 #include "frame_rate_bench.hpp"
 #include "startup_run.hpp"
 #include "responsiveness_bench.hpp"
+#include "view3d/osg_widget.hpp"
 #include "view3d/truck_view_dock.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
@@ -20,6 +21,7 @@
 int main(int argc, char** argv) {
   QElapsedTimer startup;
   startup.start();
+  rrw::ui::OsgWidget::prepareProcess();  // before the QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName("Roller Rig Workbench");
   QApplication::setOrganizationName("rollerrig");

@@ -83,6 +83,7 @@ void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  rrw::ui::OsgWidget::prepareProcess();  // before the QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName("rollerrig-view3d");
 

@@ -43,6 +43,10 @@ OsgWidget::~OsgWidget() {
   d_->surface.reset();
 }
 
+void OsgWidget::prepareProcess() {
+  if (!qEnvironmentVariableIsSet("QT_QPA_UPDATE_IDLE_TIME")) qputenv("QT_QPA_UPDATE_IDLE_TIME", "0");
+}
+
 OsgBackend OsgWidget::defaultBackend() {
   return qEnvironmentVariable("RRW_VIEW3D_BACKEND") == QLatin1String("widget")
              ? OsgBackend::Widget

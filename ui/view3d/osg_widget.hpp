@@ -39,6 +39,13 @@ class OsgWidget : public QWidget {
   explicit OsgWidget(QWidget* parent = nullptr, std::optional<OsgBackend> backend = {});
   ~OsgWidget() override;
 
+  // Call before the QApplication is made. A frame requested with requestFrame() is drawn on the
+  // event loop's next pass instead of 5 ms later (Qt's default QT_QPA_UPDATE_IDLE_TIME for
+  // QWindow::requestUpdate without vertical sync, as under Xvfb): at 60 frames a second those
+  // 5 ms are a third of a frame in which nothing draws. A value already in the environment is
+  // kept.
+  static void prepareProcess();
+
   // Window, unless the environment says RRW_VIEW3D_BACKEND=widget.
   static OsgBackend defaultBackend();
   OsgBackend backend() const;

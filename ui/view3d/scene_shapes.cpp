@@ -1,6 +1,5 @@
 #include "scene_shapes.hpp"
 
-#include <QtGlobal>
 #include <cmath>
 #include <numbers>
 #include <osg/LineWidth>
@@ -177,7 +176,7 @@ osg::ref_ptr<osg::Geode> floorGrid(float halfX, float halfY, float z, float mino
     lines->setColorArray(c, osg::Array::BIND_OVERALL);
     lines->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<GLsizei>(v->size())));
     lines->getOrCreateStateSet()->setAttributeAndModes(
-        new osg::LineWidth(weight == 1 && !qEnvironmentVariableIsSet("RRW_TMP_THIN") ? 2.0f : 1.0f));
+        new osg::LineWidth(weight == 1 ? 2.0f : 1.0f));
     geode->addDrawable(lines);
   }
   geode->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);

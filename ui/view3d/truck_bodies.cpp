@@ -1,6 +1,5 @@
 #include "truck_bodies.hpp"
 
-#include <QtGlobal>
 #include <cmath>
 #include <numbers>
 #include <osg/Geometry>
@@ -118,7 +117,7 @@ osg::ref_ptr<osg::Geode> wheel(const Parameters& p, int side) {
   std::vector<Vec2> profile;
   for (const Vec2& v : u_r) profile.push_back({a + v.x(), v.y()});
   const auto& pal = palette();
-  return geodeOf(latheMesh(sided(profile, side), qEnvironmentVariableIntValue("RRW_TMP_SEG") ? qEnvironmentVariableIntValue("RRW_TMP_SEG") : kSegments), materialState(pal.wheel, 40, 0.5f));
+  return geodeOf(latheMesh(sided(profile, side), kSegments), materialState(pal.wheel, 40, 0.5f));
 }
 
 osg::ref_ptr<osg::Geode> axle(const Parameters& p) {
@@ -159,7 +158,7 @@ osg::ref_ptr<osg::Geode> roller(const Parameters& p, int side) {
     u_r.push_back(v);
   std::vector<Vec2> profile;
   for (const Vec2& v : u_r) profile.push_back({a + v.x(), v.y()});
-  return geodeOf(latheMesh(sided(profile, side), qEnvironmentVariableIntValue("RRW_TMP_RSEG") ? qEnvironmentVariableIntValue("RRW_TMP_RSEG") : 80), materialState(palette().roller, 90, 0.8f));
+  return geodeOf(latheMesh(sided(profile, side), 80), materialState(palette().roller, 90, 0.8f));
 }
 
 osg::ref_ptr<osg::Geode> rollerShaft(const Parameters& p) {
@@ -259,8 +258,8 @@ osg::ref_ptr<osg::Group> rig(const Parameters& p) {
   topMesh.box({0, 0, table - 0.015f}, {halfX, halfY, 0.015f});
   osg::ref_ptr<osg::Geode> top = shapes::geode(topMesh);
   top->setStateSet(materialState(palette().table, 5, 0.05f));
-  if (!qEnvironmentVariableIsSet("RRW_TMP_NOTABLE")) g->addChild(top);
-  if (!qEnvironmentVariableIsSet("RRW_TMP_NOGRID")) g->addChild(shapes::floorGrid(halfX, halfY, table + 0.0006f, 0.05f, 10));
+  g->addChild(top);
+  g->addChild(shapes::floorGrid(halfX, halfY, table + 0.0006f, 0.05f, 10));
 
   shapes::Mesh steelMesh;
   for (double x : rollerShaftPositions(p)) {

@@ -1,6 +1,5 @@
 #include "truck_scene.hpp"
 
-#include <QtGlobal>
 #include <cmath>
 #include <numbers>
 #include <osg/Group>
@@ -92,7 +91,7 @@ struct TruckScene::Impl {
     // (test_truck_scene_geometry checks it), so back faces are never seen: culling them halves
     // what Mesa's software renderer rasterises, the table's underside under its whole top
     // included.
-    s->setMode(GL_CULL_FACE, qEnvironmentVariableIsSet("RRW_TMP_NOCULL") ? osg::StateAttribute::OFF : osg::StateAttribute::ON);
+    s->setMode(GL_CULL_FACE, osg::StateAttribute::ON);
   }
 
   void build() {
