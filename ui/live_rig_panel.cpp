@@ -18,6 +18,7 @@
 #include "plot/live_scroll_plot.hpp"
 #include "rrw/conical_geometry.hpp"
 #include "rrw/presets.hpp"
+#include "view3d/osg_widget.hpp"
 #include "view3d/truck_view.hpp"
 
 namespace rrw::ui {
@@ -226,7 +227,10 @@ void LiveRigPanel::build() {
     view3d_->setExaggeration(20);
     // It always shows the rig's newest state: no play/pause, time slider or rate to offer.
     view3d_->setPlaybackControlsVisible(false);
-    view3d_->setMinimumSize(360, 300);
+    // The picture at least 360 px wide; the view as a whole never narrower than its rows of
+    // controls, which its layout works out (a fixed minimum width cut the camera buttons off).
+    view3d_->osgWidget()->setMinimumWidth(360);
+    view3d_->setMinimumHeight(300);
     middle->addWidget(view3d_, 2);
   }
   root->addLayout(middle, 1);

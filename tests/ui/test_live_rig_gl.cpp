@@ -2,6 +2,7 @@
 // must change as the truck hunts, and show the rolling snapshot's newest time.
 #include <QComboBox>
 #include <QSlider>
+#include <QToolButton>
 #include <QtTest>
 
 #include "live_rig_panel.hpp"
@@ -75,7 +76,11 @@ class TestLiveRigGl : public QObject {
     QTest::keyClick(QGuiApplication::focusWindow(), Qt::Key_Up);
     QVERIFY2(panel.speedTarget() > before + 0.1,
              qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(panel.speedTarget())));
-    QVERIFY(panel.grab().save(rrw::test::artifactPath(QStringLiteral("live_rig_gl_controls.png"))));
+    // The camera row fits: every button at least as wide as it asks to be.
+    for (auto* b : view->findChildren<QToolButton*>())
+      if (b->isVisible()) QVERIFY2(b->width() >= b->minimumSizeHint().width(), qPrintable(b->text()));
+    QVERIFY(rrw::ui::grabWithOsgViews(panel).save(
+        rrw::test::artifactPath(QStringLiteral("live_rig_gl_controls.png"))));
   }
 };
 

@@ -107,7 +107,6 @@ void TruckHud::show(Panel& panel, const QImage& img) {
     panel.texture->setImage(image);
   }
   panel.painted = img;
-  ++panel.paints;
 }
 
 void TruckHud::place(Panel& panel, float x, float y) {

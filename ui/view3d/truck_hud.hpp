@@ -26,17 +26,11 @@ class TruckHud {
   // Metres of arrow per newton, when force arrows are shown (the legend gives their scale).
   void setForceScale(std::optional<double> metresPerNewton);
 
-  // How many times each panel's image was painted and uploaded (tests check that unchanged
-  // figures cost nothing).
-  int statusPaints() const { return status_.paints; }
-  int legendPaints() const { return legend_.paints; }
-
  private:
   struct Panel {
     osg::ref_ptr<osg::Geometry> quad;
     osg::ref_ptr<osg::Texture2D> texture;
     QImage painted;  // what the texture holds now
-    int paints = 0;
   };
   static Panel makePanel();
   // Hands `img` to the panel's texture if it differs from what it shows.
