@@ -6,6 +6,12 @@
 // The GL surface underneath is a QOpenGLWindow in a window container by default, or a
 // QOpenGLWidget (osg_surfaces.hpp says why and when). OSG types stay out of this header: callers
 // hand over an osg::Node and talk in Qt vectors.
+//
+// Keyboard: this widget holds the focus (a click on the view gives it), never the GL surface
+// inside. The keys the manipulator binds (Space: back to the home view) go to the viewer; every
+// other key is ignored here and so goes on to the parent widgets, and shortcuts of any context
+// (the main window's, a panel's WidgetWithChildrenShortcut) see a focus widget inside their
+// window as usual.
 #pragma once
 
 #include <QColor>
@@ -32,6 +38,13 @@ class OsgWidget : public QWidget {
   // No backend: defaultBackend().
   explicit OsgWidget(QWidget* parent = nullptr, std::optional<OsgBackend> backend = {});
   ~OsgWidget() override;
+
+  // Call before the QApplication is made. A frame requested with requestFrame() is drawn on the
+  // event loop's next pass instead of 5 ms later (Qt's default QT_QPA_UPDATE_IDLE_TIME for
+  // QWindow::requestUpdate without vertical sync, as under Xvfb): at 60 frames a second those
+  // 5 ms are a third of a frame in which nothing draws. A value already in the environment is
+  // kept.
+  static void prepareProcess();
 
   // Window, unless the environment says RRW_VIEW3D_BACKEND=widget.
   static OsgBackend defaultBackend();
@@ -63,6 +76,12 @@ class OsgWidget : public QWidget {
 
   // Frames drawn since construction (on screen and for grabs).
   long long framesDrawn() const;
+  // Wall time of the last frame drawn on screen, from the start of its paint to its buffer swap
+  // (the draw, llvmpipe's rasterising and the copy to the window), in ms; 0 before the first.
+  double lastFrameMs() const;
+  // The GL format the surface's context got (multisampling, depth); the requested one before
+  // the context exists.
+  QSurfaceFormat actualFormat() const;
   // The widget the GL surface lives in (the window container, or the QOpenGLWidget).
   QWidget* surfaceWidget() const;
 
@@ -73,6 +92,10 @@ class OsgWidget : public QWidget {
   void cameraMovedByUser();
   // A frame reached the screen (after the buffer swap).
   void frameSwapped();
+
+ protected:
+  void keyPressEvent(QKeyEvent* e) override;
+  void keyReleaseEvent(QKeyEvent* e) override;
 
  private:
   struct Impl;

@@ -303,6 +303,8 @@ osg::ref_ptr<osg::Group> rig(const Parameters& p) {
   marking->addDrawable(arrow);
   marking->addDrawable(label);
   marking->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  // Flat marks on the table, not closed bodies: drawn whichever way they face.
+  marking->getOrCreateStateSet()->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
   g->addChild(marking);
   return g;
 }

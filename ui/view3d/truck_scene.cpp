@@ -87,6 +87,11 @@ struct TruckScene::Impl {
     model->setAmbientIntensity({0.24f, 0.24f, 0.26f, 1});
     model->setLocalViewer(false);
     s->setAttributeAndModes(model);
+    // Every body is a closed mesh wound counter-clockwise seen from outside
+    // (test_truck_scene_geometry checks it), so back faces are never seen: culling them halves
+    // what Mesa's software renderer rasterises, the table's underside under its whole top
+    // included.
+    s->setMode(GL_CULL_FACE, osg::StateAttribute::ON);
   }
 
   void build() {
