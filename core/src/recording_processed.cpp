@@ -69,28 +69,35 @@ Plan planProcessed(const TextLayout& layout, const RecordingReadOptions& o,
   Plan plan;
   const std::array<std::string, 4> defaults{o.time_unit, o.length_unit, o.angle_unit,
                                             o.angle_unit};
-  if (layout.has_header) {
-    for (std::size_t i = 0; i < layout.column_names.size(); ++i) {
-      const auto [name, unit] = splitNameUnit(layout.column_names[i]);
-      const int role = roleOf(name);
-      if (role < 0) continue;
-      const auto r = static_cast<std::size_t>(role);
-      const int col = static_cast<int>(i) + 1;
-      if (plan.column[r] >= 0)
-        throw RecordingError(file, layout.header_line, col, layout.column_names[i],
-                             std::string("a second ") + roleName(role) + " column (the first is " +
-                                 std::to_string(plan.column[r] + 1) + ")");
-      plan.column[r] = static_cast<int>(i);
+  const auto isSet = [](const ColumnRef& c) { return c.index > 0 || !c.name.empty(); };
+  const bool chosen = std::any_of(o.processed_columns.begin(), o.processed_columns.end(), isSet);
+  if (chosen || layout.has_header) {
+    if (chosen) {
+      for (std::size_t r = 0; r < 4; ++r) {
+        const ColumnRef& c = o.processed_columns[r];
+        if (isSet(c))
+          plan.column[r] = detail::resolveColumn(c, layout, file, roleName(static_cast<int>(r)),
+                                                 "the column choice");
+      }
+    } else {
+      plan.column = detectProcessedColumns(layout.column_names, file, layout.header_line);
+    }
+    for (std::size_t r = 0; r < 4; ++r) {
+      if (plan.column[r] < 0) continue;
+      const auto cell = static_cast<std::size_t>(plan.column[r]);
+      const std::string name = cell < layout.column_names.size() ? layout.column_names[cell] : "";
+      const std::string unit = headerUnit(name);
       try {
-        plan.factor[r] = roleFactor(role, unit.empty() ? defaults[r] : unit, "unit");
+        plan.factor[r] = roleFactor(static_cast<int>(r), unit.empty() ? defaults[r] : unit, "unit");
       } catch (const InputError& e) {
-        throw RecordingError(file, layout.header_line, col, layout.column_names[i], e.what());
+        throw RecordingError(file, layout.header_line, plan.column[r] + 1, name, e.what());
       }
     }
     if (plan.column[1] < 0 && plan.column[2] < 0 && plan.column[3] < 0)
       throw RecordingError(file, layout.header_line, 0, "",
-                           "no column named x, yaw or warp (also accepted: x_t, lateral, "
-                           "theta_t, theta_w, with a unit as in 'x [ft]')");
+                           chosen ? "no column chosen for x, yaw or warp"
+                                  : "no column named x, yaw or warp (also accepted: x_t, lateral, "
+                                    "theta_t, theta_w, with a unit as in 'x [ft]')");
   } else {
     const int first = (layout.columns == 3 && o.sample_rate > 0) ? 1 : 0;
     if (!(layout.columns == 4 || (layout.columns == 3 && o.sample_rate > 0)))
@@ -106,7 +113,8 @@ Plan planProcessed(const TextLayout& layout, const RecordingReadOptions& o,
   }
   if (plan.column[0] < 0 && !(o.sample_rate > 0))
     throw RecordingError(file, layout.header_line, 0, "",
-                         "no time column ('t' or 'time') and no sample rate given");
+                         chosen ? "no time column chosen and no sample rate given"
+                                : "no time column ('t' or 'time') and no sample rate given");
   return plan;
 }
 
@@ -147,6 +155,25 @@ std::optional<Recording> readWithPlan(std::istream& in, std::string_view origin,
 }
 
 }  // namespace
+
+std::array<int, 4> detectProcessedColumns(const std::vector<std::string>& header,
+                                          std::string_view file, std::uint64_t header_line) {
+  std::array<int, 4> column{-1, -1, -1, -1};
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const int role = roleOf(splitNameUnit(header[i]).first);
+    if (role < 0) continue;
+    const auto r = static_cast<std::size_t>(role);
+    const int col = static_cast<int>(i) + 1;
+    if (column[r] >= 0)
+      throw RecordingError(std::string(file), header_line, col, header[i],
+                           std::string("a second ") + roleName(role) + " column (the first is " +
+                               std::to_string(column[r] + 1) + ")");
+    column[r] = static_cast<int>(i);
+  }
+  return column;
+}
+
+std::string headerUnit(std::string_view header) { return splitNameUnit(header).second; }
 
 std::optional<Recording> readProcessedRecording(std::istream& in, std::string_view origin,
                                                 const RecordingReadOptions& options,

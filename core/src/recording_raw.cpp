@@ -1,57 +1,10 @@
 // Raw four-channel transducer recordings, through an import profile and the sensor kinematics.
 #include <array>
-#include <cctype>
 
 #include "recording_reader_common.hpp"
 #include "rrw/recording_readers.hpp"
 
 namespace rrw {
-namespace {
-
-bool sameIgnoringCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
-  return true;
-}
-
-// The 0-based cell index a profile's column names; RecordingError when the file lacks it.
-int resolve(const ColumnRef& ref, const TextLayout& layout, const std::string& file,
-            const std::string& what) {
-  if (ref.index > 0) {
-    if (ref.index > layout.columns)
-      throw RecordingError(file, layout.header_line, 0, "",
-                           "the profile puts " + what + " in column " + std::to_string(ref.index) +
-                               " but rows have " + std::to_string(layout.columns) + " columns");
-    return ref.index - 1;
-  }
-  if (!layout.has_header)
-    throw RecordingError(file, 0, 0, "",
-                         "the profile names " + what + " '" + ref.name +
-                             "' but the file has no header row; give its position instead");
-  int found = -1;
-  for (int pass = 0; pass < 2 && found < 0; ++pass)
-    for (std::size_t i = 0; i < layout.column_names.size(); ++i) {
-      const bool match = pass == 0 ? layout.column_names[i] == ref.name
-                                   : sameIgnoringCase(layout.column_names[i], ref.name);
-      if (match) {
-        found = static_cast<int>(i);
-        break;
-      }
-    }
-  if (found < 0) {
-    std::string names;
-    for (const auto& n : layout.column_names) names += (names.empty() ? "'" : ", '") + n + "'";
-    throw RecordingError(file, layout.header_line, 0, "",
-                         "no column '" + ref.name + "' for " + what + " (the header has " +
-                             names + ")");
-  }
-  return found;
-}
-
-}  // namespace
 
 std::optional<Recording> readRawRecording(std::istream& in, std::string_view origin,
                                           const ImportProfile& profile,
@@ -79,11 +32,12 @@ std::optional<Recording> readRawRecording(std::istream& in, std::string_view ori
   std::array<double, 4> offset{};
   const auto onLayout = [&](const TextLayout& layout) {
     if (profile.has_time_column)
-      timeColumn = resolve(profile.time_column, layout, file, "the time");
+      timeColumn = detail::resolveColumn(profile.time_column, layout, file, "the time");
     for (Sensor s : kSensors) {
       const auto i = static_cast<std::size_t>(s);
       const SensorCalibration& c = profile.sensor(s);
-      sensorColumn[i] = resolve(c.column, layout, file, "sensor " + std::string(sensorKey(s)));
+      sensorColumn[i] =
+          detail::resolveColumn(c.column, layout, file, "sensor " + std::string(sensorKey(s)));
       scale[i] = c.sign * c.gain * toMetres;
       offset[i] = c.offset;
     }

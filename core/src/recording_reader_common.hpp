@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "rrw/recording_data.hpp"
+#include "rrw/recording_profile.hpp"
 
 namespace rrw::detail {
 
@@ -45,5 +46,11 @@ inline void takeTextLayout(Recording& r, TextReadResult&& res) {
 std::optional<RowProblem> checkTime(double t, const std::vector<double>& times, int column);
 
 std::string formatNumber(double v);
+
+// The 0-based cell index `ref` names in `layout` (a 1-based position, or a header name, exact
+// first and then ignoring case); RecordingError naming `what` and `chooser` (who asked for it:
+// "the profile") when the file lacks it.
+int resolveColumn(const ColumnRef& ref, const TextLayout& layout, const std::string& file,
+                  const std::string& what, const std::string& chooser = "the profile");
 
 }  // namespace rrw::detail

@@ -113,6 +113,39 @@ TEST(RecordingText, NoHeaderAndSampleRate) {
   EXPECT_FALSE(c.has(Channel::Yaw));
 }
 
+// The import dialog's column choice for processed files: the chosen columns replace the header's
+// names, a chosen column keeps its header unit, unset roles are absent, and a missing one is named.
+TEST(RecordingText, ChosenProcessedColumnsReplaceTheHeaderNames) {
+  const std::string file = "time [ms],a [mm],b,c\n0,1,2,3\n10,4,5,6\n";
+  RecordingReadOptions o;
+  o.processed_columns[0].name = "time [ms]";
+  o.processed_columns[1].index = 2;  // a, in mm by its header
+  o.processed_columns[3].name = "C";  // matched ignoring case; in the default angle unit
+  o.angle_unit = "mrad";
+  const Recording r = processed(file, o);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.t[1], 0.010);
+  EXPECT_DOUBLE_EQ(r.channel(Channel::X)[1], 4e-3);
+  EXPECT_FALSE(r.has(Channel::Yaw));
+  EXPECT_DOUBLE_EQ(r.channel(Channel::Warp)[1], 6e-3);
+  o.processed_columns[2].name = "yaw";
+  EXPECT_EQ(processedError(file, o),
+            "f.csv:1: no column 'yaw' for yaw (the header has 'time [ms]', 'a [mm]', 'b', 'c')");
+  o.processed_columns[2] = {};
+  o.processed_columns[0] = {};
+  EXPECT_EQ(processedError(file, o), "f.csv:1: no time column chosen and no sample rate given");
+  // Without a header, positions work and any column count is fine.
+  RecordingReadOptions p;
+  p.processed_columns[0].index = 5;
+  p.processed_columns[1].index = 1;
+  const Recording q = processed("7,0,0,0,0.5\n8,0,0,0,1.5\n", p);
+  EXPECT_DOUBLE_EQ(q.t[1], 1.5);
+  EXPECT_DOUBLE_EQ(q.channel(Channel::X)[1], 8 * kFt);
+  EXPECT_EQ(detectProcessedColumns({"t [s]", "xdot", "X (mm)", "theta_w"}),
+            (std::array<int, 4>{0, 2, -1, 3}));
+  EXPECT_EQ(headerUnit("X (mm)"), "mm");
+}
+
 TEST(RecordingText, CatalogueOfBadFiles) {
   struct Case {
     const char* what;

@@ -17,10 +17,12 @@
 // once from the file size.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <istream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rrw/recording_data.hpp"
 #include "rrw/recording_profile.hpp"
@@ -33,8 +35,21 @@ struct RecordingReadOptions {
   std::string length_unit = "ft";  // of unit-less x columns (processed, thesis output)
   std::string angle_unit = "rad";  // of unit-less yaw and warp columns
   std::string time_unit = "s";     // of a unit-less time column
+  // Processed files: the columns of t, x, yaw, warp chosen by hand (a header name or a 1-based
+  // position, as in a profile). When any is set these are the columns and the unset ones are
+  // absent; when none is set the header's names decide (detectProcessedColumns). A chosen
+  // column's unit is its header's ("x [mm]"), else the unit above.
+  std::array<ColumnRef, 4> processed_columns{};
   ReadProgressCallback progress;
 };
+
+// The processed reader's choice from header names: the 0-based cell of t, x, yaw, warp, or -1.
+// Throws RecordingError (at `header_line`) when a role is named twice.
+std::array<int, 4> detectProcessedColumns(const std::vector<std::string>& header,
+                                          std::string_view file = {},
+                                          std::uint64_t header_line = 0);
+// The unit a header cell names: "x [ft]" and "x (ft)" give "ft", "x" gives "".
+std::string headerUnit(std::string_view header);
 
 std::optional<Recording> readProcessedRecording(std::istream& in, std::string_view origin,
                                                 const RecordingReadOptions& options,
