@@ -39,6 +39,10 @@ add_library(rrw_ui STATIC
   background_jobs.cpp background_jobs.hpp
   recording_loader.cpp recording_loader.hpp
   recording_import_dialog.cpp recording_import_dialog.hpp
+  recording_preview.cpp recording_preview.hpp
+  import_mapping_editor.cpp import_mapping_editor.hpp
+  import_profiles.cpp import_profiles.hpp
+  plot/recording_preview_plot.cpp plot/recording_preview_plot.hpp
   recordings_panel.cpp recordings_panel.hpp
   plot/recording_overlay.cpp plot/recording_overlay.hpp
   plot/residual_plot.cpp plot/residual_plot.hpp

@@ -10,6 +10,7 @@ constexpr auto kUnits = "display/units";
 constexpr auto kRecent = "files/recent";
 constexpr auto kGeometry = "window/geometry";
 constexpr auto kState = "window/state";
+constexpr auto kLastProfile = "recordings/lastProfile";  // recordings_panel.cpp's kProfileKey
 }  // namespace
 
 UnitSystem AppSettings::units() {
@@ -39,6 +40,11 @@ void AppSettings::removeRecentFile(const QString& path) {
   QStringList list = recentFiles();
   list.removeAll(path);
   QSettings().setValue(kRecent, list);
+}
+
+QString AppSettings::lastImportProfile() { return QSettings().value(kLastProfile).toString(); }
+void AppSettings::setLastImportProfile(const QString& path) {
+  QSettings().setValue(kLastProfile, path);
 }
 
 QByteArray AppSettings::windowGeometry() { return QSettings().value(kGeometry).toByteArray(); }

@@ -20,6 +20,11 @@ class AppSettings {
   static void addRecentFile(const QString& path);
   static void removeRecentFile(const QString& path);
 
+  // The import profile (a path) used last for a raw recording; the Recordings dock writes the
+  // same key after an import.
+  static QString lastImportProfile();
+  static void setLastImportProfile(const QString& path);
+
   static QByteArray windowGeometry();
   static QByteArray windowState();
   static void setWindowLayout(const QByteArray& geometry, const QByteArray& state);

@@ -1,20 +1,36 @@
-// File > Import Recording...: the file, its kind (detected or chosen), the import profile of a
-// raw file (the "<stem>.profile.json" beside it is picked up), units of unit-less columns,
-// whether bad lines are skipped (and counted), and a preview of the file's first lines.
+// File > Import Recording...: a preview of the file before the worker reads all of it.
+//  * the first rows as core's text layer splits them (a table, with the header's names or
+//    "column N"), the detected delimiter and header row (both can be overridden), the comment
+//    lines, and how time is found (a time column, or a sample rate);
+//  * the kind (detected or chosen) and its mapping: a raw four-channel recording's import
+//    profile (RawMappingEditor: sensor columns, gain, offset, sign, b and 2 d, units), or the
+//    t/x/yaw/warp columns and units of a processed file;
+//  * x, yaw and warp as core's reader computes them from the first kPreviewLines lines, redrawn
+//    as the mapping changes; core's message when it cannot, and Import is disabled then;
+//  * import profiles: the user's saved ones and the bundled ones to apply, Save profile... (core's
+//    atomic save, into the per-user profiles directory or any file), the last one used offered.
 #pragma once
 
 #include <QDialog>
+#include <optional>
 
 #include "recording_loader.hpp"
+#include "recording_preview.hpp"
 
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
-class QPlainTextEdit;
+class QPushButton;
+class QStackedWidget;
+class QTableWidget;
+class QTimer;
 
 namespace rrw::ui {
+
+class ProcessedMappingEditor;
+class RawMappingEditor;
+class RecordingPreviewPlot;
 
 class RecordingImportDialog : public QDialog {
   Q_OBJECT
@@ -26,23 +42,80 @@ class RecordingImportDialog : public QDialog {
 
   RecordingImportRequest request() const;
   void setPath(const QString& path);
-  // The last profile used, offered for files without one beside them.
+  // The last profile used, offered for files without one beside them (default: AppSettings').
   void setFallbackProfile(const QString& profile) { fallbackProfile_ = profile; }
 
+  // Applies the profile file `path` to the mapping (it joins the profile list if new); false
+  // and core's message shown when it does not parse.
+  bool applyProfileFile(const QString& path);
+  // Saves the mapping as edited to `path` (named after the file), with core's atomic save; the
+  // error text, empty on success. The profile list then offers it, chosen.
+  QString saveProfileTo(const QString& path);
+  // The mapping as edited (raw files), with name and notes of the profile it started from.
+  ImportProfile editedProfile() const;
+  RecordingFileKind effectiveKind() const;
+
+  // For tests: the parts, and recomputing the preview now rather than after the short delay
+  // that coalesces typing.
+  QTableWidget* previewTable() const { return table_; }
+  RecordingPreviewPlot* previewPlot() const { return plot_; }
+  RawMappingEditor* rawEditor() const { return raw_; }
+  ProcessedMappingEditor* processedEditor() const { return processed_; }
+  QComboBox* profileCombo() const { return profileCombo_; }
+  QComboBox* delimiterCombo() const { return delimiter_; }
+  QComboBox* headerCombo() const { return header_; }
+  QString validationMessage() const;
+  bool importEnabled() const;
+  const PreviewTable& table() const { return tableData_; }
+  const std::optional<Recording>& previewRecording() const { return previewRec_; }
+  void refreshNow();
+
+  void accept() override;
+
  private:
+  void loadSource();
+  void refreshTable();
+  void refreshMappingPage();
+  RecordingFileKind detectedKind() const;
+  void schedulePreview();
   void refreshPreview();
-  void refreshKind();
+  void rebuildProfileList(const QString& select);
+  void onProfileChosen();
+  void updateProfileState();
 
   QLineEdit* path_ = nullptr;
+  QLabel* fileInfo_ = nullptr;
   QComboBox* kind_ = nullptr;
-  QLineEdit* profile_ = nullptr;
+  QComboBox* delimiter_ = nullptr;
+  QComboBox* header_ = nullptr;
+  QCheckBox* skipBad_ = nullptr;
+  QComboBox* profileCombo_ = nullptr;
+  QLabel* profileState_ = nullptr;
+  QPushButton* saveProfile_ = nullptr;
+  QWidget* profileRow_ = nullptr;
+  QStackedWidget* mapping_ = nullptr;
+  RawMappingEditor* raw_ = nullptr;
+  ProcessedMappingEditor* processed_ = nullptr;
+  QWidget* unitsBox_ = nullptr;
   QComboBox* lengthUnit_ = nullptr;
   QComboBox* angleUnit_ = nullptr;
-  QDoubleSpinBox* sampleRate_ = nullptr;
-  QCheckBox* skipBad_ = nullptr;
-  QLabel* detected_ = nullptr;
-  QPlainTextEdit* preview_ = nullptr;
+  QComboBox* timeUnit_ = nullptr;
+  QLabel* layoutInfo_ = nullptr;
+  QTableWidget* table_ = nullptr;
+  QLabel* timeInfo_ = nullptr;
+  RecordingPreviewPlot* plot_ = nullptr;
+  QLabel* message_ = nullptr;
+  QPushButton* ok_ = nullptr;
+  QTimer* previewTimer_ = nullptr;
+
+  PreviewSource source_;
+  PreviewTable tableData_;
+  std::optional<Recording> previewRec_;
   QString fallbackProfile_;
+  QString error_;  // what keeps Import disabled (core's message), or empty
+  QString appliedPath_;                    // the profile file the mapping came from
+  std::optional<ImportProfile> applied_;   // and what it held
+  bool loadingPath_ = false;
 };
 
 }  // namespace rrw::ui

@@ -13,13 +13,48 @@ RecordingFileKind resolvedKind(const RecordingImportRequest& r) {
   if (r.kind != RecordingFileKind::Auto) return r.kind;
   if (thesisOutputChannel(std::filesystem::path(r.path.toStdString())))
     return RecordingFileKind::ThesisOutput;
-  return r.profilePath.isEmpty() ? RecordingFileKind::Processed : RecordingFileKind::Raw;
+  return r.profilePath.isEmpty() && !r.profile ? RecordingFileKind::Processed
+                                               : RecordingFileKind::Raw;
 }
 
 QString siblingProfile(const QString& path) {
   const QFileInfo f(path);
   const QString p = f.dir().filePath(f.completeBaseName() + QStringLiteral(".profile.json"));
   return QFileInfo::exists(p) ? p : QString();
+}
+
+RecordingReadOptions readOptions(const RecordingImportRequest& request) {
+  RecordingReadOptions options;
+  options.text.bad_lines = request.skipBadLines ? BadLinePolicy::Skip : BadLinePolicy::Fail;
+  options.text.delimiter = request.delimiter;
+  options.text.header = request.header;
+  options.sample_rate = request.sampleRate;
+  options.length_unit = request.lengthUnit.toStdString();
+  options.angle_unit = request.angleUnit.toStdString();
+  options.time_unit = request.timeUnit.toStdString();
+  options.processed_columns = request.processedColumns;
+  return options;
+}
+
+std::optional<Recording> readRequested(std::istream& in, const QString& origin,
+                                       std::uint64_t sizeHint,
+                                       const RecordingImportRequest& request,
+                                       const RecordingReadOptions& options) {
+  const std::string file = origin.toStdString();
+  switch (resolvedKind(request)) {
+    case RecordingFileKind::Raw: {
+      const ImportProfile profile =
+          request.profile ? *request.profile : loadImportProfile(request.profilePath.toStdString());
+      return readRawRecording(in, file, profile, options, sizeHint);
+    }
+    case RecordingFileKind::ThesisOutput: {
+      const auto channel = thesisOutputChannel(std::filesystem::path(request.path.toStdString()));
+      if (!channel)
+        throw InputError(file + ": cannot tell from the name whether it is LAT, YAW or WARP");
+      return readThesisOutput(in, file, *channel, options, sizeHint);
+    }
+    default: return readProcessedRecording(in, file, options, sizeHint);
+  }
 }
 
 LoadOutcome loadRecording(const RecordingImportRequest& request,
@@ -35,11 +70,7 @@ LoadOutcome loadRecording(const RecordingImportRequest& request,
                     .arg(static_cast<double>(kMaxRecordingBytes) / 1e9, 0, 'f', 1);
     return out;
   }
-  RecordingReadOptions options;
-  options.text.bad_lines = request.skipBadLines ? BadLinePolicy::Skip : BadLinePolicy::Fail;
-  options.sample_rate = request.sampleRate;
-  options.length_unit = request.lengthUnit.toStdString();
-  options.angle_unit = request.angleUnit.toStdString();
+  RecordingReadOptions options = readOptions(request);
   bool tooLong = false;
   options.progress = [&](const ReadProgress& p) {
     if (progress) progress({p.bytes_done, p.bytes_total, p.rows});
@@ -53,7 +84,10 @@ LoadOutcome loadRecording(const RecordingImportRequest& request,
     std::optional<Recording> r;
     switch (resolvedKind(request)) {
       case RecordingFileKind::Raw:
-        r = readRawRecording(path, loadImportProfile(request.profilePath.toStdString()), options);
+        r = readRawRecording(path,
+                             request.profile ? *request.profile
+                                             : loadImportProfile(request.profilePath.toStdString()),
+                             options);
         break;
       case RecordingFileKind::ThesisOutput: r = readThesisOutput(path, options); break;
       default: r = readProcessedRecording(path, options); break;

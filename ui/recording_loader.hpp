@@ -3,12 +3,16 @@
 #pragma once
 
 #include <QString>
+#include <array>
 #include <atomic>
 #include <functional>
+#include <istream>
 #include <memory>
 #include <optional>
 
 #include "rrw/recording_data.hpp"
+#include "rrw/recording_profile.hpp"
+#include "rrw/recording_readers.hpp"
 
 namespace rrw::ui {
 
@@ -18,10 +22,18 @@ struct RecordingImportRequest {
   QString path;
   RecordingFileKind kind = RecordingFileKind::Auto;
   QString profilePath;  // raw files; Auto with a profile means raw
+  // Raw files: the mapping the import dialog edited; when set it is used instead of reading
+  // profilePath (which then only names where it came from, for "last profile used").
+  std::optional<ImportProfile> profile;
   bool skipBadLines = false;
+  Delimiter delimiter = Delimiter::Auto;  // a raw profile's own delimiter, if not auto, wins
+  HeaderMode header = HeaderMode::Auto;
   QString lengthUnit = QStringLiteral("ft");  // of unit-less x columns
   QString angleUnit = QStringLiteral("rad");  // of unit-less yaw/warp columns
+  QString timeUnit = QStringLiteral("s");     // of a unit-less time column
   double sampleRate = 0;                      // Hz, a processed file without a time column
+  // Processed files: t, x, yaw, warp chosen by hand (none set: by header names).
+  std::array<ColumnRef, 4> processedColumns{};
 };
 
 // The kind a request resolves to: the thesis programs' LAT/YAW/WARP by name, raw when a profile
@@ -45,6 +57,16 @@ struct LoadOutcome {
   QString error;                               // core's message (file:line: column ...)
   bool cancelled = false;
 };
+
+// The reader options a request asks for (no progress callback).
+RecordingReadOptions readOptions(const RecordingImportRequest& request);
+// Reads `in` with the reader the request resolves to (`origin` names it in messages); the
+// import dialog's preview runs this on the first lines, the worker on the whole file. Throws
+// InputError (RecordingError) as the readers do; nothing when `options.progress` cancelled.
+std::optional<Recording> readRequested(std::istream& in, const QString& origin,
+                                       std::uint64_t sizeHint,
+                                       const RecordingImportRequest& request,
+                                       const RecordingReadOptions& options);
 
 // Reads the file (on the calling thread). `progress` runs on that thread too; `cancel` is
 // polled at every progress report (about every MiB).
