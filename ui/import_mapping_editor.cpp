@@ -38,9 +38,14 @@ QLineEdit* numberEdit(const QString& objectName, const QString& tip) {
   return e;
 }
 
-// The field's number, or the reason it is none, prefixed by `where` (a profile key path).
+// The field's number, or the reason it is none, prefixed by `where` (a profile key path). An
+// empty field is 0, so that core judges it as it would a profile's 0 ("gain: must not be 0").
 bool readNumber(const QLineEdit* e, const QString& where, double& out, QString* error) {
   const std::string text = e->text().trimmed().toStdString();
+  if (text.empty()) {
+    out = 0;
+    return true;
+  }
   if (auto why = parseNumberCell(text, out)) {
     if (error && error->isEmpty())
       *error = QStringLiteral("%1: %2").arg(where, QString::fromStdString(*why));
@@ -217,10 +222,7 @@ RawMappingEditor::RawMappingEditor(QWidget* parent) : QWidget(parent) {
   connect(timeUnit_, &QComboBox::currentIndexChanged, this, &RawMappingEditor::changed);
   connect(sampleRate_, &QLineEdit::textChanged, this, &RawMappingEditor::changed);
 
-  ImportProfile blank;
-  blank.sample_rate = 0;
-  for (auto& c : blank.sensors) c.column.index = 0;
-  setProfile(blank);
+  setProfile(ImportProfile{});
 }
 
 void RawMappingEditor::updateUnitLabels() {

@@ -309,14 +309,19 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
 }
 
 RecordingImportDialog::~RecordingImportDialog() {
-  path_->disconnect(this);
+  // Children outlive this part of the object while they are destroyed: none may call back.
   previewTimer_->stop();
+  for (QObject* o : std::initializer_list<QObject*>{path_, kind_, delimiter_, header_, skipBad_,
+                                                    profileCombo_, raw_, processed_, lengthUnit_,
+                                                    angleUnit_, timeUnit_, previewTimer_})
+    o->disconnect(this);
 }
 
 void RecordingImportDialog::setPath(const QString& path) {
   const QSignalBlocker block(path_);
   path_->setText(path);
   source_ = readPreviewSource(path);
+  profileError_.clear();
   applied_.reset();
   appliedPath_.clear();
   QString profile = siblingProfile(path);
@@ -451,7 +456,7 @@ void RecordingImportDialog::refreshMappingPage() {
                             : k == RecordingFileKind::Processed ? 1 : 2);
   profileRow_->setVisible(k == RecordingFileKind::Raw);
   unitsBox_->setVisible(k != RecordingFileKind::Raw);
-  kind_->setItemText(0, tr("detect (%1)").arg(kindText(detectedKind())));
+  kind_->setItemText(0, tr("detect: %1").arg(kindText(detectedKind())));
 }
 
 void RecordingImportDialog::rebuildProfileList(const QString& select) {
@@ -491,6 +496,7 @@ void RecordingImportDialog::onProfileChosen() {
   if (p.isEmpty()) {
     applied_.reset();
     appliedPath_.clear();
+    profileError_.clear();
     updateProfileState();
     refreshMappingPage();
     schedulePreview();
@@ -505,10 +511,11 @@ bool RecordingImportDialog::applyProfileFile(const QString& path) {
     p = loadImportProfile(path.toStdString());
   } catch (const InputError& e) {
     rebuildProfileList(appliedPath_);
-    profileState_->setText(QStringLiteral("<span style='color:#991b1b'>%1</span>")
-                               .arg(QString::fromUtf8(e.what()).toHtmlEscaped()));
+    profileError_ = QString::fromUtf8(e.what());
+    updateProfileState();
     return false;
   }
+  profileError_.clear();
   applied_ = p;
   appliedPath_ = path;
   rebuildProfileList(path);
@@ -531,7 +538,10 @@ ImportProfile RecordingImportDialog::editedProfile() const {
 }
 
 void RecordingImportDialog::updateProfileState() {
-  if (!applied_) {
+  if (!profileError_.isEmpty()) {
+    profileState_->setText(QStringLiteral("<span style='color:#991b1b'>%1</span>")
+                               .arg(profileError_.toHtmlEscaped()));
+  } else if (!applied_) {
     profileState_->setText(tr("No profile: map the columns below, then <i>Save profile...</i> "
                               "to reuse the mapping."));
   } else if (editedProfile() == *applied_) {

@@ -362,7 +362,6 @@ class TestRecordingImport : public QObject {
   }
 
   void screenshotAt1280x800() {
-    QVERIFY(QFile::remove(ui::userProfilesDir() + "/my_rig.profile.json") || true);
     auto d = openDialog(example(kRaw));
     QVERIFY(d);
     QVERIFY(d->width() <= 1280 && d->height() <= 800);
