@@ -70,6 +70,11 @@ QString profileProblem(const ImportProfile& p) {
   return {};
 }
 
+// "1 line", "3 lines": the program ships no translations, so tr()'s %n plurals would read "(s)".
+QString count(std::uint64_t n, const QString& one, const QString& many) {
+  return (n == 1 ? one : many).arg(n);
+}
+
 QGroupBox* group(const QString& title, QLayout* content) {
   auto* g = new QGroupBox(title);
   g->setLayout(content);
@@ -324,21 +329,18 @@ void RecordingImportDialog::setPath(const QString& path) {
   profileError_.clear();
   applied_.reset();
   appliedPath_.clear();
-  QString profile = siblingProfile(path);
-  if (profile.isEmpty() && !fallbackProfile_.isEmpty() && QFileInfo::exists(fallbackProfile_) &&
-      !thesisOutputChannel(std::filesystem::path(path.toStdString()))) {
-    // Only a file that looks raw (no x/yaw/warp header) gets the last profile.
-    const QString head = QString::fromUtf8(source_.text.substr(0, 4096)).toLower();
-    if (!head.contains(QLatin1String("yaw")) && !head.contains(QLatin1String("warp")))
-      profile = fallbackProfile_;
-  }
   {
     const QSignalBlocker b1(delimiter_), b2(header_);
     delimiter_->setCurrentIndex(0);
     header_->setCurrentIndex(0);
   }
-  rebuildProfileList(profile);
   refreshTable();
+  QString profile = siblingProfile(path);
+  // Only a file that looks raw (its header names no x, yaw or warp) gets the last profile.
+  if (profile.isEmpty() && !fallbackProfile_.isEmpty() && QFileInfo::exists(fallbackProfile_) &&
+      detectedKind() == RecordingFileKind::Raw)
+    profile = fallbackProfile_;
+  rebuildProfileList(profile);
   if (profile.isEmpty() || !applyProfileFile(profile)) {
     bool increases = tableData_.rows.size() >= 2;
     for (std::size_t i = 1; i < tableData_.rows.size() && increases; ++i)
@@ -408,11 +410,12 @@ void RecordingImportDialog::refreshTable() {
                .arg(delimiterText(l.delimiter))
                .arg(l.has_header ? tr("header on line %1").arg(l.header_line) : tr("no header row"))
                .arg(l.columns);
-    if (!l.comments.empty()) info += tr(" · %n comment line(s) (hover to read)", nullptr,
-                                        static_cast<int>(l.comments.size()));
+    if (!l.comments.empty())
+      info += tr(" · %1 (hover to read)")
+                  .arg(count(l.comments.size(), tr("%1 comment line"), tr("%1 comment lines")));
     if (tableData_.skipped > 0)
-      info += tr(" · <span style='color:#991b1b'>%n bad line(s) left out of the table</span>",
-                 nullptr, static_cast<int>(tableData_.skipped));
+      info += tr(" · <span style='color:#991b1b'>%1 left out of the table</span>")
+                  .arg(count(tableData_.skipped, tr("%1 bad line"), tr("%1 bad lines")));
   }
   layoutInfo_->setText(info);
   QStringList comments;
@@ -658,8 +661,8 @@ void RecordingImportDialog::refreshPreview() {
                 .arg(static_cast<double>(r.size() - 1) / span, 0, 'f', 1);
   timeInfo_->setText(time + QLatin1Char('.'));
   QString msg = r.skipped.count > 0
-                    ? tr("%n bad line(s) in the preview will be skipped", nullptr,
-                         static_cast<int>(r.skipped.count))
+                    ? count(r.skipped.count, tr("%1 bad line in the preview will be skipped"),
+                            tr("%1 bad lines in the preview will be skipped"))
                     : QString();
   if (r.synthetic())
     msg += (msg.isEmpty() ? QString() : QStringLiteral(" · ")) +
