@@ -86,10 +86,12 @@ void fillColumns(QComboBox* combo, const FileColumns& f, const QList<QPair<QStri
   int at = combo->findData(want);
   if (at < 0 && want.isValid() && !(want.typeId() == QMetaType::QString && want.toString().isEmpty())) {
     const QString text = want.typeId() == QMetaType::Int
-                             ? QObject::tr("column %1 (not in this file)").arg(want.toInt())
-                             : QObject::tr("'%1' (not in this file)").arg(want.toString());
+                             ? QObject::tr("column %1 (missing)").arg(want.toInt())
+                             : QObject::tr("%1 (missing)").arg(want.toString());
     combo->addItem(text, want);
     at = combo->count() - 1;
+    combo->setItemData(at, QObject::tr("The file has no such column; choose one it has"),
+                       Qt::ToolTipRole);
   }
   combo->setCurrentIndex(std::max(at, 0));
 }
@@ -366,7 +368,7 @@ ProcessedMappingEditor::ProcessedMappingEditor(QWidget* parent) : QWidget(parent
                            tr("Samples per second, for a file without a time column"));
   grid->addWidget(new QLabel(tr("Sample rate (Hz):")), 4, 0);
   grid->addWidget(sampleRate_, 4, 1, Qt::AlignLeft);
-  grid->setColumnStretch(1, 1);
+  grid->setColumnStretch(2, 1);
   grid->setRowStretch(5, 1);
   connect(sampleRate_, &QLineEdit::textChanged, this, &ProcessedMappingEditor::changed);
 }

@@ -15,8 +15,9 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
-#include <QStackedWidget>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -155,10 +156,7 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
                                "which coordinate it holds."));
   thesis->setWordWrap(true);
   thesis->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  mapping_ = new QStackedWidget;
-  mapping_->addWidget(raw_);
-  mapping_->addWidget(processed_);
-  mapping_->addWidget(thesis);
+  thesisNote_ = thesis;
   lengthUnit_ = new QComboBox;
   lengthUnit_->setObjectName(QStringLiteral("recordingLengthUnit"));
   lengthUnit_->addItems({"ft", "in", "m", "mm", "cm"});
@@ -169,7 +167,8 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   timeUnit_->setObjectName(QStringLiteral("recordingTimeUnit"));
   timeUnit_->addItems({"s", "ms"});
   auto* unitsForm = new QFormLayout;
-  unitsForm->setContentsMargins(0, 6, 0, 0);
+  unitsForm->setContentsMargins(0, 10, 0, 0);
+  unitsForm->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
   auto* unitsNote = new QLabel(tr("Units of columns whose header names none (as in \"x [mm]\"):"));
   unitsNote->setWordWrap(true);
   unitsForm->addRow(unitsNote);
@@ -178,9 +177,14 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   unitsForm->addRow(tr("Time:"), timeUnit_);
   unitsBox_ = new QWidget;
   unitsBox_->setLayout(unitsForm);
+  // One page shows at a time; hidden ones take no room (a stacked widget would keep the raw
+  // grid's height for the short processed page).
   auto* mappingBox = new QVBoxLayout;
-  mappingBox->addWidget(mapping_);
+  mappingBox->addWidget(raw_);
+  mappingBox->addWidget(processed_);
+  mappingBox->addWidget(thesis);
   mappingBox->addWidget(unitsBox_);
+  mappingBox->addStretch(1);
 
   auto* left = new QWidget;
   auto* leftLayout = new QVBoxLayout(left);
@@ -220,12 +224,21 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   auto* right = new QSplitter(Qt::Vertical);
   right->addWidget(tablePane);
   right->addWidget(plotPane);
-  right->setStretchFactor(0, 2);
-  right->setStretchFactor(1, 3);
+  right->setStretchFactor(0, 1);
+  right->setStretchFactor(1, 1);
   right->setChildrenCollapsible(false);
 
   auto* split = new QSplitter(Qt::Horizontal);
-  split->addWidget(left);
+  // In a scroll area: a short screen scrolls the settings rather than squeezing them, and the
+  // wrapping labels' height-for-width stops here instead of growing the window on show.
+  auto* leftScroll = new QScrollArea;
+  leftScroll->setWidget(left);
+  leftScroll->setWidgetResizable(true);
+  leftScroll->setFrameShape(QFrame::NoFrame);
+  leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  leftScroll->setMinimumWidth(left->minimumSizeHint().width() +
+                              leftScroll->verticalScrollBar()->sizeHint().width());
+  split->addWidget(leftScroll);
   split->addWidget(right);
   split->setStretchFactor(0, 0);
   split->setStretchFactor(1, 1);
@@ -238,6 +251,10 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
   ok_ = buttons->button(QDialogButtonBox::Ok);
   ok_->setText(tr("Import"));
+  // Two lines for core's message (a missing column lists the header's names) beside the
+  // buttons; in a row of its own a wrapping label would make the window grow to its height.
+  message_->setMinimumHeight(2 * message_->fontMetrics().lineSpacing() + 4);
+  message_->setAlignment(Qt::AlignLeft | Qt::AlignVCenter);
   auto* bottom = new QHBoxLayout;
   bottom->addWidget(message_, 1);
   bottom->addWidget(buttons, 0, Qt::AlignBottom);
@@ -455,8 +472,9 @@ RecordingFileKind RecordingImportDialog::detectedKind() const {
 
 void RecordingImportDialog::refreshMappingPage() {
   const RecordingFileKind k = effectiveKind();
-  mapping_->setCurrentIndex(k == RecordingFileKind::Raw ? 0
-                            : k == RecordingFileKind::Processed ? 1 : 2);
+  raw_->setVisible(k == RecordingFileKind::Raw);
+  processed_->setVisible(k == RecordingFileKind::Processed);
+  thesisNote_->setVisible(k == RecordingFileKind::ThesisOutput);
   profileRow_->setVisible(k == RecordingFileKind::Raw);
   unitsBox_->setVisible(k != RecordingFileKind::Raw);
   kind_->setItemText(0, tr("detect: %1").arg(kindText(detectedKind())));

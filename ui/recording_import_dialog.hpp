@@ -22,7 +22,6 @@ class QComboBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
-class QStackedWidget;
 class QTableWidget;
 class QTimer;
 
@@ -93,7 +92,7 @@ class RecordingImportDialog : public QDialog {
   QLabel* profileState_ = nullptr;
   QPushButton* saveProfile_ = nullptr;
   QWidget* profileRow_ = nullptr;
-  QStackedWidget* mapping_ = nullptr;
+  QLabel* thesisNote_ = nullptr;
   RawMappingEditor* raw_ = nullptr;
   ProcessedMappingEditor* processed_ = nullptr;
   QWidget* unitsBox_ = nullptr;

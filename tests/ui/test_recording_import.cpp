@@ -133,7 +133,7 @@ class TestRecordingImport : public QObject {
     for (int p = 0; p < 3; ++p) {
       QCOMPARE(plot->pointCount(p), 1001);
       const int n = test::countColour(before, areas[p], curve, 40);
-      QVERIFY2(n > 300, qPrintable(QStringLiteral("panel %1: %2 curve pixels").arg(p).arg(n)));
+      QVERIFY2(n > 150, qPrintable(QStringLiteral("panel %1: %2 curve pixels").arg(p).arg(n)));
     }
     // The front lateral sensor read from the left longitudinal one's column: x and yaw change.
     const double x500 = d->previewRecording()->channel(Channel::X)[500];
@@ -147,7 +147,7 @@ class TestRecordingImport : public QObject {
     for (int p = 0; p < 2; ++p) {
       const int changed = test::countDifferent(before, after, areas[p]);
       QVERIFY2(changed > 500, qPrintable(QStringLiteral("panel %1: %2 px changed").arg(p).arg(changed)));
-      QVERIFY(test::countColour(after, areas[p], curve, 40) > 300);
+      QVERIFY(test::countColour(after, areas[p], curve, 40) > 150);
     }
   }
 
@@ -190,7 +190,8 @@ class TestRecordingImport : public QObject {
                  "synthetic-vt1989-14.18fps.csv:7: no column 'long_right_mV' for sensor "
                  "longitudinal_right (the header has 'time_s', 'lat_front_V'"),
              qPrintable(d->validationMessage()));
-    QVERIFY(m->sensorColumn(Sensor::LongitudinalRight)->currentText().contains("not in this file"));
+    QVERIFY(m->sensorColumn(Sensor::LongitudinalRight)->currentText().contains("(missing)"));
+    QTest::qWait(80);  // the plot's queued replot
     d->grab().save(test::artifactsDir() + "/recording-import-invalid.png");
     // A sample rate instead of the time column: none given is core's message too.
     QComboBox* time = m->timeColumn();
@@ -365,7 +366,10 @@ class TestRecordingImport : public QObject {
   void screenshotAt1280x800() {
     auto d = openDialog(example(kRaw));
     QVERIFY(d);
-    QVERIFY(d->width() <= 1280 && d->height() <= 800);
+    QVERIFY2(d->width() <= 1280 && d->height() <= 800,
+             qPrintable(QStringLiteral("%1 x %2, minimum %3 x %4")
+                            .arg(d->width()).arg(d->height())
+                            .arg(d->minimumSizeHint().width()).arg(d->minimumSizeHint().height())));
     QTest::qWait(80);
     d->grab().save(test::artifactsDir() + "/recording-import-preview.png");
     // Every mapping field is visible without scrolling: the sensor grid fits its column.
