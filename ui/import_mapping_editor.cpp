@@ -18,10 +18,25 @@ constexpr int kNumberWidth = 86;
 
 QString sensorTitle(Sensor s) {
   switch (s) {
-    case Sensor::LateralFront: return QObject::tr("Lateral, front (y_f, s = +b/2)");
-    case Sensor::LateralRear: return QObject::tr("Lateral, rear (y_r, s = −b/2)");
-    case Sensor::LongitudinalLeft: return QObject::tr("Longitudinal, left (u_L, x = +d)");
-    case Sensor::LongitudinalRight: return QObject::tr("Longitudinal, right (u_R, x = −d)");
+    case Sensor::LateralFront: return QObject::tr("Lateral front y_f");
+    case Sensor::LateralRear: return QObject::tr("Lateral rear y_r");
+    case Sensor::LongitudinalLeft: return QObject::tr("Longitudinal left u_L");
+    case Sensor::LongitudinalRight: return QObject::tr("Longitudinal right u_R");
+  }
+  return {};
+}
+
+// Where each sensor sits (recording_kinematics.hpp), for the row's tooltip.
+QString sensorPlace(Sensor s) {
+  switch (s) {
+    case Sensor::LateralFront:
+      return QObject::tr("Lateral displacement of the sideframe point at s = +b/2 (leading side)");
+    case Sensor::LateralRear:
+      return QObject::tr("Lateral displacement of the sideframe point at s = −b/2");
+    case Sensor::LongitudinalLeft:
+      return QObject::tr("Longitudinal displacement of the left sideframe (x = +d)");
+    case Sensor::LongitudinalRight:
+      return QObject::tr("Longitudinal displacement of the right sideframe (x = −d)");
   }
   return {};
 }
@@ -133,7 +148,7 @@ RawMappingEditor::RawMappingEditor(QWidget* parent) : QWidget(parent) {
     const QString key = QString::fromUtf8(sensorKey(s).data());
     r.column = new QComboBox;
     r.column->setObjectName(key + QStringLiteral("_column"));
-    r.column->setMinimumContentsLength(10);
+    r.column->setMinimumContentsLength(14);
     r.column->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     r.gain = numberEdit(key + QStringLiteral("_gain"),
                         tr("Length units per reading unit: displacement = sign × gain × "
@@ -146,7 +161,10 @@ RawMappingEditor::RawMappingEditor(QWidget* parent) : QWidget(parent) {
     r.sign->addItem(QStringLiteral("+1"), 1.0);
     r.sign->addItem(QStringLiteral("−1"), -1.0);
     r.sign->setToolTip(tr("−1 for a transducer mounted the other way round"));
-    grid->addWidget(new QLabel(sensorTitle(s)), row, 0);
+    auto* title = new QLabel(sensorTitle(s));
+    title->setToolTip(sensorPlace(s));
+    r.column->setToolTip(sensorPlace(s));
+    grid->addWidget(title, row, 0);
     grid->addWidget(r.column, row, 1);
     grid->addWidget(r.gain, row, 2);
     grid->addWidget(r.offset, row, 3);

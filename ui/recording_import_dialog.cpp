@@ -224,8 +224,8 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   auto* right = new QSplitter(Qt::Vertical);
   right->addWidget(tablePane);
   right->addWidget(plotPane);
-  right->setStretchFactor(0, 1);
-  right->setStretchFactor(1, 1);
+  right->setStretchFactor(0, 2);
+  right->setStretchFactor(1, 3);
   right->setChildrenCollapsible(false);
 
   auto* split = new QSplitter(Qt::Horizontal);
@@ -270,6 +270,7 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   if (const QScreen* s = screen()) size = size.boundedTo(s->availableSize() - QSize(40, 60));
   resize(size);
   split->setSizes({480, size.width() - 480});
+  right->setSizes({250, 400});  // more of the height for the plot than the table
 
   previewTimer_ = new QTimer(this);
   previewTimer_->setSingleShot(true);
