@@ -202,7 +202,10 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionMode(QAbstractItemView::ContiguousSelection);
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  // Columns as wide as their names and numbers, the last one taking what is left; a narrow
+  // dialog scrolls the table rather than cutting the names.
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
   table_->setAlternatingRowColors(true);
   timeInfo_ = new QLabel;
   timeInfo_->setObjectName(QStringLiteral("recordingTimeInfo"));
@@ -417,8 +420,6 @@ void RecordingImportDialog::refreshTable() {
   }
   table_->setVerticalHeaderLabels(lines);
   table_->verticalHeader()->setToolTip(tr("Line numbers in the file"));
-  table_->horizontalHeader()->setSectionResizeMode(
-      l.columns > 6 ? QHeaderView::ResizeToContents : QHeaderView::Stretch);
 
   QString info;
   if (!ok) {

@@ -350,9 +350,18 @@ class TestRecordingImport : public QObject {
         out.write(line, len);
       }
     }
+    QElapsedTimer clock;
+    clock.start();
     auto d = openDialog(big);
+    const qint64 openMs = clock.elapsed();
     QVERIFY(d);
     QCOMPARE(d->effectiveKind(), ui::RecordingFileKind::Processed);
+    clock.restart();
+    d->refreshNow();
+    // Figures, not asserts: what the GUI thread spends on a 20 000-line preview.
+    qInfo("dialog on a %.1f MB file: open %lld ms, one preview recomputation %lld ms",
+          static_cast<double>(QFileInfo(big).size()) / 1e6, openMs,
+          static_cast<long long>(clock.elapsed()));
     QVERIFY(d->importEnabled());
     // The header and kPreviewLines - 1 rows; the table its first 200.
     QCOMPARE(d->previewRecording()->size(), std::size_t(ui::kPreviewLines - 1));
