@@ -24,6 +24,7 @@
 #include <filesystem>
 
 #include "app_settings.hpp"
+#include "background_jobs.hpp"
 #include "import_mapping_editor.hpp"
 #include "import_profiles.hpp"
 #include "plot/recording_preview_plot.hpp"
@@ -275,6 +276,7 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   split->setSizes({480, size.width() - 480});
   right->setSizes({250, 400});  // more of the height for the plot than the table
 
+  jobs_ = new BackgroundJobs(this);
   previewTimer_ = new QTimer(this);
   previewTimer_->setSingleShot(true);
   previewTimer_->setInterval(kPreviewDelayMs);
@@ -335,8 +337,10 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
 }
 
 RecordingImportDialog::~RecordingImportDialog() {
-  // Children outlive this part of the object while they are destroyed: none may call back.
+  // Children outlive this part of the object while they are destroyed: none may call back, and
+  // a preview still computing is waited for here.
   previewTimer_->stop();
+  delete jobs_;
   for (QObject* o : std::initializer_list<QObject*>{path_, kind_, delimiter_, header_, skipBad_,
                                                     profileCombo_, raw_, processed_, lengthUnit_,
                                                     angleUnit_, timeUnit_, previewTimer_})
@@ -617,11 +621,12 @@ void RecordingImportDialog::schedulePreview() { previewTimer_->start(); }
 
 void RecordingImportDialog::refreshNow() {
   previewTimer_->stop();
-  refreshPreview();
+  startPreview(true);
 }
 
-void RecordingImportDialog::refreshPreview() {
-  previewTimer_->stop();
+void RecordingImportDialog::refreshPreview() { startPreview(false); }
+
+QString RecordingImportDialog::mappingProblem() const {
   QString error = source_.error;
   const RecordingFileKind kind = effectiveKind();
   if (error.isEmpty() && kind == RecordingFileKind::Raw) {
@@ -631,14 +636,39 @@ void RecordingImportDialog::refreshPreview() {
   } else if (error.isEmpty() && kind == RecordingFileKind::Processed) {
     processed_->sampleRate(&error);
   }
-  previewRec_.reset();
-  if (error.isEmpty()) {
-    PreviewRecording pr = ui::previewRecording(source_, request());
-    error = pr.error;
-    previewRec_ = std::move(pr.recording);
-    if (error.isEmpty() && (!previewRec_ || previewRec_->size() == 0))
-      error = tr("%1: no data rows in the preview").arg(QFileInfo(source_.path).fileName());
+  return error;
+}
+
+void RecordingImportDialog::startPreview(bool now) {
+  previewTimer_->stop();
+  const int generation = ++previewGeneration_;
+  const QString problem = mappingProblem();
+  if (!problem.isEmpty()) {
+    PreviewRecording none;
+    none.error = problem;
+    showPreview(std::move(none));
+    return;
   }
+  const RecordingImportRequest req = request();
+  if (now) {
+    showPreview(ui::previewRecording(source_, req));
+    return;
+  }
+  // Off the GUI thread: 20 000 lines take a few ms optimised but ~0.1 s in a debug build, and
+  // typing must not wait for them. Only the latest edit's result is shown.
+  jobs_->run<PreviewRecording>(
+      [source = source_, req] { return ui::previewRecording(source, req); },
+      [this, generation](PreviewRecording pr) {
+        if (generation == previewGeneration_) showPreview(std::move(pr));
+      });
+}
+
+void RecordingImportDialog::showPreview(PreviewRecording pr) {
+  const RecordingFileKind kind = effectiveKind();
+  QString error = pr.error;
+  previewRec_ = std::move(pr.recording);
+  if (error.isEmpty() && (!previewRec_ || previewRec_->size() == 0))
+    error = tr("%1: no data rows in the preview").arg(QFileInfo(source_.path).fileName());
   error_ = error;
   if (!error.isEmpty()) {
     plot_->clear(tr("Nothing to show: see the message below"));

@@ -27,6 +27,7 @@ class QTimer;
 
 namespace rrw::ui {
 
+class BackgroundJobs;
 class ProcessedMappingEditor;
 class RawMappingEditor;
 class RecordingPreviewPlot;
@@ -78,6 +79,9 @@ class RecordingImportDialog : public QDialog {
   RecordingFileKind detectedKind() const;
   void schedulePreview();
   void refreshPreview();
+  QString mappingProblem() const;   // a field or profile core refuses, before any reading
+  void startPreview(bool now);      // now: on this thread; else on a worker
+  void showPreview(PreviewRecording pr);
   void rebuildProfileList(const QString& select);
   void onProfileChosen();
   void updateProfileState();
@@ -106,6 +110,8 @@ class RecordingImportDialog : public QDialog {
   QLabel* message_ = nullptr;
   QPushButton* ok_ = nullptr;
   QTimer* previewTimer_ = nullptr;
+  BackgroundJobs* jobs_ = nullptr;
+  int previewGeneration_ = 0;  // the latest preview asked for; older results are dropped
 
   PreviewSource source_;
   PreviewTable tableData_;

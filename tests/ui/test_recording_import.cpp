@@ -139,9 +139,11 @@ class TestRecordingImport : public QObject {
     const double x500 = d->previewRecording()->channel(Channel::X)[500];
     QComboBox* front = d->rawEditor()->sensorColumn(Sensor::LateralFront);
     front->setCurrentIndex(front->findData(QStringLiteral("long_left_V")));
-    d->refreshNow();
+    // The edit's preview is computed on a worker and arrives shortly.
+    QTRY_VERIFY_WITH_TIMEOUT(d->previewRecording() &&
+                                 d->previewRecording()->channel(Channel::X)[500] != x500,
+                             5000);
     QVERIFY(d->importEnabled());
-    QVERIFY(d->previewRecording()->channel(Channel::X)[500] != x500);
     const QImage after = grabPlot(plot);
     after.save(test::artifactsDir() + "/recording-import-remapped.png");
     for (int p = 0; p < 2; ++p) {
