@@ -340,6 +340,29 @@ class TestRecordingImport : public QObject {
     QVERIFY(out.recording->channel(Channel::X) == r.channel(Channel::X));
   }
 
+  void thesisOutputFilesPreviewTheirOneCoordinate() {
+    QDir(dir_.path()).mkpath("run1");
+    const QString lat = dir_.filePath("run1/LAT");
+    {
+      QFile f(lat);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      // FORMAT(4X,F10.7,4X,F15.7), as LINMOD writes it.
+      f.write("     0.0000000        -0.0110000\n     0.0100000        -0.0109000\n"
+              "     0.0200000        -0.0105000\n");
+    }
+    auto d = openDialog(lat);
+    QVERIFY(d);
+    QCOMPARE(d->effectiveKind(), ui::RecordingFileKind::ThesisOutput);
+    QVERIFY(d->importEnabled());
+    QCOMPARE(d->previewTable()->horizontalHeaderItem(1)->text(), QStringLiteral("column 2"));
+    QVERIFY(d->delimiterCombo()->itemText(0).contains("whitespace"));
+    const Recording& r = *d->previewRecording();
+    QCOMPARE(r.size(), std::size_t{3});
+    QCOMPARE(r.channel(Channel::X)[1], -0.0109 * 0.3048);
+    QCOMPARE(d->previewPlot()->pointCount(0), 3);
+    QCOMPARE(d->previewPlot()->pointCount(1), 0);  // no yaw in a LAT file
+  }
+
   void aLargeFileIsPreviewedFromItsFirstLinesOnly() {
     const QString big = dir_.filePath("big.csv");
     {
