@@ -117,10 +117,10 @@ class RecordingImportDialog : public QDialog {
   PreviewTable tableData_;
   std::optional<Recording> previewRec_;
   QString fallbackProfile_;
-  QString error_;
-  QString profileError_;  // core's message about the profile file last chosen  // what keeps Import disabled (core's message), or empty
-  QString appliedPath_;                    // the profile file the mapping came from
-  std::optional<ImportProfile> applied_;   // and what it held
+  QString error_;         // what keeps Import disabled (core's message), or empty
+  QString profileError_;  // core's message about the profile file last chosen
+  QString appliedPath_;                   // the profile file the mapping came from
+  std::optional<ImportProfile> applied_;  // and what it held
   bool loadingPath_ = false;
 };
 
