@@ -74,8 +74,10 @@ QVariant refData(const ColumnRef& c) {
 }
 ColumnRef refOf(const QVariant& v) {
   ColumnRef c;
-  if (v.typeId() == QMetaType::Int) c.index = v.toInt();
-  else c.name = v.toString().toStdString();
+  if (v.typeId() == QMetaType::Int)
+    c.index = v.toInt();
+  else
+    c.name = v.toString().toStdString();
   return c;
 }
 
@@ -86,8 +88,8 @@ QString columnLabel(const FileColumns& f, int i) {  // 0-based
 
 // Fills `combo` with the file's columns (after `extra` leading items) and selects `want`; a
 // choice the file lacks is added, marked, so it stays visible and core can name it.
-void fillColumns(QComboBox* combo, const FileColumns& f, const QList<QPair<QString, QVariant>>& extra,
-                 const QVariant& want) {
+void fillColumns(QComboBox* combo, const FileColumns& f,
+                 const QList<QPair<QString, QVariant>>& extra, const QVariant& want) {
   const QSignalBlocker block(combo);
   combo->clear();
   for (const auto& [text, data] : extra) combo->addItem(text, data);
@@ -99,7 +101,8 @@ void fillColumns(QComboBox* combo, const FileColumns& f, const QList<QPair<QStri
       combo->addItem(QObject::tr("column %1").arg(i + 1), i + 1);
   }
   int at = combo->findData(want);
-  if (at < 0 && want.isValid() && !(want.typeId() == QMetaType::QString && want.toString().isEmpty())) {
+  if (at < 0 && want.isValid() &&
+      !(want.typeId() == QMetaType::QString && want.toString().isEmpty())) {
     const QString text = want.typeId() == QMetaType::Int
                              ? QObject::tr("column %1 (missing)").arg(want.toInt())
                              : QObject::tr("%1 (missing)").arg(want.toString());
@@ -281,8 +284,10 @@ void RawMappingEditor::setProfile(const ImportProfile& p) {
     lengthUnit_->setCurrentIndex(u);
     spacing_->setText(p.lateral_sensor_spacing > 0 ? exact(p.lateral_sensor_spacing) : QString());
     separation_->setText(p.sideframe_separation > 0 ? exact(p.sideframe_separation) : QString());
-    timeUnit_->setCurrentIndex(std::max(0, timeUnit_->findText(QString::fromStdString(p.time_unit))));
-    sampleRate_->setText(p.has_time_column || !(p.sample_rate > 0) ? QString() : exact(p.sample_rate));
+    timeUnit_->setCurrentIndex(
+        std::max(0, timeUnit_->findText(QString::fromStdString(p.time_unit))));
+    sampleRate_->setText(p.has_time_column || !(p.sample_rate > 0) ? QString()
+                                                                   : exact(p.sample_rate));
     for (Sensor s : kSensors) {
       Row& r = rows_[static_cast<std::size_t>(s)];
       const SensorCalibration& c = p.sensor(s);
@@ -351,7 +356,8 @@ ImportProfile RawMappingEditor::profile(QString* error) const {
   for (Sensor s : kSensors) {
     const Row& r = rows_[static_cast<std::size_t>(s)];
     SensorCalibration& c = p.sensor(s);
-    const QString where = QStringLiteral("sensors.%1: ").arg(QString::fromUtf8(sensorKey(s).data()));
+    const QString where =
+        QStringLiteral("sensors.%1: ").arg(QString::fromUtf8(sensorKey(s).data()));
     c.column = refOf(r.column->currentData());
     readNumber(r.gain, where + QStringLiteral("gain"), c.gain, error);
     readNumber(r.offset, where + QStringLiteral("offset"), c.offset, error);
@@ -367,11 +373,12 @@ ProcessedMappingEditor::ProcessedMappingEditor(QWidget* parent) : QWidget(parent
   grid->setContentsMargins(0, 0, 0, 0);
   grid->setVerticalSpacing(5);
   static const std::array<const char*, 4> kRoles{"t", "x", "yaw", "warp"};
-  const std::array<QString, 4> titles{tr("Time t:"), tr("Lateral x (x_T):"),
-                                      tr("Truck yaw (θ_T):"), tr("Warp (θ_w):")};
+  const std::array<QString, 4> titles{tr("Time t:"), tr("Lateral x (x_T):"), tr("Truck yaw (θ_T):"),
+                                      tr("Warp (θ_w):")};
   for (int role = 0; role < 4; ++role) {
     auto* c = new QComboBox;
-    c->setObjectName(QStringLiteral("processed_%1").arg(QLatin1String(kRoles[static_cast<std::size_t>(role)])));
+    c->setObjectName(
+        QStringLiteral("processed_%1").arg(QLatin1String(kRoles[static_cast<std::size_t>(role)])));
     c->setMinimumContentsLength(12);
     c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     combos_[static_cast<std::size_t>(role)] = c;

@@ -13,8 +13,10 @@ const QString kSuffix = QStringLiteral(".profile.json");
 
 QString stemOf(const QFileInfo& f) {
   QString name = f.fileName();
-  if (name.endsWith(kSuffix)) name.chop(kSuffix.size());
-  else name = f.completeBaseName();
+  if (name.endsWith(kSuffix))
+    name.chop(kSuffix.size());
+  else
+    name = f.completeBaseName();
   return name;
 }
 }  // namespace
@@ -31,8 +33,8 @@ QList<ProfileEntry> availableProfiles() {
     out.push_back({stemOf(f), f.absoluteFilePath(), false});
   try {
     const QDir bundled(QString::fromStdString((resourceDir() / "recordings").string()));
-    for (const QFileInfo& f : bundled.entryInfoList({QStringLiteral("*") + kSuffix}, QDir::Files,
-                                                    QDir::Name))
+    for (const QFileInfo& f :
+         bundled.entryInfoList({QStringLiteral("*") + kSuffix}, QDir::Files, QDir::Name))
       out.push_back({QObject::tr("%1 (bundled)").arg(stemOf(f)), f.absoluteFilePath(), true});
   } catch (const InputError&) {
     // No resource directory: only the user's profiles.

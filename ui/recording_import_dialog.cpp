@@ -56,8 +56,10 @@ QString delimiterText(Delimiter d) {
 
 QString profileStem(const QString& path) {
   QString name = QFileInfo(path).fileName();
-  if (name.endsWith(QLatin1String(".profile.json"))) name.chop(13);
-  else if (name.endsWith(QLatin1String(".json"))) name.chop(5);
+  if (name.endsWith(QLatin1String(".profile.json")))
+    name.chop(13);
+  else if (name.endsWith(QLatin1String(".json")))
+    name.chop(5);
   return name;
 }
 
@@ -116,7 +118,8 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   header_ = new QComboBox;
   header_->setObjectName(QStringLiteral("recordingHeader"));
   header_->addItem(tr("auto"), static_cast<int>(HeaderMode::Auto));
-  header_->addItem(tr("yes: the first row names the columns"), static_cast<int>(HeaderMode::Present));
+  header_->addItem(tr("yes: the first row names the columns"),
+                   static_cast<int>(HeaderMode::Present));
   header_->addItem(tr("no: every row is numbers"), static_cast<int>(HeaderMode::Absent));
   skipBad_ = new QCheckBox(tr("Skip bad lines (they are counted and listed)"));
   auto* textForm = new QFormLayout;
@@ -152,9 +155,10 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   // ---- mapping
   raw_ = new RawMappingEditor;
   processed_ = new ProcessedMappingEditor;
-  auto* thesis = new QLabel(tr("The thesis programs' LAT, YAW and WARP files have two columns, "
-                               "time and value (FORMAT(4X,F10.7,4X,F15.7)); the file's name says "
-                               "which coordinate it holds."));
+  auto* thesis =
+      new QLabel(tr("The thesis programs' LAT, YAW and WARP files have two columns, "
+                    "time and value (FORMAT(4X,F10.7,4X,F15.7)); the file's name says "
+                    "which coordinate it holds."));
   thesis->setWordWrap(true);
   thesis->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   thesisNote_ = thesis;
@@ -302,8 +306,8 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
             ? profileStem(appliedPath_)
             : (appliedPath_.isEmpty() ? QFileInfo(path_->text()).completeBaseName()
                                       : profileStem(appliedPath_)));
-    const QString p = QFileDialog::getSaveFileName(
-        this, tr("Save import profile"), start, tr("Import profiles (*.profile.json *.json)"));
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save import profile"), start,
+                                                   tr("Import profiles (*.profile.json *.json)"));
     if (p.isEmpty()) return;
     const QString error = saveProfileTo(p);
     if (!error.isEmpty()) QMessageBox::warning(this, tr("Save import profile"), error);
@@ -332,8 +336,10 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
     connect(c, &QComboBox::currentIndexChanged, this, &RecordingImportDialog::schedulePreview);
 
   rebuildProfileList({});
-  if (!path.isEmpty()) setPath(path);
-  else refreshNow();
+  if (!path.isEmpty())
+    setPath(path);
+  else
+    refreshNow();
 }
 
 RecordingImportDialog::~RecordingImportDialog() {
@@ -375,7 +381,8 @@ void RecordingImportDialog::setPath(const QString& path) {
   }
   QString info;
   if (source_.error.isEmpty()) {
-    info = tr("%1 · %2 MB").arg(QFileInfo(path).fileName())
+    info = tr("%1 · %2 MB")
+               .arg(QFileInfo(path).fileName())
                .arg(static_cast<double>(source_.fileBytes) / 1e6, 0, 'f', 2);
     info += source_.truncated
                 ? tr(" · previewing its first %L1 lines (%2% of the file); the import reads all "
@@ -401,11 +408,11 @@ void RecordingImportDialog::refreshTable() {
   const bool ok = tableData_.error.isEmpty();
   {
     const QSignalBlocker b1(delimiter_), b2(header_);
-    delimiter_->setItemText(0, ok ? tr("auto (found: %1)").arg(delimiterText(l.delimiter))
-                                  : tr("auto"));
-    header_->setItemText(0, !ok ? tr("auto")
-                                : l.has_header ? tr("auto (found: yes, line %1)").arg(l.header_line)
-                                               : tr("auto (found: none)"));
+    delimiter_->setItemText(
+        0, ok ? tr("auto (found: %1)").arg(delimiterText(l.delimiter)) : tr("auto"));
+    header_->setItemText(0, !ok            ? tr("auto")
+                            : l.has_header ? tr("auto (found: yes, line %1)").arg(l.header_line)
+                                           : tr("auto (found: none)"));
   }
   table_->clear();
   table_->setColumnCount(l.columns);
@@ -427,7 +434,8 @@ void RecordingImportDialog::refreshTable() {
 
   QString info;
   if (!ok) {
-    info = QStringLiteral("<span style='color:#991b1b'>%1</span>").arg(tableData_.error.toHtmlEscaped());
+    info = QStringLiteral("<span style='color:#991b1b'>%1</span>")
+               .arg(tableData_.error.toHtmlEscaped());
   } else {
     info = tr("%1-delimited · %2 · %3 columns")
                .arg(delimiterText(l.delimiter))
@@ -443,8 +451,8 @@ void RecordingImportDialog::refreshTable() {
   layoutInfo_->setText(info);
   QStringList comments;
   for (const std::string& c : l.comments) comments << QString::fromStdString(c).toHtmlEscaped();
-  layoutInfo_->setToolTip(comments.isEmpty() ? QString()
-                                             : QStringLiteral("<pre>%1</pre>").arg(comments.join('\n')));
+  layoutInfo_->setToolTip(
+      comments.isEmpty() ? QString() : QStringLiteral("<pre>%1</pre>").arg(comments.join('\n')));
 
   const FileColumns columns = FileColumns::of(tableData_);
   raw_->setColumns(columns);
@@ -566,11 +574,12 @@ ImportProfile RecordingImportDialog::editedProfile() const {
 
 void RecordingImportDialog::updateProfileState() {
   if (!profileError_.isEmpty()) {
-    profileState_->setText(QStringLiteral("<span style='color:#991b1b'>%1</span>")
-                               .arg(profileError_.toHtmlEscaped()));
+    profileState_->setText(
+        QStringLiteral("<span style='color:#991b1b'>%1</span>").arg(profileError_.toHtmlEscaped()));
   } else if (!applied_) {
-    profileState_->setText(tr("No profile: map the columns below, then <i>Save profile...</i> "
-                              "to reuse the mapping."));
+    profileState_->setText(
+        tr("No profile: map the columns below, then <i>Save profile...</i> "
+           "to reuse the mapping."));
   } else if (editedProfile() == *applied_) {
     profileState_->setText(tr("As saved in %1.").arg(QFileInfo(appliedPath_).fileName()));
   } else {
@@ -672,33 +681,34 @@ void RecordingImportDialog::showPreview(PreviewRecording pr) {
   error_ = error;
   if (!error.isEmpty()) {
     plot_->clear(tr("Nothing to show: see the message below"));
-    message_->setText(QStringLiteral("<span style='color:#991b1b'>%1</span>").arg(error.toHtmlEscaped()));
+    message_->setText(
+        QStringLiteral("<span style='color:#991b1b'>%1</span>").arg(error.toHtmlEscaped()));
     timeInfo_->clear();
     ok_->setEnabled(false);
     return;
   }
   const Recording& r = *previewRec_;
   const double span = r.t.back() - r.t.front();
-  const QString note = source_.truncated ? tr("first %L1 rows").arg(r.size())
-                                         : tr("all %L1 rows").arg(r.size());
+  const QString note =
+      source_.truncated ? tr("first %L1 rows").arg(r.size()) : tr("all %L1 rows").arg(r.size());
   plot_->setRecording(r, note);
   QString time;
   const RecordingImportRequest req = request();
   if (kind == RecordingFileKind::Raw) {
     const ImportProfile& p = *req.profile;
-    time = p.has_time_column
-               ? tr("Time from column %1 in %2")
-                     .arg(QString::fromStdString(describe(p.time_column)),
-                          QString::fromStdString(p.time_unit))
-               : tr("No time column: %1 Hz as given").arg(p.sample_rate);
+    time = p.has_time_column ? tr("Time from column %1 in %2")
+                                   .arg(QString::fromStdString(describe(p.time_column)),
+                                        QString::fromStdString(p.time_unit))
+                             : tr("No time column: %1 Hz as given").arg(p.sample_rate);
   } else if (kind == RecordingFileKind::Processed && req.processedColumns[0].index > 0) {
     const int c = req.processedColumns[0].index - 1;
-    const std::string unit = c < static_cast<int>(tableData_.layout.column_names.size())
-                                 ? headerUnit(tableData_.layout.column_names[static_cast<std::size_t>(c)])
-                                 : std::string();
+    const std::string unit =
+        c < static_cast<int>(tableData_.layout.column_names.size())
+            ? headerUnit(tableData_.layout.column_names[static_cast<std::size_t>(c)])
+            : std::string();
     time = tr("Time from %1 in %2")
-               .arg(tableData_.columnName(c),
-                    unit.empty() ? req.timeUnit + tr(" (chosen below)") : QString::fromStdString(unit));
+               .arg(tableData_.columnName(c), unit.empty() ? req.timeUnit + tr(" (chosen below)")
+                                                           : QString::fromStdString(unit));
   } else if (kind == RecordingFileKind::Processed) {
     time = tr("No time column: %1 Hz as given").arg(req.sampleRate);
   } else {
@@ -721,9 +731,7 @@ void RecordingImportDialog::showPreview(PreviewRecording pr) {
   ok_->setEnabled(true);
 }
 
-QString RecordingImportDialog::validationMessage() const {
-  return error_;
-}
+QString RecordingImportDialog::validationMessage() const { return error_; }
 
 bool RecordingImportDialog::importEnabled() const { return ok_->isEnabled(); }
 

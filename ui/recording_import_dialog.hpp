@@ -79,8 +79,8 @@ class RecordingImportDialog : public QDialog {
   RecordingFileKind detectedKind() const;
   void schedulePreview();
   void refreshPreview();
-  QString mappingProblem() const;   // a field or profile core refuses, before any reading
-  void startPreview(bool now);      // now: on this thread; else on a worker
+  QString mappingProblem() const;  // a field or profile core refuses, before any reading
+  void startPreview(bool now);     // now: on this thread; else on a worker
   void showPreview(PreviewRecording pr);
   void rebuildProfileList(const QString& select);
   void onProfileChosen();
@@ -117,11 +117,10 @@ class RecordingImportDialog : public QDialog {
   PreviewTable tableData_;
   std::optional<Recording> previewRec_;
   QString fallbackProfile_;
-  QString error_;         // what keeps Import disabled (core's message), or empty
-  QString profileError_;  // core's message about the profile file last chosen
+  QString error_;                         // what keeps Import disabled (core's message), or empty
+  QString profileError_;                  // core's message about the profile file last chosen
   QString appliedPath_;                   // the profile file the mapping came from
   std::optional<ImportProfile> applied_;  // and what it held
-  bool loadingPath_ = false;
 };
 
 }  // namespace rrw::ui

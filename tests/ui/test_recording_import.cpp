@@ -140,15 +140,15 @@ class TestRecordingImport : public QObject {
     QComboBox* front = d->rawEditor()->sensorColumn(Sensor::LateralFront);
     front->setCurrentIndex(front->findData(QStringLiteral("long_left_V")));
     // The edit's preview is computed on a worker and arrives shortly.
-    QTRY_VERIFY_WITH_TIMEOUT(d->previewRecording() &&
-                                 d->previewRecording()->channel(Channel::X)[500] != x500,
-                             5000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        d->previewRecording() && d->previewRecording()->channel(Channel::X)[500] != x500, 5000);
     QVERIFY(d->importEnabled());
     const QImage after = grabPlot(plot);
     after.save(test::artifactsDir() + "/recording-import-remapped.png");
     for (int p = 0; p < 2; ++p) {
       const int changed = test::countDifferent(before, after, areas[p]);
-      QVERIFY2(changed > 500, qPrintable(QStringLiteral("panel %1: %2 px changed").arg(p).arg(changed)));
+      QVERIFY2(changed > 500,
+               qPrintable(QStringLiteral("panel %1: %2 px changed").arg(p).arg(changed)));
       QVERIFY(test::countColour(after, areas[p], curve, 40) > 150);
     }
   }
@@ -198,10 +198,12 @@ class TestRecordingImport : public QObject {
     // A sample rate instead of the time column: none given is core's message too.
     QComboBox* time = m->timeColumn();
     time->setCurrentIndex(0);
-    m->sensorColumn(Sensor::LongitudinalRight)->setCurrentIndex(
-        m->sensorColumn(Sensor::LongitudinalRight)->findData(QStringLiteral("long_right_V")));
+    m->sensorColumn(Sensor::LongitudinalRight)
+        ->setCurrentIndex(
+            m->sensorColumn(Sensor::LongitudinalRight)->findData(QStringLiteral("long_right_V")));
     d->refreshNow();
-    QVERIFY2(d->validationMessage().contains("time: sample_rate_hz"), qPrintable(d->validationMessage()));
+    QVERIFY2(d->validationMessage().contains("time: sample_rate_hz"),
+             qPrintable(d->validationMessage()));
     setText(m->sampleRate(), "200");
     d->refreshNow();
     QVERIFY2(d->importEnabled(), qPrintable(d->validationMessage()));
@@ -238,7 +240,8 @@ class TestRecordingImport : public QObject {
       setText(m->spacing(), "254.1");
       setText(m->separation(), "222.26");
       m->timeUnit()->setCurrentText("ms");
-      a->delimiterCombo()->setCurrentIndex(a->delimiterCombo()->findData(static_cast<int>(Delimiter::Comma)));
+      a->delimiterCombo()->setCurrentIndex(
+          a->delimiterCombo()->findData(static_cast<int>(Delimiter::Comma)));
       a->refreshNow();
       QVERIFY2(a->importEnabled(), qPrintable(a->validationMessage()));
       saved = ui::userProfilePath("my rig");
@@ -306,9 +309,10 @@ class TestRecordingImport : public QObject {
     {
       QFile f(file);
       QVERIFY(f.open(QIODevice::WriteOnly));
-      f.write("# two columns the reader would not recognise by name\n"
-              "time,lat_in,psi,phi\n"
-              "0,1,0.001,0.002\n0.01,2,0.002,0.004\n0.02,3,0.003,0.006\n");
+      f.write(
+          "# two columns the reader would not recognise by name\n"
+          "time,lat_in,psi,phi\n"
+          "0,1,0.001,0.002\n0.01,2,0.002,0.004\n0.02,3,0.003,0.006\n");
     }
     auto d = openDialog(file);
     QVERIFY(d);
@@ -347,8 +351,9 @@ class TestRecordingImport : public QObject {
       QFile f(lat);
       QVERIFY(f.open(QIODevice::WriteOnly));
       // FORMAT(4X,F10.7,4X,F15.7), as LINMOD writes it.
-      f.write("     0.0000000        -0.0110000\n     0.0100000        -0.0109000\n"
-              "     0.0200000        -0.0105000\n");
+      f.write(
+          "     0.0000000        -0.0110000\n     0.0100000        -0.0109000\n"
+          "     0.0200000        -0.0105000\n");
     }
     auto d = openDialog(lat);
     QVERIFY(d);
@@ -402,15 +407,18 @@ class TestRecordingImport : public QObject {
     QVERIFY(d);
     QVERIFY2(d->width() <= 1280 && d->height() <= 800,
              qPrintable(QStringLiteral("%1 x %2, minimum %3 x %4")
-                            .arg(d->width()).arg(d->height())
-                            .arg(d->minimumSizeHint().width()).arg(d->minimumSizeHint().height())));
+                            .arg(d->width())
+                            .arg(d->height())
+                            .arg(d->minimumSizeHint().width())
+                            .arg(d->minimumSizeHint().height())));
     QTest::qWait(80);
     d->grab().save(test::artifactsDir() + "/recording-import-preview.png");
     // Every mapping field is visible without scrolling: the sensor grid fits its column.
     QWidget* sign = d->rawEditor()->sensorSign(Sensor::LongitudinalRight);
     QVERIFY(sign->isVisible());
     const QRect r(sign->mapTo(d.get(), QPoint(0, 0)), sign->size());
-    QVERIFY2(d->rect().contains(r), qPrintable(QStringLiteral("%1,%2").arg(r.right()).arg(r.bottom())));
+    QVERIFY2(d->rect().contains(r),
+             qPrintable(QStringLiteral("%1,%2").arg(r.right()).arg(r.bottom())));
     auto p = openDialog(example("synthetic-vt1989-19.85fps-processed.csv"));
     QVERIFY(p);
     QTest::qWait(80);
