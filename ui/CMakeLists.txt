@@ -39,8 +39,11 @@ add_library(rrw_ui STATIC
   background_jobs.cpp background_jobs.hpp
   recording_loader.cpp recording_loader.hpp
   recording_import_dialog.cpp recording_import_dialog.hpp
+  recording_store.cpp recording_store.hpp
   recordings_panel.cpp recordings_panel.hpp
+  fit_table.cpp fit_table.hpp
   plot/recording_overlay.cpp plot/recording_overlay.hpp
+  plot/fit_curves.cpp plot/fit_curves.hpp
   plot/residual_plot.cpp plot/residual_plot.hpp
   plot/recording_fit_points.cpp plot/recording_fit_points.hpp
   # The 3D view: osg_widget is the one Qt/OSG adapter (over a viewer host and two GL surfaces);

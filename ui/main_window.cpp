@@ -26,6 +26,7 @@
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
 #include "plot/wheel_history_plot.hpp"
+#include "recording_store.hpp"
 #include "recordings_panel.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
@@ -59,6 +60,7 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
       units_(options_.restoreSettings ? AppSettings::units() : UnitSystem::Imperial),
       doc_(std::make_unique<ParameterDocument>(std::move(set))),
       runs_(new RunStore(this)),
+      recordingStore_(new RecordingStore(this)),
       controller_(new RunController(*runs_, this)),
       autosave_(std::make_unique<AutosaveStore>(options_.autosaveDirectory.isEmpty()
                                                     ? AutosaveStore::defaultDirectory()
@@ -84,8 +86,8 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
 
   buildDocks();
   // Recordings (issue 6): a dock beside the run list, File menu entries, drops on the window.
-  recordings_ = new RecordingsPanel(*runs_, *timePlot_, *locusPlot_, units_);
-  addViewDock(recordings_, tr("Recordings"));
+  recordings_ = new RecordingsPanel(*runs_, *recordingStore_, *timePlot_, *locusPlot_, units_);
+  recordingsDock_ = addViewDock(recordings_, tr("Recordings"));
   recordings_->acceptDropsOn(this);
   docks_[3]->raise();  // the run list stays in front until a recording is imported
   connect(recordings_, &RecordingsPanel::statusMessage, statusBar(), &QStatusBar::showMessage);
@@ -136,7 +138,7 @@ void MainWindow::buildDocks() {
   editor_ = new ParameterEditor(*doc_, units_);
   whatIf_ = new WhatIfPanel(*doc_, units_);
   runPanel_ = new RunPanel(units_);
-  runList_ = new RunListWidget(*runs_, units_);
+  runList_ = new RunListWidget(*runs_, recordingStore_, units_);
   auto dock = [this](QWidget* w, const QString& title, const QString& name,
                      Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
@@ -370,6 +372,14 @@ void MainWindow::connectParts() {
   connect(runs_, &RunStore::runRemoved, timePlot_, &TimeHistoryPlot::removeRun);
   connect(runList_, &RunListWidget::selectedRunChanged, this, &MainWindow::currentRunChanged);
   connect(runList_, &RunListWidget::exportRequested, this, &MainWindow::exportSelectedRun);
+  // Recordings in the run list: selecting one makes it the dock's tool target; its export and
+  // fit go through the dock (which runs them on its worker).
+  connect(runList_, &RunListWidget::selectedRecordingChanged, recordings_,
+          &RecordingsPanel::selectRecording);
+  connect(runList_, &RunListWidget::recordingExportRequested, this, &MainWindow::exportRecording);
+  connect(runList_, &RunListWidget::fitRunRequested, this, [this](int id) { showFitFor(false, id); });
+  connect(runList_, &RunListWidget::fitRecordingRequested, this,
+          [this](int id) { showFitFor(true, id); });
 
   auto busyChanged = [this] {
     const bool busy = controller_->busy();
@@ -668,6 +678,32 @@ void MainWindow::exportSelectedRun() {
   } catch (const InputError& e) {
     QMessageBox::critical(this, tr("Export run"), QString::fromUtf8(e.what()));
   }
+}
+
+void MainWindow::exportRecording(int id) {
+  const RecordingEntry* e = recordingStore_->find(id);
+  if (!e) return;
+  QString name = QFileInfo(e->name).completeBaseName();
+  if (name.isEmpty()) name = e->name;
+  name.replace(QLatin1Char(' '), QLatin1Char('-'));
+  QString path = QFileDialog::getSaveFileName(this, tr("Export recording"),
+                                              name + QStringLiteral("-processed.csv"),
+                                              tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".csv");
+  recordings_->exportRecording(id, path);
+}
+
+void MainWindow::showFitFor(bool recording, int id) {
+  if (recording)
+    recordings_->selectRecording(id);
+  else
+    recordings_->setFitSource({FitSource::Run, id});
+  recordingsDock_->show();
+  recordingsDock_->raise();
+  recordings_->focusFitWindow();
+  statusBar()->showMessage(tr("Choose the channel and the window in the Recordings dock, then Fit"),
+                           6000);
 }
 
 void MainWindow::about() {

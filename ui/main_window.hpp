@@ -27,6 +27,7 @@ namespace rrw::ui {
 
 class ParameterDocument;
 class ParameterEditor;
+class RecordingStore;
 class RecordingsPanel;
 class RootLocusPlot;
 class RunController;
@@ -82,6 +83,7 @@ class MainWindow : public QMainWindow {
   RunPanel* runPanel() const { return runPanel_; }
   RunListWidget* runList() const { return runList_; }
   RecordingsPanel* recordingsPanel() const { return recordings_; }
+  RecordingStore& recordingStore() { return *recordingStore_; }
 
   // ---- actions ------------------------------------------------------------------------------
   bool openFile(const QString& path);  // false (with a message box) when core rejects the file
@@ -123,6 +125,9 @@ class MainWindow : public QMainWindow {
   void compareWith(const ParameterSet& other, const QString& name);
   void exportPlot(bool timeHistory);
   void exportSelectedRun();
+  void exportRecording(int id);
+  // "Fit decaying sinusoid..." from the run list: the Recordings dock in front, set to fit it.
+  void showFitFor(bool recording, int id);
   void about();
   void restoreDefaultLayout();
   void applyDefaultSizes();
@@ -131,6 +136,7 @@ class MainWindow : public QMainWindow {
   UnitSystem units_;
   std::unique_ptr<ParameterDocument> doc_;
   RunStore* runs_;
+  RecordingStore* recordingStore_;
   RunController* controller_;
   std::unique_ptr<AutosaveStore> autosave_;
   QTimer autosaveTimer_;
@@ -147,6 +153,7 @@ class MainWindow : public QMainWindow {
   RunPanel* runPanel_ = nullptr;
   RunListWidget* runList_ = nullptr;
   RecordingsPanel* recordings_ = nullptr;
+  QDockWidget* recordingsDock_ = nullptr;
   QList<QDockWidget*> docks_;
   QMenu* viewMenu_ = nullptr;
   QMenu* recentMenu_ = nullptr;

@@ -19,11 +19,15 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QTabWidget>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 #include <cmath>
+#include <fstream>
 
 #include "background_jobs.hpp"
+#include "fit_table.hpp"
+#include "plot/fit_curves.hpp"
 #include "plot/recording_fit_points.hpp"
 #include "plot/recording_overlay.hpp"
 #include "plot/residual_plot.hpp"
@@ -31,6 +35,7 @@
 #include "plot/time_history_plot.hpp"
 #include "recording_import_dialog.hpp"
 #include "rrw/recording_alignment.hpp"
+#include "rrw/recording_csv.hpp"
 #include "rrw/recording_speed.hpp"
 #include "run_store.hpp"
 #include "unit_text.hpp"
@@ -44,13 +49,6 @@ constexpr int kMaxRecent = 8;
 constexpr double kZ95 = 1.959964;  // two-sided 95% quantile of the normal distribution
 const QString kRecentKey = QStringLiteral("recordings/recentFiles");
 const QString kProfileKey = QStringLiteral("recordings/lastProfile");
-
-// Recordings get dark, saturated colours that no run (Tableau 10), table point or the
-// critical-speed red uses, so a measured trace never reads as a simulated one.
-QColor recordingColour(int index) {
-  static constexpr std::array<QRgb, 4> kColours{0x222222, 0x8e0152, 0x01665e, 0x7f3b08};
-  return QColor::fromRgb(kColours[static_cast<std::size_t>(index) % kColours.size()]);
-}
 
 QIcon swatch(const QColor& c) {
   QPixmap pm(14, 14);
@@ -74,12 +72,10 @@ std::vector<double> times(const TimeHistory& h) {
 }
 
 // The channels' display units, as the time-history panels show them.
-double displayFactor(Channel c, UnitSystem u) {
-  return c == Channel::X ? fromSi(1.0, Dimension::Length, u) : 1000.0;
-}
-QString displayUnit(Channel c, UnitSystem u) {
-  return c == Channel::X ? unitText(Dimension::Length, u) : QStringLiteral("mrad");
-}
+double displayFactor(Channel c, UnitSystem u) { return channelDisplayFactor(c, u); }
+QString displayUnit(Channel c, UnitSystem u) { return channelDisplayUnit(c, u); }
+
+constexpr std::size_t kFitCurvePoints = 600;  // smooth at any sample rate
 
 // The channel the release is looked for in: x when the file has it (the largest motion after a
 // lateral displacement), else the first it has.
@@ -95,13 +91,16 @@ bool isRecordingFile(const QString& path) {
 }
 }  // namespace
 
-RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
-                                 RootLocusPlot& locusPlot, UnitSystem units, QWidget* parent)
+RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
+                                 TimeHistoryPlot& timePlot, RootLocusPlot& locusPlot,
+                                 UnitSystem units, QWidget* parent)
     : QWidget(parent),
       runs_(runs),
+      store_(recordings),
       timePlot_(timePlot),
       units_(units),
       overlay_(std::make_unique<RecordingOverlay>(timePlot, units)),
+      fitCurves_(std::make_unique<FitCurves>(timePlot, units)),
       fitPoints_(std::make_unique<RecordingFitPoints>(locusPlot)),
       jobs_(new BackgroundJobs(this)) {
   setObjectName(QStringLiteral("recordingsPanel"));
@@ -152,12 +151,14 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
     selected_ = it ? it->data(kName, kIdRole).toInt() : 0;
     refreshSelection();
   });
+  // Show/hide and rename (double-click, F2) go to the store, which tells every view.
+  tree_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
   connect(tree_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* it, int col) {
     if (col != kName) return;
     const int id = it->data(kName, kIdRole).toInt();
-    const RecordingEntry* e = find(id);
-    const bool on = it->checkState(kName) == Qt::Checked;
-    if (e && e->visible != on) setRecordingVisible(id, on);
+    store_.setVisible(id, it->checkState(kName) == Qt::Checked);
+    store_.setName(id, it->text(kName).trimmed());
+    if (const RecordingEntry* e = find(id)) refreshRow(*e);  // an emptied name comes back
   });
 
   runCombo_ = new QComboBox;
@@ -197,6 +198,21 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
 
   residual_ = new ResidualPlot;
   residual_->setMinimumHeight(90);
+  fitTable_ = new FitTable;
+  fitTable_->setMinimumHeight(90);
+  // The residual and the fit table share the dock's one stretchable place.
+  tabs_ = new QTabWidget;
+  tabs_->setObjectName(QStringLiteral("recordingTabs"));
+  tabs_->setDocumentMode(true);
+  tabs_->addTab(residual_, tr("Residual"));
+  tabs_->addTab(fitTable_, tr("Fits"));
+
+  fitSourceCombo_ = new QComboBox;
+  fitSourceCombo_->setObjectName(QStringLiteral("fitSourceCombo"));
+  fitSourceCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  fitSourceCombo_->setMinimumContentsLength(8);
+  fitSourceCombo_->setToolTip(tr("What to fit: a recording (filled swatch) or a simulated run "
+                                 "(open swatch); the channel is the one chosen above"));
 
   fitFrom_ = new QDoubleSpinBox;
   fitTo_ = new QDoubleSpinBox;
@@ -214,9 +230,20 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
   fitBtn_ = new QPushButton(tr("Fit"));
   fitBtn_->setObjectName(QStringLiteral("recordingFitButton"));
   fitBtn_->setToolTip(tr("Least-squares fit of A exp(-ζ ωₙ t) sin(ωₙ √(1-ζ²) t + φ) + c to this "
-                         "channel over the window (the recording's own clock)"));
+                         "channel over the window (the source's own clock); Cancel or Escape "
+                         "stops a running fit"));
+  // Escape stops a running fit wherever the focus is in the window; enabled only then, so it
+  // takes nothing from anyone otherwise.
+  cancelFitAct_ = new QAction(tr("Cancel Fit"), this);
+  cancelFitAct_->setShortcut(QKeySequence(Qt::Key_Escape));
+  cancelFitAct_->setShortcutContext(Qt::WindowShortcut);
+  cancelFitAct_->setEnabled(false);
+  connect(cancelFitAct_, &QAction::triggered, this, &RecordingsPanel::cancelFit);
+  addAction(cancelFitAct_);
+  auto* fitSourceRow = new QHBoxLayout;
+  fitSourceRow->addWidget(new QLabel(tr("Fit:")));
+  fitSourceRow->addWidget(fitSourceCombo_, 1);
   auto* fitRow = new QHBoxLayout;
-  fitRow->addWidget(new QLabel(tr("Fit")));
   fitRow->addWidget(fitFrom_, 1);
   fitRow->addWidget(new QLabel(tr("to")));
   fitRow->addWidget(fitTo_, 1);
@@ -235,7 +262,8 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
   layout->addWidget(tree_);
   layout->addLayout(runRow);
   layout->addLayout(shiftRow);
-  layout->addWidget(residual_, 1);
+  layout->addWidget(tabs_, 1);
+  layout->addLayout(fitSourceRow);
   layout->addLayout(fitRow);
   layout->addWidget(fitLabel_);
 
@@ -255,13 +283,52 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
     if (!alignByRelease()) emit statusMessage(tr("No release point found in this recording"), 5000);
   });
   connect(correlateBtn_, &QPushButton::clicked, this, &RecordingsPanel::alignByCrossCorrelation);
-  connect(fitBtn_, &QPushButton::clicked, this, &RecordingsPanel::fitSelected);
+  connect(fitBtn_, &QPushButton::clicked, this, [this] { fitting() ? cancelFit() : fitSelected(); });
+  connect(fitSourceCombo_, &QComboBox::currentIndexChanged, this, [this] {
+    setFitSource(fitSource());
+  });
+  connect(fitTable_, &FitTable::removeRequested, this, [this](int row) {
+    if (row >= 0 && row < static_cast<int>(fits_.size()))
+      removeFit(fits_[static_cast<std::size_t>(row)].source, fits_[static_cast<std::size_t>(row)].channel);
+  });
+  // A row of the table picks its source and channel, so its curve and window are the ones shown.
+  connect(fitTable_, &QTableWidget::cellClicked, this, [this](int row) {
+    if (row < 0 || row >= static_cast<int>(fits_.size())) return;
+    const FitRecord r = fits_[static_cast<std::size_t>(row)];
+    setChannel(r.channel);
+    setFitSource(r.source);
+    setFitWindow(r.from, r.to);
+  });
 
   connect(&runs_, &RunStore::runAdded, this, [this] { refillRuns(); });
-  connect(&runs_, &RunStore::runRemoved, this, [this] { refillRuns(); });
+  connect(&runs_, &RunStore::runRemoved, this, [this](int id) {
+    removeFitsOf({FitSource::Run, id});
+    refillRuns();
+  });
   connect(&runs_, &RunStore::runChanged, this, [this](int id) {
     refillRuns();
     if (id == comparedRun()) updateResidual();
+    const RunRecord* r = runs_.find(id);
+    if (r) fitCurves_->setVisible(FitSource{FitSource::Run, id}.key(), r->visible);
+    updateFitTable();
+    updateFitPoints();
+  });
+  connect(&store_, &RecordingStore::recordingAdded, this, &RecordingsPanel::recordingAdded);
+  connect(&store_, &RecordingStore::recordingChanged, this, &RecordingsPanel::recordingChanged);
+  connect(&store_, &RecordingStore::recordingRemoved, this, &RecordingsPanel::recordingRemoved);
+  connect(&store_, &RecordingStore::shiftChanged, this, [this](int id) {
+    const RecordingEntry* e = find(id);
+    if (!e) return;
+    overlay_->setShift(id, e->shift);
+    fitCurves_->setShift(FitSource{FitSource::Recording, id}.key(), e->shift);
+    if (id == selected_) {
+      if (shiftSpin_->value() != e->shift) {
+        updatingShift_ = true;
+        shiftSpin_->setValue(e->shift);
+        updatingShift_ = false;
+      }
+      updateResidual();
+    }
   });
 
   overlay_->enableShiftDrag([this] { return selected_; },
@@ -271,11 +338,14 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot,
   progress_->hide();
   cancelBtn_->hide();
   refillRuns();
+  // Recordings already in the store (the panel may come after them).
+  for (const RecordingEntry& e : store_.recordings()) recordingAdded(e.id);
   refreshSelection();
 }
 
 RecordingsPanel::~RecordingsPanel() {
   if (cancel_) cancel_->store(true);
+  if (fitCancel_) fitCancel_->store(true);
   delete jobs_;  // joins the worker threads before the data they read go
   jobs_ = nullptr;
 }
@@ -378,18 +448,14 @@ void RecordingsPanel::finishImport(const RecordingImportRequest& request, LoadOu
     emit importFinished(false, outcome.error);
   } else {
     RecordingEntry e;
-    e.id = nextId_++;
     e.name = file;
     e.path = request.path;
     e.data = std::move(outcome.recording);
-    e.colour = recordingColour(e.id - 1);
     e.speed = recordingSpeedFromComments(e.data->comments);
     if (auto c = releaseChannel(*e.data)) e.release = detectReleaseTime(e.data->t, e.data->channel(*c));
     // Simulated runs start at their release (t = 0): line the release up with that.
     e.shift = e.release ? -*e.release : 0.0;
-    overlay_->set(e.id, e.name, e.colour, e.data, e.shift, true);
-    entries_.push_back(e);
-    addRow(entries_.back());
+    e.id = store_.add(e);  // the list, the overlay and the run list follow its signal
     if (!request.profilePath.isEmpty()) {
       lastProfile_ = request.profilePath;
       QSettings().setValue(kProfileKey, lastProfile_);
@@ -445,20 +511,45 @@ void RecordingsPanel::rememberRecent(const QString& path) {
 
 // ---- the list -----------------------------------------------------------------------------
 
-const RecordingEntry* RecordingsPanel::find(int id) const {
-  for (const RecordingEntry& e : entries_)
-    if (e.id == id) return &e;
-  return nullptr;
+const std::vector<RecordingEntry>& RecordingsPanel::recordings() const { return store_.recordings(); }
+
+const RecordingEntry* RecordingsPanel::find(int id) const { return store_.find(id); }
+
+void RecordingsPanel::recordingAdded(int id) {
+  const RecordingEntry* e = find(id);
+  if (!e) return;
+  overlay_->set(e->id, e->name, e->colour, e->data, e->shift, e->visible);
+  addRow(*e);
+  refillFitSources();
 }
 
-RecordingEntry* RecordingsPanel::findMutable(int id) {
-  return const_cast<RecordingEntry*>(find(id));
+void RecordingsPanel::recordingChanged(int id) {
+  const RecordingEntry* e = find(id);
+  if (!e) return;
+  overlay_->setVisible(id, e->visible);
+  overlay_->setLabel(id, e->name);
+  fitCurves_->setVisible(FitSource{FitSource::Recording, id}.key(), e->visible);
+  refreshRow(*e);
+  refillFitSources();
+  updateFitTable();
+  updateFitPoints();
+}
+
+void RecordingsPanel::recordingRemoved(int id) {
+  for (int i = 0; i < tree_->topLevelItemCount(); ++i)
+    if (tree_->topLevelItem(i)->data(kName, kIdRole).toInt() == id) delete tree_->takeTopLevelItem(i);
+  overlay_->remove(id);
+  removeFitsOf({FitSource::Recording, id});
+  if (selected_ == id) selected_ = 0;
+  if (QTreeWidgetItem* it = tree_->currentItem()) selected_ = it->data(kName, kIdRole).toInt();
+  refillFitSources();
+  refreshSelection();
 }
 
 void RecordingsPanel::addRow(const RecordingEntry& e) {
   auto* it = new QTreeWidgetItem;
   it->setData(kName, kIdRole, e.id);
-  it->setFlags(it->flags() | Qt::ItemIsUserCheckable);
+  it->setFlags(it->flags() | Qt::ItemIsUserCheckable | Qt::ItemIsEditable);
   tree_->addTopLevelItem(it);
   refreshRow(e);
 }
@@ -489,25 +580,9 @@ void RecordingsPanel::refreshRow(const RecordingEntry& e) {
   }
 }
 
-void RecordingsPanel::removeRecording(int id) {
-  for (int i = 0; i < tree_->topLevelItemCount(); ++i)
-    if (tree_->topLevelItem(i)->data(kName, kIdRole).toInt() == id) delete tree_->takeTopLevelItem(i);
-  overlay_->remove(id);
-  std::erase_if(entries_, [id](const RecordingEntry& e) { return e.id == id; });
-  if (selected_ == id) selected_ = 0;
-  if (QTreeWidgetItem* it = tree_->currentItem()) selected_ = it->data(kName, kIdRole).toInt();
-  refreshSelection();
-  updateFitPoints();
-}
+void RecordingsPanel::removeRecording(int id) { store_.remove(id); }
 
-void RecordingsPanel::setRecordingVisible(int id, bool visible) {
-  RecordingEntry* e = findMutable(id);
-  if (!e) return;
-  e->visible = visible;
-  overlay_->setVisible(id, visible);
-  refreshRow(*e);
-  updateFitPoints();
-}
+void RecordingsPanel::setRecordingVisible(int id, bool visible) { store_.setVisible(id, visible); }
 
 void RecordingsPanel::selectRecording(int id) {
   for (int i = 0; i < tree_->topLevelItemCount(); ++i)
@@ -520,16 +595,14 @@ void RecordingsPanel::selectRecording(int id) {
 void RecordingsPanel::refreshSelection() {
   const RecordingEntry* e = find(selected_);
   removeBtn_->setEnabled(e != nullptr);
-  for (QWidget* w : std::initializer_list<QWidget*>{shiftSpin_, releaseBtn_, correlateBtn_, fitBtn_,
-                                                    fitFrom_, fitTo_})
+  for (QWidget* w : std::initializer_list<QWidget*>{shiftSpin_, releaseBtn_, correlateBtn_})
     w->setEnabled(e != nullptr);
   if (e) {
     const QSignalBlocker b(shiftSpin_);
     shiftSpin_->setValue(e->shift);
     releaseBtn_->setEnabled(e->release.has_value());
-    // The fit window: from the release (the free decay) to the end, on the recording's clock.
-    const double t0 = e->data->t.front(), t1 = e->data->t.back();
-    setFitWindow(e->release.value_or(t0), t1);
+    // The selected recording is what the next fit is of.
+    setFitSource({FitSource::Recording, e->id});
   }
   updateResidual();
   updateFitText();
@@ -546,6 +619,7 @@ void RecordingsPanel::refillRuns() {
   if (index < 0) index = runCombo_->count() - 1;  // the newest run
   runCombo_->setCurrentIndex(index);
   if (comparedRun() != keep) updateResidual();
+  refillFitSources();
 }
 
 int RecordingsPanel::comparedRun() const {
@@ -571,16 +645,8 @@ double RecordingsPanel::shift() const {
 }
 
 void RecordingsPanel::setShift(double shift) {
-  RecordingEntry* e = findMutable(selected_);
-  if (!e) return;
-  e->shift = shift;
-  overlay_->setShift(e->id, shift);
-  if (shiftSpin_->value() != shift) {
-    updatingShift_ = true;
-    shiftSpin_->setValue(shift);
-    updatingShift_ = false;
-  }
-  updateResidual();
+  // The store tells the overlay, the fitted curves, the spin box and the residual.
+  if (selected_) store_.setShift(selected_, shift);
 }
 
 bool RecordingsPanel::alignByRelease() {
@@ -653,116 +719,337 @@ void RecordingsPanel::updateResidual() {
                          e->colour);
 }
 
+
 // ---- the fit --------------------------------------------------------------------------------
+
+QString RecordingsPanel::sourceName(FitSource source) const {
+  if (source.kind == FitSource::Run) {
+    const RunRecord* r = runs_.find(source.id);
+    return r ? r->request.name : QString();
+  }
+  const RecordingEntry* e = find(source.id);
+  return e ? e->name : QString();
+}
+
+bool RecordingsPanel::sourceVisible(FitSource source) const {
+  if (source.kind == FitSource::Run) {
+    const RunRecord* r = runs_.find(source.id);
+    return r && r->visible;
+  }
+  const RecordingEntry* e = find(source.id);
+  return e && e->visible;
+}
+
+void RecordingsPanel::refillFitSources() {
+  const int keep = fitSourceCombo_->currentIndex() < 0 ? 0 : fitSourceCombo_->currentData().toInt();
+  const QSignalBlocker b(fitSourceCombo_);
+  fitSourceCombo_->clear();
+  // Recordings first (filled swatches), then runs (open ones), as in the fit table.
+  for (const RecordingEntry& e : store_.recordings())
+    fitSourceCombo_->addItem(swatch(e.colour), e.name, FitSource{FitSource::Recording, e.id}.key());
+  for (const RunRecord& r : runs_.runs()) {
+    QPixmap pm(14, 14);
+    pm.fill(Qt::transparent);
+    QPainter p(&pm);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(r.colour, 2.0));
+    p.setBrush(Qt::white);
+    p.drawRoundedRect(QRectF(1.5, 1.5, 11, 11), 2, 2);
+    p.end();
+    fitSourceCombo_->addItem(QIcon(pm), r.request.name, FitSource{FitSource::Run, r.id()}.key());
+  }
+  const int index = fitSourceCombo_->findData(keep);
+  fitSourceCombo_->setCurrentIndex(index >= 0 ? index : (fitSourceCombo_->count() > 0 ? 0 : -1));
+  const bool any = fitSourceCombo_->count() > 0;
+  fitSourceCombo_->setEnabled(any && !fitting());
+  fitFrom_->setEnabled(any && !fitting());
+  fitTo_->setEnabled(any && !fitting());
+  fitBtn_->setEnabled(any || fitting());
+  if (index < 0 && any) setFitSource(fitSource());  // the kept source went: its successor's window
+}
+
+FitSource RecordingsPanel::fitSource() const {
+  return fitSourceCombo_->currentIndex() < 0 ? FitSource{}
+                                             : FitSource::fromKey(fitSourceCombo_->currentData().toInt());
+}
+
+void RecordingsPanel::setFitSource(FitSource source) {
+  const int index = fitSourceCombo_->findData(source.key());
+  if (index < 0) return;
+  if (fitSourceCombo_->currentIndex() != index) {
+    const QSignalBlocker b(fitSourceCombo_);
+    fitSourceCombo_->setCurrentIndex(index);
+  }
+  // The default window, on the source's own clock: a recording from its release (the free
+  // decay) to its end; a run (released at its first sample) all of it.
+  if (source.kind == FitSource::Recording) {
+    if (const RecordingEntry* e = find(source.id); e && e->data->size() > 0)
+      setFitWindow(e->release.value_or(e->data->t.front()), e->data->t.back());
+  } else if (const auto sim = runs_.snapshot(source.id); sim && !sim->empty()) {
+    setFitWindow(sim->front().t, sim->back().t);
+  } else if (const RunRecord* r = runs_.find(source.id)) {
+    setFitWindow(0.0, r->request.duration);
+  }
+  updateFitText();
+}
 
 void RecordingsPanel::setFitWindow(double from, double to) {
   fitFrom_->setValue(from);
   fitTo_->setValue(to);
 }
 
+std::pair<double, double> RecordingsPanel::fitWindow() const {
+  return {fitFrom_->value(), fitTo_->value()};
+}
+
+const FitRecord* RecordingsPanel::fitOf(FitSource source, Channel channel) const {
+  for (const FitRecord& r : fits_)
+    if (r.source == source && r.channel == channel) return &r;
+  return nullptr;
+}
+
+void RecordingsPanel::setFitRunning(bool running) {
+  fitBtn_->setText(running ? tr("Cancel") : tr("Fit"));
+  fitBtn_->setEnabled(running || fitSourceCombo_->count() > 0);
+  cancelFitAct_->setEnabled(running);
+  // The source and window stay as they were asked for while the fit runs.
+  fitSourceCombo_->setEnabled(!running && fitSourceCombo_->count() > 0);
+  fitFrom_->setEnabled(!running);
+  fitTo_->setEnabled(!running);
+}
+
 void RecordingsPanel::fitSelected() {
-  const RecordingEntry* e = find(selected_);
+  if (fitting()) return;
+  const FitSource source = fitSource();
   const Channel c = channel();
-  if (!e || !e->data->has(c)) {
+  const QString name = sourceName(source);
+  // The samples, as immutable snapshots the worker may read while the lists change.
+  std::shared_ptr<const Recording> rec;
+  std::shared_ptr<const TimeHistory> sim;
+  if (source.kind == FitSource::Recording) {
+    if (const RecordingEntry* e = find(source.id); e && e->data->has(c)) rec = e->data;
+  } else {
+    sim = runs_.snapshot(source.id);
+    if (sim && sim->empty()) sim.reset();
+  }
+  if (!rec && !sim) {
+    fitLabel_->setText(source ? tr("%1 has no %2 samples to fit.")
+                                    .arg(name.toHtmlEscaped(), QString::fromUtf8(channelName(c).data()))
+                              : tr("Import a recording or run a simulation to fit."));
     emit fitFinished(false);
     return;
   }
-  fitBtn_->setEnabled(false);
-  fitLabel_->setText(tr("Fitting..."));
-  const int id = e->id;
-  auto rec = e->data;
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  fitCancel_ = cancel;
+  setFitRunning(true);
+  fitLabel_->setText(tr("Fitting %1, %2... (Cancel or Esc stops)")
+                         .arg(name.toHtmlEscaped(), QString::fromUtf8(channelName(c).data())));
   DecayFitOptions options;
   options.from = fitFrom_->value();
   options.to = fitTo_->value();
+  options.stop_requested = [cancel] { return cancel->load(std::memory_order_relaxed); };
   struct Outcome {
     std::optional<DecayFit> fit;
     QString error;
+    bool cancelled = false;
   };
   jobs_->run<Outcome>(
-      [rec, c, options] {
+      [rec, sim, c, options] {
         Outcome o;
         try {
-          o.fit = fitDecayingSinusoid(rec->t, rec->channel(c), options);
+          o.fit = rec ? fitDecayingSinusoid(rec->t, rec->channel(c), options)
+                      : fitDecayingSinusoid(*sim, stateIndex(c), options);
+        } catch (const FitCancelled&) {
+          o.cancelled = true;
         } catch (const InputError& err) {
           o.error = QString::fromUtf8(err.what());
         }
         return o;
       },
-      [this, id, c](Outcome o) {
-        fitBtn_->setEnabled(find(selected_) != nullptr);
-        RecordingEntry* entry = findMutable(id);
-        if (!entry) return;
+      [this, source, c, options, name, rec, sim](Outcome o) {
+        fitCancel_.reset();
+        setFitRunning(false);
+        if (o.cancelled) {
+          fitLabel_->setText(tr("Fit of %1 cancelled.").arg(name.toHtmlEscaped()));
+          emit statusMessage(tr("Fit of %1 cancelled").arg(name), 4000);
+          emit fitCancelled();
+          emit fitFinished(false);
+          return;
+        }
+        if (sourceName(source).isNull()) {  // removed while it was fitted
+          updateFitText();
+          emit fitFinished(false);
+          return;
+        }
         if (!o.fit) {
           lastError_ = o.error;
           fitLabel_->setText(tr("<span style='color:#b00'>Fit failed: %1</span>").arg(o.error.toHtmlEscaped()));
           emit fitFinished(false);
           return;
         }
-        entry->fits[static_cast<std::size_t>(c)] = o.fit;
-        // The fitted curve over the window, 600 points: smooth at any sample rate.
-        std::vector<double> ft(600), fv(600);
-        const double t0 = o.fit->time_origin;
-        const double t1 = std::min(fitTo_->value(), entry->data->t.back());
+        FitRecord record{source, c, *o.fit, options.from, options.to};
+        if (auto* old = const_cast<FitRecord*>(fitOf(source, c)))
+          *old = record;
+        else
+          fits_.push_back(record);
+        // The fitted curve over the window's samples.
+        const double last = rec ? rec->t.back() : sim->back().t;
+        const double t0 = o.fit->time_origin, t1 = std::min(options.to, last);
+        std::vector<double> ft(kFitCurvePoints), fv(kFitCurvePoints);
         for (std::size_t i = 0; i < ft.size(); ++i) {
           ft[i] = t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(ft.size() - 1);
           fv[i] = (*o.fit)(ft[i]);
         }
-        overlay_->setFitCurve(id, c, ft, fv);
+        const RecordingEntry* e = source.kind == FitSource::Recording ? find(source.id) : nullptr;
+        fitCurves_->set(source.key(), c, std::move(ft), std::move(fv), e ? e->shift : 0.0,
+                        sourceVisible(source));
+        updateFitTable();
         updateFitText();
         updateFitPoints();
+        tabs_->setCurrentWidget(fitTable_);
+        for (int row = 0; row < static_cast<int>(fits_.size()); ++row)
+          if (fits_[static_cast<std::size_t>(row)].source == source &&
+              fits_[static_cast<std::size_t>(row)].channel == c)
+            fitTable_->selectRow(row);
         emit fitFinished(true);
       });
 }
 
+void RecordingsPanel::cancelFit() {
+  if (fitCancel_) fitCancel_->store(true);
+}
+
+void RecordingsPanel::removeFit(FitSource source, Channel channel) {
+  const auto before = fits_.size();
+  std::erase_if(fits_, [&](const FitRecord& r) { return r.source == source && r.channel == channel; });
+  if (fits_.size() == before) return;
+  fitCurves_->remove(source.key(), channel);
+  updateFitTable();
+  updateFitText();
+  updateFitPoints();
+}
+
+void RecordingsPanel::removeFitsOf(FitSource source) {
+  std::erase_if(fits_, [&](const FitRecord& r) { return r.source == source; });
+  fitCurves_->remove(source.key());
+  updateFitTable();
+  updateFitText();
+  updateFitPoints();
+}
+
 QString RecordingsPanel::fitText() const { return fitLabel_->text(); }
 
-void RecordingsPanel::updateFitText() {
-  const RecordingEntry* e = find(selected_);
-  const Channel c = channel();
-  if (!e || !e->fits[static_cast<std::size_t>(c)]) {
-    fitLabel_->setText(e ? tr("No fit of this channel yet: choose the window and press Fit.")
-                         : QString());
+void RecordingsPanel::focusFitWindow() {
+  fitFrom_->setFocus(Qt::OtherFocusReason);
+  fitFrom_->selectAll();
+}
+
+// ---- export ---------------------------------------------------------------------------------
+
+void RecordingsPanel::exportRecording(int id, const QString& path) {
+  const RecordingEntry* e = find(id);
+  if (!e) {
+    emit exportFinished(false, tr("No such recording"));
     return;
   }
-  const DecayFit& f = *e->fits[static_cast<std::size_t>(c)];
-  const double k = displayFactor(c, units_);
-  QString text =
-      tr("<b>ζ = %1 ± %2</b> &nbsp; <b>ω<sub>n</sub> = %3 ± %4 rad/s</b> (95%)<br>"
-         "A = %5 %6, RMS residual %7 %6, %L8 samples, %9")
-          .arg(f.value.zeta, 0, 'f', 4)
-          .arg(kZ95 * f.standard_error.zeta, 0, 'f', 4)
-          .arg(f.value.wn, 0, 'f', 3)
-          .arg(kZ95 * f.standard_error.wn, 0, 'f', 3)
-          .arg(f.value.amplitude * k, 0, 'g', 3)
-          .arg(displayUnit(c, units_))
-          .arg(f.rms_residual * k, 0, 'g', 3)
-          .arg(f.samples)
-          .arg(QString::fromUtf8(fitStatusName(f.status).data()));
+  auto rec = e->data;
+  std::vector<std::string> comments = rec->comments;  // the SYNTHETIC label and the speed stay
+  comments.push_back(QStringLiteral("exported by Roller Rig Workbench from %1 (time shift not applied)")
+                         .arg(e->path)
+                         .toStdString());
+  const UnitSystem units = units_;
+  emit statusMessage(tr("Writing %1...").arg(path), 0);
+  jobs_->run<QString>(
+      [rec, comments, units, path] {
+        std::ofstream out(path.toStdString(), std::ios::binary);
+        if (!out) return QObject::tr("Could not open %1 for writing").arg(path);
+        writeProcessedCsv(out, *rec, units, comments);
+        out.close();
+        return out ? QString() : QObject::tr("Could not write %1 (disk full?)").arg(path);
+      },
+      [this, path](QString error) {
+        const bool ok = error.isEmpty();
+        const QString msg = ok ? tr("Wrote %1").arg(path) : error;
+        emit statusMessage(msg, 6000);
+        if (!ok) showError(tr("Export recording"), error);
+        emit exportFinished(ok, msg);
+      });
+}
+
+void RecordingsPanel::updateFitText() {
+  if (fitting()) return;  // "Fitting..." stays until the fit ends
+  const FitSource source = fitSource();
+  const Channel c = channel();
+  const FitRecord* r = fitOf(source, c);
+  if (!r) {
+    fitLabel_->setText(source ? tr("No fit of %1, %2 yet: choose the window and press Fit.")
+                                    .arg(sourceName(source).toHtmlEscaped(),
+                                         QString::fromUtf8(channelName(c).data()))
+                              : QString());
+    return;
+  }
+  const DecayFit& f = r->fit;
+  QString text = tr("<b>ζ = %1 ± %2</b> &nbsp; <b>ω<sub>n</sub> = %3 ± %4 rad/s</b> (95%), %5")
+                     .arg(f.value.zeta, 0, 'f', 4)
+                     .arg(kZ95 * f.standard_error.zeta, 0, 'f', 4)
+                     .arg(f.value.wn, 0, 'f', 3)
+                     .arg(kZ95 * f.standard_error.wn, 0, 'f', 3)
+                     .arg(QString::fromUtf8(fitStatusName(f.status).data()));
   if (!f.warning.empty())
     text += QStringLiteral("<br><span style='color:#b00'>%1</span>")
                 .arg(QString::fromStdString(f.warning).toHtmlEscaped());
-  if (!e->speed) {
-    const RunRecord* r = runs_.find(comparedRun());
-    text += r ? tr("<br>Plotted at the run's speed (the file names none).")
-              : tr("<br>Not plotted: the file names no speed and there is no run.");
+  if (source.kind == FitSource::Recording) {
+    const RecordingEntry* e = find(source.id);
+    if (e && !e->speed)
+      text += runs_.find(comparedRun()) ? tr("<br>Plotted at the run's speed (the file names none).")
+                                        : tr("<br>Not plotted: the file names no speed and there is no run.");
   }
   fitLabel_->setText(text);
 }
 
+void RecordingsPanel::updateFitTable() {
+  std::vector<FitTableRow> rows;
+  for (const FitRecord& r : fits_) {
+    FitTableRow row;
+    row.source = sourceName(r.source);
+    row.simulated = r.source.kind == FitSource::Run;
+    if (row.simulated) {
+      const RunRecord* run = runs_.find(r.source.id);
+      row.colour = run ? run->colour : QColor(Qt::gray);
+      if (run)
+        row.note = tr("plotted at the run's %1 %2")
+                       .arg(fromSi(run->request.speed, Dimension::Speed, units_), 0, 'f', 2)
+                       .arg(unitText(Dimension::Speed, units_));
+    } else {
+      const RecordingEntry* e = find(r.source.id);
+      row.colour = e ? e->colour : QColor(Qt::gray);
+    }
+    row.channel = r.channel;
+    row.fit = r.fit;
+    row.from = r.from;
+    row.to = r.to;
+    rows.push_back(std::move(row));
+  }
+  fitTable_->setRows(rows, units_);
+}
+
 void RecordingsPanel::updateFitPoints() {
   QList<RecordingFitPoint> points;
-  const RunRecord* run = runs_.find(comparedRun());
-  for (const RecordingEntry& e : entries_) {
-    if (!e.visible) continue;
-    const std::optional<double> speed =
-        e.speed ? e.speed : (run ? std::optional<double>(run->request.speed) : std::nullopt);
-    if (!speed) continue;
-    for (const auto& f : e.fits) {
-      // A fit that found no oscillation (its warning) says nothing about the hunting mode.
-      if (!f || !f->warning.empty()) continue;
-      points << RecordingFitPoint{*speed, f->value.zeta, kZ95 * f->standard_error.zeta,
-                                  f->value.wn, kZ95 * f->standard_error.wn};
+  const RunRecord* compared = runs_.find(comparedRun());
+  for (const FitRecord& r : fits_) {
+    // A fit that found no oscillation (its warning) says nothing about the hunting mode.
+    if (!r.fit.warning.empty() || !sourceVisible(r.source)) continue;
+    std::optional<double> speed;
+    if (r.source.kind == FitSource::Run) {
+      if (const RunRecord* run = runs_.find(r.source.id)) speed = run->request.speed;
+    } else if (const RecordingEntry* e = find(r.source.id)) {
+      speed = e->speed ? e->speed
+                       : (compared ? std::optional<double>(compared->request.speed) : std::nullopt);
     }
+    if (!speed) continue;
+    const DecayFit& f = r.fit;
+    points << RecordingFitPoint{*speed, f.value.zeta, kZ95 * f.standard_error.zeta, f.value.wn,
+                                kZ95 * f.standard_error.wn, r.source.kind == FitSource::Run};
   }
   fitPoints_->setPoints(points, units_);
 }
@@ -771,9 +1058,11 @@ void RecordingsPanel::setUnits(UnitSystem units) {
   if (units == units_) return;
   units_ = units;
   overlay_->setUnits(units);
-  for (const RecordingEntry& e : entries_) refreshRow(e);
+  fitCurves_->setUnits(units);
+  for (const RecordingEntry& e : store_.recordings()) refreshRow(e);
   updateResidual();
   updateFitText();
+  updateFitTable();
   updateFitPoints();
 }
 

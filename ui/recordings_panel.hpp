@@ -1,11 +1,16 @@
 // The Recordings dock: imported recordings (name, channels, duration, speed, colour, show/hide,
-// remove), their overlay on the time-history plot, the time shift against a chosen simulated run
-// (typed, by the release point, or by cross-correlation), the residual panel with its RMS, and
-// the decaying-sinusoid fit of a channel, whose zeta and wn go on the root-locus speed plots.
+// rename, remove), their overlay on the time-history plot, the time shift against a chosen
+// simulated run (typed, by the release point, or by cross-correlation), the residual panel with
+// its RMS, and the decaying-sinusoid fit of a channel of a recording or of a simulated run: the
+// fit table, the fitted curve on the time plot, and zeta and wn on the root-locus speed plots.
+//
+// The recordings themselves live in the RecordingStore (the run list shows them too); this
+// panel owns the fits and follows both stores' signals.
 //
 // Everything slow runs in BackgroundJobs: the file read (progress, cancel, bounded memory), the
-// cross-correlation and the fit. The residual is computed here, on the GUI thread, because
-// recordingResidual() evaluates at most kResidualPoints points.
+// cross-correlation and the fit (Cancel or Escape stops it at core's next check). The residual
+// is computed here, on the GUI thread, because recordingResidual() evaluates at most
+// kResidualPoints points.
 #pragma once
 
 #include <QColor>
@@ -19,6 +24,7 @@
 #include <vector>
 
 #include "recording_loader.hpp"
+#include "recording_store.hpp"
 #include "rrw/decay_fit.hpp"
 #include "rrw/recording_data.hpp"
 #include "rrw/units.hpp"
@@ -31,11 +37,14 @@ class QMenu;
 class QProgressBar;
 class QPushButton;
 class QTreeWidget;
+class QTabWidget;
 class QTreeWidgetItem;
 
 namespace rrw::ui {
 
 class BackgroundJobs;
+class FitCurves;
+class FitTable;
 class RecordingFitPoints;
 class RecordingOverlay;
 class ResidualPlot;
@@ -43,17 +52,23 @@ class RootLocusPlot;
 class RunStore;
 class TimeHistoryPlot;
 
-struct RecordingEntry {
+// What a fit is of: a recording (RecordingStore id) or a simulated run (RunStore id).
+struct FitSource {
+  enum Kind { Recording, Run };
+  Kind kind = Recording;
   int id = 0;
-  QString name;
-  QString path;
-  std::shared_ptr<const Recording> data;
-  QColor colour;
-  bool visible = true;
-  double shift = 0;               // s: drawn at t + shift on the simulation's clock
-  std::optional<double> release;  // s, on the recording's clock, if detected
-  std::optional<double> speed;    // m/s, from the header
-  std::array<std::optional<DecayFit>, 3> fits;  // per channel
+  bool operator==(const FitSource&) const = default;
+  explicit operator bool() const { return id != 0; }
+  // One int for both kinds (recordings > 0, runs < 0): the combo's data and the curves' key.
+  int key() const { return kind == Run ? -id : id; }
+  static FitSource fromKey(int key) { return key < 0 ? FitSource{Run, -key} : FitSource{Recording, key}; }
+};
+
+struct FitRecord {
+  FitSource source;
+  Channel channel = Channel::X;
+  DecayFit fit;
+  double from = 0, to = 0;  // the window asked for, s, on the source's own clock
 };
 
 class RecordingsPanel : public QWidget {
@@ -62,8 +77,8 @@ class RecordingsPanel : public QWidget {
  public:
   static constexpr std::size_t kResidualPoints = 20000;
 
-  RecordingsPanel(RunStore& runs, TimeHistoryPlot& timePlot, RootLocusPlot& locusPlot,
-                  UnitSystem units, QWidget* parent = nullptr);
+  RecordingsPanel(RunStore& runs, RecordingStore& recordings, TimeHistoryPlot& timePlot,
+                  RootLocusPlot& locusPlot, UnitSystem units, QWidget* parent = nullptr);
   ~RecordingsPanel() override;
 
   QAction* importAction() const { return importAct_; }
@@ -87,11 +102,23 @@ class RecordingsPanel : public QWidget {
   void setShift(double shift);  // of the selected recording
   bool alignByRelease();        // false when no release was detected
   void alignByCrossCorrelation();  // asynchronous: shiftEstimated() follows
-  void fitSelected();              // asynchronous: fitFinished() follows
+  // What the next fit is of; choosing it sets the default window (a recording: its release to
+  // its end; a run: all of it). Selecting a recording makes it the fit source.
+  void setFitSource(FitSource source);
+  // Fits the fit source's chosen channel over the window, asynchronously: fitFinished() follows
+  // (fitCancelled() first when cancelled). Ignored while a fit runs.
+  void fitSelected();
+  void cancelFit();  // the running fit stops at core's next check (within a millisecond or so)
   void setFitWindow(double from, double to);
+  void removeFit(FitSource source, Channel channel);
+  void focusFitWindow();  // the keyboard to the window's first field
+  // Writes the recording as a processed CSV (t, x, yaw, warp in the display units, its header
+  // comments kept) on the worker: exportFinished() follows.
+  void exportRecording(int id, const QString& path);
 
   // ---- state, for tests ---------------------------------------------------------------------
-  const std::vector<RecordingEntry>& recordings() const { return entries_; }
+  RecordingStore& store() const { return store_; }
+  const std::vector<RecordingEntry>& recordings() const;
   const RecordingEntry* find(int id) const;
   int selectedRecording() const { return selected_; }
   int comparedRun() const;
@@ -99,6 +126,14 @@ class RecordingsPanel : public QWidget {
   double shift() const;
   std::optional<double> residualRms() const { return residualRms_; }  // in SI
   QString fitText() const;
+  FitSource fitSource() const;
+  std::pair<double, double> fitWindow() const;
+  bool fitting() const { return fitCancel_ != nullptr; }
+  const std::vector<FitRecord>& fits() const { return fits_; }
+  const FitRecord* fitOf(FitSource source, Channel channel) const;
+  FitTable* fitTable() const { return fitTable_; }
+  FitCurves& fitCurves() const { return *fitCurves_; }
+  QPushButton* fitButton() const { return fitBtn_; }
   QString lastError() const { return lastError_; }
   ResidualPlot* residualPlot() const { return residual_; }
   RecordingOverlay& overlay() const { return *overlay_; }
@@ -109,35 +144,47 @@ class RecordingsPanel : public QWidget {
   void importFinished(bool ok, const QString& message);
   void shiftEstimated(bool ok);
   void fitFinished(bool ok);
+  void fitCancelled();
+  void exportFinished(bool ok, const QString& message);
   void statusMessage(const QString& text, int timeoutMs);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
-  RecordingEntry* findMutable(int id);
   void startNextImport();
   void finishImport(const RecordingImportRequest& request, LoadOutcome outcome);
+  void recordingAdded(int id);
+  void recordingChanged(int id);
+  void recordingRemoved(int id);
   void addRow(const RecordingEntry& e);
   void refreshRow(const RecordingEntry& e);
   void refillRuns();
+  void refillFitSources();
   void refreshSelection();
   void updateResidual();
   void updateFitText();
+  void updateFitTable();
   void updateFitPoints();
+  void removeFitsOf(FitSource source);
+  void setFitRunning(bool running);
+  QString sourceName(FitSource source) const;
+  bool sourceVisible(FitSource source) const;
   void rebuildRecentMenu();
   void rememberRecent(const QString& path);
   void showError(const QString& title, const QString& message);
 
   RunStore& runs_;
+  RecordingStore& store_;
   TimeHistoryPlot& timePlot_;
   UnitSystem units_;
   std::unique_ptr<RecordingOverlay> overlay_;
+  std::unique_ptr<FitCurves> fitCurves_;
   std::unique_ptr<RecordingFitPoints> fitPoints_;
   BackgroundJobs* jobs_ = nullptr;
 
-  std::vector<RecordingEntry> entries_;
-  int nextId_ = 1;
+  std::vector<FitRecord> fits_;
+  std::shared_ptr<std::atomic<bool>> fitCancel_;  // set while a fit runs
   int selected_ = 0;
   std::deque<RecordingImportRequest> pending_;
   bool loading_ = false;
@@ -160,6 +207,10 @@ class RecordingsPanel : public QWidget {
   QPushButton* releaseBtn_ = nullptr;
   QPushButton* correlateBtn_ = nullptr;
   ResidualPlot* residual_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  FitTable* fitTable_ = nullptr;
+  QComboBox* fitSourceCombo_ = nullptr;
+  QAction* cancelFitAct_ = nullptr;
   QDoubleSpinBox* fitFrom_ = nullptr;
   QDoubleSpinBox* fitTo_ = nullptr;
   QPushButton* fitBtn_ = nullptr;

@@ -3,8 +3,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <numbers>
 #include <vector>
 
@@ -16,6 +17,24 @@ namespace {
 using Vec5 = Eigen::Matrix<double, 5, 1>;
 using Mat5 = Eigen::Matrix<double, 5, 5>;
 enum : int { kSigma = 0, kWd = 1, kB = 2, kC = 3, kOffset = 4 };
+
+// Asks the caller's stop_requested every kStride samples of a pass (and at the points the fit
+// calls now()); throws FitCancelled when it says stop. 4096 samples take well under a
+// millisecond in any pass here, so a cancel is seen within one.
+class StopCheck {
+ public:
+  explicit StopCheck(const std::function<bool()>* stop) : stop_(stop && *stop ? stop : nullptr) {}
+  void now() const {
+    if (stop_ && (*stop_)()) throw FitCancelled();
+  }
+  void at(std::size_t i) const {
+    if ((i & (kStride - 1)) == 0) now();
+  }
+
+ private:
+  static constexpr std::size_t kStride = 4096;
+  const std::function<bool()>* stop_;
+};
 
 struct Window {
   std::vector<double> tau, y;  // tau = t - t0
@@ -43,10 +62,11 @@ struct Normal {
   double ssr = 0;
 };
 
-Normal accumulate(const Vec5& p, const Window& w) {
+Normal accumulate(const Vec5& p, const Window& w, const StopCheck& stop) {
   Normal n;
   double g[5];
   for (std::size_t i = 0; i < w.tau.size(); ++i) {
+    stop.at(i);
     const double r = model(p, w.tau[i], g) - w.y[i];
     const Eigen::Map<const Vec5> row(g);
     n.JtJ.selfadjointView<Eigen::Lower>().rankUpdate(row);
@@ -57,9 +77,10 @@ Normal accumulate(const Vec5& p, const Window& w) {
   return n;
 }
 
-double ssrOnly(const Vec5& p, const Window& w) {
+double ssrOnly(const Vec5& p, const Window& w, const StopCheck& stop) {
   double ssr = 0;
   for (std::size_t i = 0; i < w.tau.size(); ++i) {
+    stop.at(i);
     const double r = model(p, w.tau[i], nullptr) - w.y[i];
     ssr += r * r;
   }
@@ -79,13 +100,14 @@ struct Swings {
   std::vector<std::pair<double, double>> peaks;  // (tau, |y - level|)
 };
 
-Swings findSwings(const Window& w, double level, double band) {
+Swings findSwings(const Window& w, double level, double band, const StopCheck& stop) {
   Swings s;
   int side = 0;               // sign of the current excursion beyond the band
   std::size_t lastOnSide = 0;  // last sample strictly on `side` of the level
   double peak = 0, peakTau = 0;
   bool lobeWhole = false;
   for (std::size_t i = 0; i < w.y.size(); ++i) {
+    stop.at(i);
     const double d = w.y[i] - level;
     const int now = d > band ? 1 : d < -band ? -1 : 0;
     if (side == 0 && now != 0) {
@@ -113,10 +135,11 @@ Swings findSwings(const Window& w, double level, double band) {
 }
 
 // B, C, c minimising the residual for fixed sigma and wd: a 3-parameter linear least squares.
-void solveLinearPart(Vec5& p, const Window& w) {
+void solveLinearPart(Vec5& p, const Window& w, const StopCheck& stop) {
   Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < w.tau.size(); ++i) {
+    stop.at(i);
     const double e = std::exp(-p[kSigma] * w.tau[i]);
     const Eigen::Vector3d row(e * std::sin(p[kWd] * w.tau[i]), e * std::cos(p[kWd] * w.tau[i]),
                               1.0);
@@ -132,34 +155,40 @@ void solveLinearPart(Vec5& p, const Window& w) {
 }
 
 // Centred moving average over `width` samples (odd), shorter at the ends.
-std::vector<double> smoothed(const std::vector<double>& y, std::size_t width) {
+std::vector<double> smoothed(const std::vector<double>& y, std::size_t width,
+                             const StopCheck& stop) {
   if (width <= 1) return y;
   const std::size_t half = width / 2, n = y.size();
   std::vector<double> prefix(n + 1, 0.0), out(n);
   for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + y[i];
+  stop.now();
   for (std::size_t i = 0; i < n; ++i) {
+    stop.at(i);
     const std::size_t a = i >= half ? i - half : 0, b = std::min(n, i + half + 1);
     out[i] = (prefix[b] - prefix[a]) / static_cast<double>(b - a);
   }
   return out;
 }
 
-Vec5 initialGuess(const Window& w) {
+Vec5 initialGuess(const Window& w, const StopCheck& stop) {
   const double level = median(w.y);
+  stop.now();
   // Noise from second differences: for white noise of deviation s they have deviation s sqrt(6),
   // and a smooth signal sampled well above its frequency adds little to them.
   std::vector<double> d2;
   d2.reserve(w.y.size());
   for (std::size_t i = 1; i + 1 < w.y.size(); ++i)
     d2.push_back(std::abs(w.y[i + 1] - 2 * w.y[i] + w.y[i - 1]));
+  stop.now();
   const double noise = 1.4826 * median(d2) / std::sqrt(6.0);  // MAD -> deviation (Gaussian)
+  stop.now();
   // A hysteresis of 3 noise deviations keeps noise from making crossings; when that band hides
   // a weak oscillation, average over more samples (noise falls as 1/sqrt(width)) while the
   // width stays far below the record, and so, for a signal worth fitting, below a period.
   Swings s;
   for (std::size_t width = 1; width <= std::max<std::size_t>(1, w.y.size() / 16); width = 2 * width + 1) {
-    Window sw{w.tau, smoothed(w.y, width), w.t0};
-    s = findSwings(sw, level, 3.0 * noise / std::sqrt(static_cast<double>(width)));
+    Window sw{w.tau, smoothed(w.y, width, stop), w.t0};
+    s = findSwings(sw, level, 3.0 * noise / std::sqrt(static_cast<double>(width)), stop);
     if (s.crossings.size() >= 3) break;
   }
   if (s.crossings.size() < 3)
@@ -182,7 +211,7 @@ Vec5 initialGuess(const Window& w) {
   p[kSigma] = (s.peaks.size() >= 2 && den > 0) ? -(m * stl - st * sl) / den : 0.0;
   if (!std::isfinite(p[kSigma])) p[kSigma] = 0;
   p[kOffset] = level;
-  solveLinearPart(p, w);
+  solveLinearPart(p, w, stop);
   return p;
 }
 
@@ -204,9 +233,9 @@ struct LmResult {
 
 // Marquardt's method in the variables scaled by sqrt(diag(J^T J)), where his damping by
 // diag(J^T J) becomes lambda I.
-LmResult levenbergMarquardt(Vec5 p, const Window& w, int maxIterations) {
+LmResult levenbergMarquardt(Vec5 p, const Window& w, int maxIterations, const StopCheck& stop) {
   LmResult out;
-  Normal n = accumulate(p, w);
+  Normal n = accumulate(p, w, stop);
   double lambda = 1e-3;
   for (out.iterations = 0; out.iterations < maxIterations; ++out.iterations) {
     Vec5 dscale = n.JtJ.diagonal().cwiseSqrt();
@@ -224,12 +253,12 @@ LmResult levenbergMarquardt(Vec5 p, const Window& w, int maxIterations) {
       break;
     }
     const Vec5 trial = p + delta;
-    const double ssr = ssrOnly(trial, w);
+    const double ssr = ssrOnly(trial, w, stop);
     if (std::isfinite(ssr) && ssr < n.ssr) {
       const double relReduction = (n.ssr - ssr) / n.ssr;
       const double relStep = z.norm() / (dscale.cwiseProduct(p).norm() + 1e-300);
       p = trial;
-      n = accumulate(p, w);
+      n = accumulate(p, w, stop);
       lambda = std::max(lambda * 0.3, 1e-15);
       if (relReduction < 1e-12 || relStep < 1e-10) {
         out.status = FitStatus::Converged;
@@ -258,7 +287,9 @@ Window makeWindow(std::span<const double> t, std::span<const double> y, const De
   Window w;
   bool first = true;
   double previous = 0;
+  const StopCheck stop(&o.stop_requested);
   for (std::size_t i = 0; i < t.size(); ++i) {
+    stop.at(i);
     if (!(t[i] >= o.from && t[i] <= o.to)) continue;
     if (!std::isfinite(t[i]) || !std::isfinite(y[i]))
       throw InputError("decay fit: sample " + std::to_string(i) + " is not finite");
@@ -298,11 +329,12 @@ double DecayFit::operator()(double t) const {
 
 DecayFit fitDecayingSinusoid(std::span<const double> t, std::span<const double> y,
                              const DecayFitOptions& options) {
+  const StopCheck stop(&options.stop_requested);
   const Window w = makeWindow(t, y, options);
-  const Vec5 guess = initialGuess(w);
-  LmResult lm = levenbergMarquardt(guess, w, options.max_iterations);
+  const Vec5 guess = initialGuess(w, stop);
+  LmResult lm = levenbergMarquardt(guess, w, options.max_iterations, stop);
   Vec5 p = lm.p;
-  if (!p.allFinite() || !std::isfinite(ssrOnly(p, w)))
+  if (!p.allFinite() || !std::isfinite(ssrOnly(p, w, stop)))
     throw InputError("decay fit: no finite decaying sinusoid fits the window (the iteration "
                      "diverged from the initial guess)");
   // sin(-wd tau) = -sin(wd tau): the same curve with wd > 0 has B negated. The covariance
@@ -332,7 +364,7 @@ DecayFit fitDecayingSinusoid(std::span<const double> t, std::span<const double> 
     fit.warning = buf;
   }
 
-  const Normal n = accumulate(p, w);
+  const Normal n = accumulate(p, w, stop);
   fit.rms_residual = std::sqrt(n.ssr / static_cast<double>(fit.samples));
   const double s2 = n.ssr / static_cast<double>(fit.samples - 5);
   Vec5 dscale = n.JtJ.diagonal().cwiseSqrt();
@@ -366,7 +398,9 @@ DecayFit fitDecayingSinusoid(std::span<const double> t, std::span<const double> 
 DecayFit fitDecayingSinusoid(const TimeHistory& h, StateIndex column,
                              const DecayFitOptions& options) {
   std::vector<double> t(h.size()), y(h.size());
+  const StopCheck stop(&options.stop_requested);
   for (std::size_t i = 0; i < h.size(); ++i) {
+    stop.at(i);
     t[i] = h[i].t;
     y[i] = h[i].q[column];
   }

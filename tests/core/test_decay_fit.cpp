@@ -205,3 +205,30 @@ TEST(DecayFit, RejectsWhatCannotBeFitted) {
   std::vector<double> flat(s.y.size(), 1.0);
   EXPECT_THROW(fitDecayingSinusoid(s.t, flat), InputError);
 }
+
+TEST(DecayFit, StopRequestedCancelsAtTheNextCheckAndIsAskedThroughout) {
+  // 20000 samples: five 4096-sample strides a pass. A callback that never says stop changes
+  // nothing; one that says stop on its k-th question ends the fit there, whatever k is (the
+  // first questions come from the window, later ones from the guess and the iterations).
+  const Signal s = decaying(kTable2, 2000, 10.0);
+  const DecayFit plain = fitDecayingSinusoid(s.t, s.y);
+  int asked = 0;
+  DecayFitOptions counting;
+  counting.stop_requested = [&asked] {
+    ++asked;
+    return false;
+  };
+  const DecayFit same = fitDecayingSinusoid(s.t, s.y, counting);
+  EXPECT_EQ(same.value.zeta, plain.value.zeta);
+  EXPECT_EQ(same.value.wn, plain.value.wn);
+  EXPECT_EQ(same.iterations, plain.iterations);
+  // At least one question per pass: window, guess (several passes), every LM evaluation.
+  EXPECT_GT(asked, 5 * plain.iterations) << "asked " << asked;
+  for (int k : {1, 3, asked / 2, asked}) {
+    int n = 0;
+    DecayFitOptions stopping;
+    stopping.stop_requested = [&n, k] { return ++n >= k; };
+    EXPECT_THROW(fitDecayingSinusoid(s.t, s.y, stopping), FitCancelled) << k;
+    EXPECT_EQ(n, k) << "asked again after saying stop";
+  }
+}

@@ -311,7 +311,8 @@ class TestRecordings : public QObject {
     panel->fitSelected();
     QVERIFY(fitted.wait(20000));
     QVERIFY(fitted.front().at(0).toBool());
-    const DecayFit& fit = *panel->find(panel->selectedRecording())->fits[0];
+    const DecayFit& fit =
+        panel->fitOf({ui::FitSource::Recording, panel->selectedRecording()}, Channel::X)->fit;
     // The synth's header: the linear model's hunting mode at 19.85 ft/s is zeta 0.0770,
     // wn 11.3546 rad/s; the fit of a noisy, drift-biased record lands within its 95% interval
     // plus the documented drift bias (docs/recordings.md: ~5e-4 in zeta, 0.005 rad/s in wn).

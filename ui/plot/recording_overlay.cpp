@@ -7,7 +7,6 @@
 #include <limits>
 #include <map>
 
-#include "recording_fit_points.hpp"
 #include "time_history_plot.hpp"
 
 namespace rrw::ui {
@@ -32,8 +31,6 @@ struct Traces {
   std::shared_ptr<const Recording> data;
   std::array<QCPGraph*, TimeHistoryPlot::PanelCount> graphs{};
   std::array<double, TimeHistoryPlot::PanelCount> lo{}, hi{};  // display units
-  std::array<QCPGraph*, TimeHistoryPlot::PanelCount> fitGraphs{};
-  std::array<std::vector<double>, TimeHistoryPlot::PanelCount> fitT, fitV;  // SI
   QString label;
   double shift = 0;
   bool visible = true;
@@ -145,18 +142,6 @@ void RecordingOverlay::Impl::fill(Traces& tr) {
     tr.lo[static_cast<std::size_t>(p)] = std::min(lo, hi);
     tr.hi[static_cast<std::size_t>(p)] = std::max(lo, hi);
   }
-  for (int p = 0; p < TimeHistoryPlot::PanelCount; ++p) {
-    QCPGraph* g = tr.fitGraphs[static_cast<std::size_t>(p)];
-    if (!g) continue;
-    const auto& ft = tr.fitT[static_cast<std::size_t>(p)];
-    const auto& fv = tr.fitV[static_cast<std::size_t>(p)];
-    QVector<double> keys(static_cast<qsizetype>(ft.size())), values(keys.size());
-    for (std::size_t i = 0; i < ft.size(); ++i) {
-      keys[static_cast<qsizetype>(i)] = ft[i] + tr.shift;
-      values[static_cast<qsizetype>(i)] = displayValue(fv[i], p, units);
-    }
-    g->setData(keys, values, true);
-  }
 }
 
 void RecordingOverlay::Impl::publishExtent() {
@@ -243,12 +228,11 @@ void RecordingOverlay::setShift(int id, double shift) {
   if (it == d_->traces.end() || it->second.shift == shift) return;
   const double delta = shift - it->second.shift;
   it->second.shift = shift;
-  for (const auto* set : {&it->second.graphs, &it->second.fitGraphs})
-    for (QCPGraph* g : *set) {
-      if (!g) continue;
-      auto points = g->data();
-      for (auto p = points->begin(); p != points->end(); ++p) p->key += delta;
-    }
+  for (QCPGraph* g : it->second.graphs) {
+    if (!g) continue;
+    auto points = g->data();
+    for (auto p = points->begin(); p != points->end(); ++p) p->key += delta;
+  }
   d_->publishExtent();
   d_->canvas()->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -257,8 +241,6 @@ void RecordingOverlay::setVisible(int id, bool visible) {
   auto it = d_->traces.find(id);
   if (it == d_->traces.end()) return;
   it->second.visible = visible;
-  for (QCPGraph* g : it->second.fitGraphs)
-    if (g) g->setVisible(visible);
   bool inLegend = false;
   for (QCPGraph* g : it->second.graphs) {
     if (!g) continue;
@@ -276,9 +258,8 @@ void RecordingOverlay::setVisible(int id, bool visible) {
 void RecordingOverlay::remove(int id) {
   auto it = d_->traces.find(id);
   if (it == d_->traces.end()) return;
-  for (const auto* set : {&it->second.graphs, &it->second.fitGraphs})
-    for (QCPGraph* g : *set)
-      if (g) d_->canvas()->removeGraph(g);
+  for (QCPGraph* g : it->second.graphs)
+    if (g) d_->canvas()->removeGraph(g);
   d_->traces.erase(it);
   d_->publishExtent();
   d_->canvas()->replot(QCustomPlot::rpQueuedReplot);
@@ -292,30 +273,12 @@ void RecordingOverlay::setUnits(UnitSystem units) {
   d_->canvas()->replot(QCustomPlot::rpQueuedReplot);
 }
 
-void RecordingOverlay::setFitCurve(int id, Channel channel, const std::vector<double>& t,
-                                   const std::vector<double>& value) {
+void RecordingOverlay::setLabel(int id, const QString& label) {
   auto it = d_->traces.find(id);
   if (it == d_->traces.end()) return;
-  Traces& tr = it->second;
-  int panel = TimeHistoryPlot::LateralPanel;
-  for (int p = 0; p < TimeHistoryPlot::PanelCount; ++p)
-    if (panelChannel(p) == channel) panel = p;
-  const auto k = static_cast<std::size_t>(panel);
-  if (t.empty()) {
-    if (tr.fitGraphs[k]) d_->canvas()->removeGraph(tr.fitGraphs[k]);
-    tr.fitGraphs[k] = nullptr;
-  } else if (!tr.fitGraphs[k]) {
-    QCPAxisRect* rect = d_->plot.panelRect(panel);
-    QCPGraph* g = d_->canvas()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-    g->setName(QObject::tr("%1 fit").arg(tr.label));
-    g->setPen(QPen(recordingFitColour(), 1.5, Qt::DashLine));
-    g->setVisible(tr.visible);
-    g->removeFromLegend();
-    tr.fitGraphs[k] = g;
-  }
-  tr.fitT[k] = t;
-  tr.fitV[k] = value;
-  d_->fill(tr);
+  it->second.label = label;
+  for (QCPGraph* g : it->second.graphs)
+    if (g) g->setName(label);
   d_->canvas()->replot(QCustomPlot::rpQueuedReplot);
 }
 

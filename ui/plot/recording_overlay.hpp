@@ -34,10 +34,7 @@ class RecordingOverlay {
   void setVisible(int id, bool visible);
   void remove(int id);
   void setUnits(UnitSystem units);
-  // The fitted curve of a channel (times on the recording's clock, values in SI), drawn dashed
-  // in the fit colour over that channel's panel; an empty `t` removes it.
-  void setFitCurve(int id, Channel channel, const std::vector<double>& t,
-                   const std::vector<double>& value);
+  void setLabel(int id, const QString& label);  // the legend's name
   // Shift + left-button drag on a panel slides the recording `target()` names in time;
   // `onShift(id, shift)` receives the new shift (the caller stores it and calls setShift).
   void enableShiftDrag(std::function<int()> target, std::function<void(int, double)> onShift);

@@ -22,8 +22,10 @@
 // wn, A, phi by the delta method (first-order propagation through the Jacobian of the map).
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <span>
+#include <stdexcept>
 #include <string>
 
 #include "rrw/state.hpp"
@@ -34,6 +36,17 @@ struct DecayFitOptions {
   double from = -std::numeric_limits<double>::infinity();  // window, s (inclusive)
   double to = std::numeric_limits<double>::infinity();
   int max_iterations = 200;
+  // Asked about every 4096 samples of every pass over the window (and between the steps of the
+  // initial guess, whose two medians are the only uninterrupted stretches): returning true stops
+  // the fit, which then throws FitCancelled. For a worker thread's Cancel; empty: never asked.
+  std::function<bool()> stop_requested;
+};
+
+// Thrown by fitDecayingSinusoid when DecayFitOptions::stop_requested said stop. Not an
+// InputError: nothing was wrong with the input.
+class FitCancelled : public std::runtime_error {
+ public:
+  FitCancelled() : std::runtime_error("decay fit: cancelled") {}
 };
 
 enum class FitStatus {
@@ -71,7 +84,7 @@ struct DecayFit {
 };
 
 // Fits y(t) over the window. t must increase strictly and both must be finite. Throws
-// InputError when the sizes differ, the window holds fewer than 10 samples, or the signal does
+// FitCancelled when options.stop_requested returns true, and InputError when the sizes differ, the window holds fewer than 10 samples, or the signal does
 // not swing through its median at least three times there (no period to measure).
 DecayFit fitDecayingSinusoid(std::span<const double> t, std::span<const double> y,
                              const DecayFitOptions& options = {});
