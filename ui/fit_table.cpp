@@ -54,6 +54,10 @@ FitTable::FitTable(QWidget* parent) : QTableWidget(parent) {
   verticalHeader()->hide();
   verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
   horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // The source's name elided to a fixed width, so zeta and wn come into the narrow dock's view;
+  // the rest scrolls, and every cell's tooltip says it all.
+  horizontalHeader()->setSectionResizeMode(kSource, QHeaderView::Interactive);
+  horizontalHeader()->resizeSection(kSource, 84);
   horizontalHeader()->setHighlightSections(false);
   setEditTriggers(QAbstractItemView::NoEditTriggers);
   setSelectionBehavior(QAbstractItemView::SelectRows);

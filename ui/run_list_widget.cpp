@@ -65,7 +65,7 @@ RunListWidget::RunListWidget(RunStore& store, RecordingStore* recordings, UnitSy
   tree_->setObjectName(QStringLiteral("runList"));
   tree_->setRootIsDecorated(false);
   tree_->setUniformRowHeights(true);
-  tree_->setHeaderLabels({tr("Run"), tr("Parameters"), tr("Model"), tr("Speed"), tr("Status")});
+  tree_->setHeaderLabels({tr("Name"), tr("Parameters"), tr("Model"), tr("Speed"), tr("Status")});
   tree_->header()->setStretchLastSection(false);
   tree_->header()->setMinimumSectionSize(30);
   tree_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -139,6 +139,7 @@ RunListWidget::RunListWidget(RunStore& store, RecordingStore* recordings, UnitSy
     connect(recordings_, &RecordingStore::recordingAdded, this, &RunListWidget::addRecordingRow);
     connect(recordings_, &RecordingStore::recordingChanged, this, &RunListWidget::updateRecordingRow);
     connect(recordings_, &RecordingStore::recordingRemoved, this, &RunListWidget::removeRecordingRow);
+    connect(recordings_, &RecordingStore::shiftChanged, this, &RunListWidget::updateRecordingRow);
     for (const RecordingEntry& e : recordings_->recordings()) addRecordingRow(e.id);
   }
   for (const RunRecord& r : store_.runs()) addRow(r.id());

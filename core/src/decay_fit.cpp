@@ -87,10 +87,45 @@ double ssrOnly(const Vec5& p, const Window& w, const StopCheck& stop) {
   return ssr;
 }
 
-double median(std::vector<double> v) {
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
+// The element at v.size() / 2 of the sorted order (what std::nth_element would give), by
+// quickselect (Hoare 1961: Hoare partition around a median of three) with a stop check every
+// 4096 elements scanned: a million-sample window's median is tens of milliseconds unoptimised,
+// too long to run past a Cancel.
+double median(std::vector<double> v, const StopCheck& stop) {
+  if (v.empty()) return 0;
+  using Index = std::ptrdiff_t;
+  Index lo = 0, hi = static_cast<Index>(v.size()) - 1;
+  const Index k = static_cast<Index>(v.size() / 2);
+  Index scanned = 0;
+  while (hi - lo > 16) {
+    const Index mid = lo + (hi - lo) / 2;
+    const double a = v[static_cast<std::size_t>(lo)], b = v[static_cast<std::size_t>(mid)],
+                 c = v[static_cast<std::size_t>(hi)];
+    const double pivot = std::max(std::min(a, b), std::min(std::max(a, b), c));
+    Index i = lo, j = hi;
+    // Afterwards [lo, j] <= pivot <= [i, hi], j < i, and what lies between equals the pivot.
+    // The first pass always swaps (the pivot's own element stops both scans), so the range
+    // shrinks, and the swapped elements bound the later scans.
+    while (i <= j) {
+      const Index i0 = i, j0 = j;
+      while (v[static_cast<std::size_t>(i)] < pivot) ++i;
+      while (v[static_cast<std::size_t>(j)] > pivot) --j;
+      if (i <= j) std::swap(v[static_cast<std::size_t>(i++)], v[static_cast<std::size_t>(j--)]);
+      scanned += (i - i0) + (j0 - j);
+      if (scanned >= 4096) {
+        scanned = 0;
+        stop.now();
+      }
+    }
+    if (k <= j)
+      hi = j;
+    else if (k >= i)
+      lo = i;
+    else
+      return v[static_cast<std::size_t>(k)];
+  }
+  std::sort(v.begin() + lo, v.begin() + hi + 1);
+  return v[static_cast<std::size_t>(k)];
 }
 
 // Crossings of `level` with hysteresis `band`, and the peak |y - level| of each whole lobe
@@ -160,8 +195,10 @@ std::vector<double> smoothed(const std::vector<double>& y, std::size_t width,
   if (width <= 1) return y;
   const std::size_t half = width / 2, n = y.size();
   std::vector<double> prefix(n + 1, 0.0), out(n);
-  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + y[i];
-  stop.now();
+  for (std::size_t i = 0; i < n; ++i) {
+    stop.at(i);
+    prefix[i + 1] = prefix[i] + y[i];
+  }
   for (std::size_t i = 0; i < n; ++i) {
     stop.at(i);
     const std::size_t a = i >= half ? i - half : 0, b = std::min(n, i + half + 1);
@@ -171,17 +208,16 @@ std::vector<double> smoothed(const std::vector<double>& y, std::size_t width,
 }
 
 Vec5 initialGuess(const Window& w, const StopCheck& stop) {
-  const double level = median(w.y);
-  stop.now();
+  const double level = median(w.y, stop);
   // Noise from second differences: for white noise of deviation s they have deviation s sqrt(6),
   // and a smooth signal sampled well above its frequency adds little to them.
   std::vector<double> d2;
   d2.reserve(w.y.size());
-  for (std::size_t i = 1; i + 1 < w.y.size(); ++i)
+  for (std::size_t i = 1; i + 1 < w.y.size(); ++i) {
+    stop.at(i);
     d2.push_back(std::abs(w.y[i + 1] - 2 * w.y[i] + w.y[i - 1]));
-  stop.now();
-  const double noise = 1.4826 * median(d2) / std::sqrt(6.0);  // MAD -> deviation (Gaussian)
-  stop.now();
+  }
+  const double noise = 1.4826 * median(d2, stop) / std::sqrt(6.0);  // MAD -> deviation (Gaussian)
   // A hysteresis of 3 noise deviations keeps noise from making crossings; when that band hides
   // a weak oscillation, average over more samples (noise falls as 1/sqrt(width)) while the
   // width stays far below the record, and so, for a signal worth fitting, below a period.

@@ -47,7 +47,16 @@ struct FitCurves::Impl {
     }
     c.graph->setData(keys, values, true);
   }
-  void replot() const { plot.canvas()->replot(QCustomPlot::rpQueuedReplot); }
+  // One legend entry for all the curves (they share the look), while any is shown.
+  void replot() const {
+    QCPLegend* legend = plot.legend();
+    bool listed = false;
+    for (const auto& [key, c] : curves) {
+      c.graph->removeFromLegend(legend);
+      if (!listed && c.graph->visible()) listed = c.graph->addToLegend(legend);
+    }
+    plot.canvas()->replot(QCustomPlot::rpQueuedReplot);
+  }
 };
 
 FitCurves::FitCurves(TimeHistoryPlot& plot, UnitSystem units)
@@ -61,10 +70,12 @@ void FitCurves::set(int source, Channel channel, std::vector<double> t, std::vec
   if (!c.graph) {
     QCPAxisRect* rect = d_->plot.panelRect(panelOf(channel));
     c.graph = d_->plot.canvas()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-    // Dashed, 2 px, over the traces: it must read through a noisy recording and on top of the
-    // run it was fitted to (whose 1.5 px line it follows closely).
-    c.graph->setPen(QPen(recordingFitColour(), 2.0, Qt::DashLine));
-    c.graph->setName(QObject::tr("fit"));
+    // Dashed over the traces, with gaps as long as the dashes: it must read through a noisy
+    // recording, and a run it fits well (its line under the curve) must still show between.
+    QPen pen(recordingFitColour(), 1.8);
+    pen.setDashPattern({4.0, 4.0});  // in pen widths
+    c.graph->setPen(pen);
+    c.graph->setName(QObject::tr("decay fits"));
     c.graph->removeFromLegend();
   }
   c.graph->setVisible(visible);

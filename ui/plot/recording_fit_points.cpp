@@ -21,7 +21,9 @@ struct RecordingFitPoints::Impl {
 RecordingFitPoints::RecordingFitPoints(RootLocusPlot& plot)
     : d_(std::make_unique<Impl>(Impl{plot, {}, {}})) {
   const QColor c = recordingFitColour();
-  for (std::size_t set = 0; set < 2; ++set)
+  // The runs' open diamonds first, larger and unfilled, so that a recording's filled diamond at
+  // the same speed (its simulation's fit) sits inside one and both show.
+  for (std::size_t set : {std::size_t{1}, std::size_t{0}})
     for (std::size_t k = 0; k < 2; ++k) {
       QCPAxisRect* r =
           plot.panelRect(k == 0 ? RootLocusPlot::DampingPanel : RootLocusPlot::FrequencyPanel);
@@ -29,7 +31,7 @@ RecordingFitPoints::RecordingFitPoints(RootLocusPlot& plot)
       g->setLineStyle(QCPGraph::lsNone);
       g->setScatterStyle(set == 0 ? QCPScatterStyle(QCPScatterStyle::ssDiamond, c, c, 9)
                                   : QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(c, 1.8),
-                                                    QBrush(Qt::white), 10));
+                                                    QBrush(Qt::NoBrush), 14));
       g->setPen(QPen(c));
       g->setName(set == 0 ? QObject::tr("recording fits (95%)") : QObject::tr("run fits (95%)"));
       g->removeFromLegend();

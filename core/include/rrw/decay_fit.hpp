@@ -36,9 +36,9 @@ struct DecayFitOptions {
   double from = -std::numeric_limits<double>::infinity();  // window, s (inclusive)
   double to = std::numeric_limits<double>::infinity();
   int max_iterations = 200;
-  // Asked about every 4096 samples of every pass over the window (and between the steps of the
-  // initial guess, whose two medians are the only uninterrupted stretches): returning true stops
-  // the fit, which then throws FitCancelled. For a worker thread's Cancel; empty: never asked.
+  // Asked about every 4096 samples of every pass over the window (the medians of the initial
+  // guess included): returning true stops the fit, which then throws FitCancelled. For a worker
+  // thread's Cancel; empty: never asked.
   std::function<bool()> stop_requested;
 };
 
