@@ -76,6 +76,7 @@ double displayFactor(Channel c, UnitSystem u) { return channelDisplayFactor(c, u
 QString displayUnit(Channel c, UnitSystem u) { return channelDisplayUnit(c, u); }
 
 constexpr std::size_t kFitCurvePoints = 600;  // smooth at any sample rate
+constexpr int kFitTab = 1;  // the tab of the fit's source, window, table and summary
 
 // The channel the release is looked for in: x when the file has it (the largest motion after a
 // lateral displacement), else the first it has.
@@ -146,7 +147,7 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   tree_->setTextElideMode(Qt::ElideMiddle);
   tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   tree_->setMaximumHeight(80);
-  tree_->setMinimumHeight(50);
+  tree_->setMinimumHeight(44);
   connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* it) {
     selected_ = it ? it->data(kName, kIdRole).toInt() : 0;
     refreshSelection();
@@ -199,13 +200,7 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   residual_ = new ResidualPlot;
   residual_->setMinimumHeight(90);
   fitTable_ = new FitTable;
-  fitTable_->setMinimumHeight(90);
-  // The residual and the fit table share the dock's one stretchable place.
-  tabs_ = new QTabWidget;
-  tabs_->setObjectName(QStringLiteral("recordingTabs"));
-  tabs_->setDocumentMode(true);
-  tabs_->addTab(residual_, tr("Residual"));
-  tabs_->addTab(fitTable_, tr("Fits"));
+  fitTable_->setMinimumHeight(46);  // the header and one row
 
   fitSourceCombo_ = new QComboBox;
   fitSourceCombo_->setObjectName(QStringLiteral("fitSourceCombo"));
@@ -253,6 +248,22 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   fitLabel_->setWordWrap(true);
   fitLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
+  // The residual and the fit (source, window, table, summary) share the dock's one stretchable
+  // place as two tabs: the dock has about 290 px of the default layout's right column.
+  auto* fitPage = new QWidget;
+  auto* fitLayout = new QVBoxLayout(fitPage);
+  fitLayout->setContentsMargins(0, 4, 0, 0);
+  fitLayout->setSpacing(4);
+  fitLayout->addLayout(fitSourceRow);
+  fitLayout->addLayout(fitRow);
+  fitLayout->addWidget(fitTable_, 1);
+  fitLayout->addWidget(fitLabel_);
+  tabs_ = new QTabWidget;
+  tabs_->setObjectName(QStringLiteral("recordingTabs"));
+  tabs_->setDocumentMode(true);
+  tabs_->addTab(residual_, tr("Residual"));
+  tabs_->addTab(fitPage, tr("Fit"));
+
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->setSpacing(4);
@@ -263,9 +274,6 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   layout->addLayout(runRow);
   layout->addLayout(shiftRow);
   layout->addWidget(tabs_, 1);
-  layout->addLayout(fitSourceRow);
-  layout->addLayout(fitRow);
-  layout->addWidget(fitLabel_);
 
   connect(runCombo_, &QComboBox::currentIndexChanged, this, [this] {
     updateResidual();
@@ -906,7 +914,7 @@ void RecordingsPanel::fitSelected() {
         updateFitTable();
         updateFitText();
         updateFitPoints();
-        tabs_->setCurrentWidget(fitTable_);
+        tabs_->setCurrentIndex(kFitTab);
         for (int row = 0; row < static_cast<int>(fits_.size()); ++row)
           if (fits_[static_cast<std::size_t>(row)].source == source &&
               fits_[static_cast<std::size_t>(row)].channel == c)
@@ -940,6 +948,7 @@ void RecordingsPanel::removeFitsOf(FitSource source) {
 QString RecordingsPanel::fitText() const { return fitLabel_->text(); }
 
 void RecordingsPanel::focusFitWindow() {
+  tabs_->setCurrentIndex(kFitTab);
   fitFrom_->setFocus(Qt::OtherFocusReason);
   fitFrom_->selectAll();
 }
@@ -989,12 +998,17 @@ void RecordingsPanel::updateFitText() {
     return;
   }
   const DecayFit& f = r->fit;
-  QString text = tr("<b>ζ = %1 ± %2</b> &nbsp; <b>ω<sub>n</sub> = %3 ± %4 rad/s</b> (95%), %5")
+  // One line in the 300 px dock: the table has the rest, the tooltip the status.
+  QString text = tr("95%: <b>ζ</b> %1 ± %2 &nbsp;<b>ω<sub>n</sub></b> %3 ± %4 rad/s")
                      .arg(f.value.zeta, 0, 'f', 4)
                      .arg(kZ95 * f.standard_error.zeta, 0, 'f', 4)
                      .arg(f.value.wn, 0, 'f', 3)
-                     .arg(kZ95 * f.standard_error.wn, 0, 'f', 3)
-                     .arg(QString::fromUtf8(fitStatusName(f.status).data()));
+                     .arg(kZ95 * f.standard_error.wn, 0, 'f', 3);
+  fitLabel_->setToolTip(tr("%1 of %2, %3: %L4 samples, %5")
+                            .arg(source.kind == FitSource::Run ? tr("Run") : tr("Recording"))
+                            .arg(sourceName(source), QString::fromUtf8(channelName(c).data()))
+                            .arg(f.samples)
+                            .arg(QString::fromUtf8(fitStatusName(f.status).data())));
   if (!f.warning.empty())
     text += QStringLiteral("<br><span style='color:#b00'>%1</span>")
                 .arg(QString::fromStdString(f.warning).toHtmlEscaped());

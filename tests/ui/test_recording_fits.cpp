@@ -388,6 +388,9 @@ class TestRecordingFits : public QObject {
       QVERIFY2(b0 == 0 && b1 > 50, qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(b0).arg(b1)));
     }
     QVERIFY(w->saveScreenshot(test::artifactsDir() + "/recording-run-fit-window.png"));
+    // The dock stays within its share of the right column (the run panel takes the rest).
+    QVERIFY2(panel->minimumSizeHint().height() <= 290,
+             qPrintable(QString::number(panel->minimumSizeHint().height())));
     panel->grab().save(test::artifactsDir() + "/recordings-dock-fits.png");
   }
 };
