@@ -84,8 +84,9 @@ struct DecayFit {
 };
 
 // Fits y(t) over the window. t must increase strictly and both must be finite. Throws
-// FitCancelled when options.stop_requested returns true, and InputError when the sizes differ, the window holds fewer than 10 samples, or the signal does
-// not swing through its median at least three times there (no period to measure).
+// FitCancelled when options.stop_requested returns true, and InputError when the sizes differ,
+// the window holds fewer than 10 samples, or the signal does not swing through its median at
+// least three times there (no period to measure).
 DecayFit fitDecayingSinusoid(std::span<const double> t, std::span<const double> y,
                              const DecayFitOptions& options = {});
 // One coordinate of a time history (x, yaw or warp, or a velocity).
