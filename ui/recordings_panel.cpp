@@ -147,7 +147,7 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   tree_->setTextElideMode(Qt::ElideMiddle);
   tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   tree_->setMaximumHeight(80);
-  tree_->setMinimumHeight(44);
+  tree_->setMinimumHeight(36);  // the header and a row, in the default layout
   connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* it) {
     selected_ = it ? it->data(kName, kIdRole).toInt() : 0;
     refreshSelection();
@@ -200,7 +200,7 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   residual_ = new ResidualPlot;
   residual_->setMinimumHeight(90);
   fitTable_ = new FitTable;
-  fitTable_->setMinimumHeight(46);  // the header and one row
+  fitTable_->setMinimumHeight(30);  // the header and most of a row: the dock is tight
 
   fitSourceCombo_ = new QComboBox;
   fitSourceCombo_->setObjectName(QStringLiteral("fitSourceCombo"));

@@ -389,7 +389,7 @@ class TestRecordingFits : public QObject {
     }
     QVERIFY(w->saveScreenshot(test::artifactsDir() + "/recording-run-fit-window.png"));
     // The dock stays within its share of the right column (the run panel takes the rest).
-    QVERIFY2(panel->minimumSizeHint().height() <= 290,
+    QVERIFY2(panel->minimumSizeHint().height() <= 270,
              qPrintable(QString::number(panel->minimumSizeHint().height())));
     panel->grab().save(test::artifactsDir() + "/recordings-dock-fits.png");
   }
