@@ -112,26 +112,75 @@ BENCHMARK(BM_TenSecondsDefaultAccuracy)->Unit(benchmark::kMillisecond);
 void BM_TenSecondsRk4Step1e4(benchmark::State& state) { runTenSeconds(state, IntegratorKind::Rk4); }
 BENCHMARK(BM_TenSecondsRk4Step1e4)->Unit(benchmark::kMillisecond);
 
-void BM_AccuracyAgainstReference(benchmark::State& state) {
-  for (auto _ : state) {
+// The error of a 10 s run's x(t): the largest |x - x_ref| over the output samples, over the
+// largest |x_ref|, against Dormand-Prince at rtol 1e-12.
+struct ErrorMeter {
+  std::vector<double> ref;
+  double scale = 0;
+  ErrorMeter() {
     NonlinearRunSettings s = thesisRun(10);
     s.rtol = 1e-12;
-    const std::vector<double> ref = lateral(s);
-    double scale = 0;
+    ref = lateral(s);
     for (double v : ref) scale = std::max(scale, std::abs(v));
-    auto error = [&](const std::vector<double>& x) {
-      double e = 0;
-      for (std::size_t i = 0; i < std::min(x.size(), ref.size()); ++i)
-        e = std::max(e, std::abs(x[i] - ref[i]));
-      return e / scale;
-    };
-    s = thesisRun(10);
-    state.counters["error_default_adaptive"] = error(lateral(s));
-    s.integrator = IntegratorKind::Rk4;
-    state.counters["error_rk4_1e-4"] = error(lateral(s));
+  }
+  double operator()(const NonlinearRunSettings& s) const {
+    const std::vector<double> x = lateral(s);
+    double e = 0;
+    for (std::size_t i = 0; i < std::min(x.size(), ref.size()); ++i)
+      e = std::max(e, std::abs(x[i] - ref[i]));
+    return e / scale;
+  }
+};
+const ErrorMeter& errorMeter() {
+  static const ErrorMeter m;
+  return m;
+}
+double rk4Error() {
+  NonlinearRunSettings s = thesisRun(10);
+  s.integrator = IntegratorKind::Rk4;
+  static const double e = errorMeter()(s);
+  return e;
+}
+
+void BM_AccuracyAgainstReference(benchmark::State& state) {
+  for (auto _ : state) {
+    state.counters["error_default_adaptive"] = errorMeter()(thesisRun(10));
+    state.counters["error_rk4_1e-4"] = rk4Error();
   }
 }
 BENCHMARK(BM_AccuracyAgainstReference)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The goal, literally: the adaptive solver at the accuracy of RK4 with h = 1e-4, i.e. at
+// the loosest tolerance of a ladder whose error (ErrorMeter) is still at most RK4's.
+double rk4MatchedRtol() {
+  static const double rtol = [] {
+    double best = 1e-7;
+    for (double r : {1e-7, 2e-7, 3e-7, 5e-7, 1e-6}) {
+      NonlinearRunSettings s = thesisRun(10);
+      s.rtol = r;
+      if (errorMeter()(s) <= rk4Error()) best = r;
+    }
+    return best;
+  }();
+  return rtol;
+}
+void BM_TenSecondsAtRk4Accuracy(benchmark::State& state) {
+  NonlinearRunSettings s = thesisRun(10);
+  s.rtol = rk4MatchedRtol();
+  long long evals = 0;
+  for (auto _ : state) {
+    const auto r = runNonlinear(*thesisSetup().model, s, SampleSink([](const Sample&) { return true; }));
+    evals = r.evaluations;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["rtol"] = s.rtol;
+  state.counters["error"] = errorMeter()(s);
+  state.counters["error_rk4_1e-4"] = rk4Error();
+  state.counters["evaluations"] = static_cast<double>(evals);
+  state.counters["x_real_time"] =
+      benchmark::Counter(10.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TenSecondsAtRk4Accuracy)->Unit(benchmark::kMillisecond);
 
 // range(0): the sources (configuration above); range(1): 1 the table's settings (the scan
 // tolerance kHuntingScanRtol, no decay fits, all seven setups' runs in one pool of two threads,

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QPointer>
 #include <QStandardPaths>
 #include <QUuid>
 #include <algorithm>
@@ -31,23 +32,49 @@ AutosaveStore::AutosaveStore(QString directory) : dir_(std::move(directory)) {
   lock_ = std::make_unique<QLockFile>(lockPathFor(path_));
   lock_->setStaleLockTime(0);  // only a dead owner makes it stale, never its age
   lock_->tryLock(0);
+  writer_.setMaxThreadCount(1);
 }
 
 AutosaveStore::~AutosaveStore() { discard(); }
 
-void AutosaveStore::write(const ParameterSet& set, const QString& originPath) {
+namespace {
+std::string autosaveText(const ParameterSet& set, const QString& originPath) {
   QJsonObject wrapper;
   wrapper[QStringLiteral("format")] = QStringLiteral("rollerrig-autosave");
   wrapper[QStringLiteral("origin")] = originPath;
   wrapper[QStringLiteral("saved_at")] = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
   wrapper[QStringLiteral("parameters")] =
       QString::fromStdString(toParameterJson(set, UnitSystem::SI));
-  const QByteArray text = QJsonDocument(wrapper).toJson();
-  writeFileAtomically(path_.toStdString(), std::string_view(text.constData(),
-                                                            static_cast<std::size_t>(text.size())));
+  return QJsonDocument(wrapper).toJson().toStdString();
+}
+}  // namespace
+
+void AutosaveStore::write(const ParameterSet& set, const QString& originPath) {
+  flush();
+  writeFileAtomically(path_.toStdString(), autosaveText(set, originPath));
 }
 
-void AutosaveStore::discard() { QFile::remove(path_); }
+void AutosaveStore::writeInBackground(const ParameterSet& set, const QString& originPath,
+                                      QObject* context,
+                                      std::function<void(const QString&)> onError) {
+  writer_.start([path = path_.toStdString(), text = autosaveText(set, originPath),
+                 ctx = QPointer<QObject>(context), onError = std::move(onError)] {
+    try {
+      writeFileAtomically(path, text);
+    } catch (const InputError& e) {
+      const QString message = QString::fromUtf8(e.what());
+      if (ctx && onError)
+        QMetaObject::invokeMethod(ctx, [onError, message] { onError(message); }, Qt::QueuedConnection);
+    }
+  });
+}
+
+void AutosaveStore::flush() { writer_.waitForDone(); }
+
+void AutosaveStore::discard() {
+  flush();
+  QFile::remove(path_);
+}
 
 std::vector<RecoverableSession> AutosaveStore::orphans() const {
   std::vector<RecoverableSession> out;

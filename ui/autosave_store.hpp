@@ -8,6 +8,8 @@
 #include <QDateTime>
 #include <QLockFile>
 #include <QString>
+#include <QThreadPool>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -37,7 +39,15 @@ class AutosaveStore {
 
   // Writes the set atomically (through core). Throws InputError if it cannot.
   void write(const ParameterSet& set, const QString& originPath);
-  // Removes this session's autosave (after a save, a revert to clean, or a clean exit).
+  // The same on this store's one background thread: the atomic save's fsync took ~50 ms on the
+  // GUI thread every autosave interval (the responsiveness benchmark's one long stall). The set
+  // is serialised here, written there; `onError` runs on `context`'s thread with core's message.
+  void writeInBackground(const ParameterSet& set, const QString& originPath, QObject* context,
+                         std::function<void(const QString&)> onError);
+  // Waits until every background write has finished.
+  void flush();
+  // Removes this session's autosave (after a save, a revert to clean, or a clean exit), after
+  // any background write still queued, so no write can bring the file back.
   void discard();
 
   // Autosaves of dead sessions, newest first; unreadable ones are skipped.
@@ -49,6 +59,7 @@ class AutosaveStore {
   QString dir_;
   QString path_;
   std::unique_ptr<QLockFile> lock_;
+  QThreadPool writer_;  // one thread: writes and removals happen in the order asked
 };
 
 }  // namespace rrw::ui

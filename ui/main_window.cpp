@@ -597,12 +597,11 @@ void MainWindow::setTimeCursor(double t) {
 
 void MainWindow::autosaveNow() {
   if (!doc_->isModified() || !autosaveDirty_) return;
-  try {
-    autosave_->write(doc_->set(), doc_->filePath());
-    autosaveDirty_ = false;
-  } catch (const InputError& e) {
-    statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromUtf8(e.what())), 8000);
-  }
+  autosaveDirty_ = false;
+  autosave_->writeInBackground(doc_->set(), doc_->filePath(), this, [this](const QString& message) {
+    autosaveDirty_ = true;  // try again at the next tick
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 8000);
+  });
 }
 
 void MainWindow::offerRecovery() {

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <QDir>
 #include <QFile>
 
 #include "autosave_store.hpp"
@@ -34,7 +35,8 @@ class TestAutosave : public QObject {
     w->autosaveNow();
     QVERIFY(!QFile::exists(w->autosave().path()));  // nothing unsaved, nothing written
     QVERIFY(w->document().setValue(*findParameter("yaw_stiffness"), 123.0));
-    w->autosaveNow();
+    w->autosaveNow();  // written on the store's background thread
+    w->autosave().flush();
     QVERIFY(QFile::exists(w->autosave().path()));
     // A live session's autosave is not a crash to recover, even seen from another window.
     auto other = test::makeWindow(dir_.filePath("live"));
@@ -43,6 +45,28 @@ class TestAutosave : public QObject {
     // Saving makes the autosave moot.
     QVERIFY(w->saveTo(dir_.filePath("saved.json")));
     QVERIFY(!QFile::exists(w->autosave().path()));
+  }
+
+  // Background writes and removals keep the order they were asked in: a discard after a burst
+  // of writes leaves no file, and a failing write reports core's message on the GUI thread.
+  void backgroundWritesKeepTheirOrder() {
+    ui::AutosaveStore store(dir_.filePath("order"));
+    QObject context;
+    QString error;
+    for (int i = 0; i < 20; ++i)
+      store.writeInBackground(thesisParameterSet(), QString(), &context,
+                              [&](const QString& m) { error = m; });
+    store.discard();
+    QVERIFY(!QFile::exists(store.path()));
+    QVERIFY(error.isEmpty());
+
+    ui::AutosaveStore gone(dir_.filePath("gone"));
+    QVERIFY(QDir(dir_.filePath("gone")).removeRecursively());
+    gone.writeInBackground(thesisParameterSet(), QString(), &context,
+                           [&](const QString& m) { error = m; });
+    gone.flush();
+    QTRY_VERIFY(!error.isEmpty());
+    QVERIFY2(error.contains(QStringLiteral("gone")), qPrintable(error));
   }
 
   void crashedSessionIsRecovered() {
@@ -76,6 +100,7 @@ class TestAutosave : public QObject {
     QCOMPARE(w->document().filePath(), origin);
     QVERIFY(w->document().isModified());  // recovered, not yet saved
     QVERIFY(!QFile::exists(orphans[0].autosavePath));
+    w->autosave().flush();  // the recovered edits are written on the background thread
     QVERIFY(QFile::exists(w->autosave().path()));  // now this session's unsaved edits
     QVERIFY(w->autosave().orphans().empty());
     // Undo goes back to the file as it is on disk.

@@ -379,7 +379,11 @@ class TestRecordingFits : public QObject {
     const int was = test::countColour(before, areas[0], purple, 40);
     const int now = test::countColour(after, areas[0], purple, 40);
     QVERIFY2(was < 20 && now > was + 300, qPrintable(QStringLiteral("%1 -> %2").arg(was).arg(now)));
-    QVERIFY(test::countColour(after, areas[1], purple, 40) < 20);
+    // (The legend's "decay fits" entry may reach down into the yaw panel in this small window.)
+    QRect yaw = areas[1];
+    const QRect legend = plot->legendArea();
+    if (legend.intersects(yaw)) yaw.setTop(legend.bottom() + 1);
+    QVERIFY(test::countColour(after, yaw, purple, 40) < 20);
     // Both diamonds on the zeta and wn speed plots.
     const QImage locusAfter = grabPlot(locus);
     for (int p : {ui::RootLocusPlot::DampingPanel, ui::RootLocusPlot::FrequencyPanel}) {

@@ -486,6 +486,12 @@ QCPAxisRect* TimeHistoryPlot::panelRect(int panel) const {
 }
 QCPLegend* TimeHistoryPlot::legend() const { return d_->legend; }
 
+QRect TimeHistoryPlot::legendArea() const {
+  if (!d_->legend->visible() || d_->legend->itemCount() == 0) return {};
+  const QRect r = d_->legend->outerRect();
+  return QRect(d_->plot->mapTo(this, r.topLeft()), r.size());
+}
+
 void TimeHistoryPlot::setOverlayExtent(const OverlayExtent& extent) {
   d_->overlayExtent = extent;
   d_->refreshLegendAndHint();

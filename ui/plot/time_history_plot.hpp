@@ -56,6 +56,7 @@ class TimeHistoryPlot : public QWidget {
   int pointCount(int id) const;
   QList<QRect> panelAreas() const;
   QPair<double, double> timeRange() const;  // the time axis shown, s
+  QRect legendArea() const;  // in this widget's coordinates; empty when no legend is shown
   double timeCursor() const;
 
   // For overlays in ui/plot (recording_overlay.cpp): the canvas, a panel's axis rect, the
