@@ -50,6 +50,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.text.header = static_cast<rrw::HeaderMode>((mode >> 5) % 3);
   o.text.bad_lines = (mode & 0x80) ? rrw::BadLinePolicy::Skip : rrw::BadLinePolicy::Fail;
   if (mode & 0x04) o.sample_rate = 200;
+  // Hand-picked processed columns (the import dialog's), by 1-based position and by name, one
+  // out of range; the mode byte is used up, so the input's length parity chooses.
+  if (size & 1) o.processed_columns = {{{"", 1}, {"x", 0}, {"", 3}, {"", 9}}};
   int progressCalls = 0;
   o.progress = [&](const rrw::ReadProgress&) { return ++progressCalls < 1000; };
   std::istringstream in(text);
