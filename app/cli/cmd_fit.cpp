@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli_common.hpp"
 #include "recording_input.hpp"
 #include "rrw/decay_fit.hpp"
+#include "rrw/recording_alignment.hpp"
 
 namespace rrw::cli {
 namespace {
@@ -16,6 +18,7 @@ struct FitOptions {
   RecordingInput input;
   std::string column;
   double from = -HUGE_VAL, to = HUGE_VAL;
+  bool fromGiven = false;
   std::string units = "imperial";
   bool json = false;
   std::string csv;
@@ -38,6 +41,15 @@ void run(FitOptions& o) {
   }
   if (!r.has(channel))
     throw InputError(o.input.file + ": has no " + std::string(channelName(channel)) + " column");
+  // Without --from the window starts where the GUI's does: at the release the recording's
+  // largest motion shows (x when present; detectReleaseTime, recording_alignment.hpp), so a
+  // recording that sits still before its release is not fitted from its flat start.
+  std::optional<double> release;
+  if (!o.fromGiven) {
+    const Channel rc = r.has(Channel::X) ? Channel::X : channel;
+    release = detectReleaseTime(r.t, r.channel(rc));
+    if (release) o.from = *release;
+  }
   DecayFitOptions fo;
   fo.from = o.from;
   fo.to = o.to;
@@ -80,6 +92,7 @@ void run(FitOptions& o) {
                {"samples", f.samples},
                {"skipped_lines", r.skipped.count},
                {"time_origin_s", t1},
+               {"window_from", o.fromGiven ? "given" : release ? "detected release" : "first sample"},
                {"zeta", f.value.zeta},
                {"wn_rad_s", f.value.wn},
                {"damped_frequency_rad_s", f.damped_frequency},
@@ -100,9 +113,10 @@ void run(FitOptions& o) {
                {"iterations", f.iterations}});
     return;
   }
-  std::printf("Decaying-sinusoid fit of %s in %s%s: %zu samples from t = %.6g s\n",
+  std::printf("Decaying-sinusoid fit of %s in %s%s: %zu samples from t = %.6g s%s\n",
               std::string(channelName(channel)).c_str(), o.input.file.c_str(),
-              r.synthetic() ? " (SYNTHETIC)" : "", f.samples, t1);
+              r.synthetic() ? " (SYNTHETIC)" : "", f.samples, t1,
+              release ? " (the detected release; --from overrides)" : "");
   std::printf("  zeta      = %.5f +- %.5f\n", f.value.zeta, f.standard_error.zeta);
   std::printf("  wn        = %.5f +- %.5f rad/s (damped %.5f rad/s)\n", f.value.wn,
               f.standard_error.wn, f.damped_frequency);
@@ -125,7 +139,9 @@ void registerFitCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--column", o->column, "Which coordinate to fit (default x, or the LAT/YAW/WARP "
                                          "file's own)")
       ->check(CLI::IsMember({"x", "yaw", "warp"}));
-  cmd->add_option("--from", o->from, "Window start, s (default: the first sample)");
+  cmd->add_option("--from", o->from,
+                  "Window start, s (default: the release, if one is detected, else the first sample)")
+      ->each([o](const std::string&) { o->fromGiven = true; });
   cmd->add_option("--to", o->to, "Window end, s (default: the last sample)");
   cmd->add_option("--units", o->units, "Units of printed lengths")
       ->check(CLI::IsMember({"imperial", "si"}))

@@ -59,6 +59,28 @@ TEST(CliRecordings, FitOfTheProcessedExampleFollowsTheJsonContract) {
   EXPECT_NEAR(j["amplitude"].get<double>(), 0.011, 0.001);  // released from 0.011 ft
 }
 
+// Without --from the window starts at the detected release, as in the GUI: the bundled raw
+// example (released at 0.5 s after sitting still) fits to its hunting mode, as it does from an
+// explicit --from at that release; fitted from its flat start it would not (zeta 0.028).
+TEST(CliRecordings, WithoutFromTheFitStartsAtTheDetectedRelease) {
+  const std::string file = example("synthetic-vt1989-19.85fps.csv") + " --profile " +
+                           example("synthetic-vt1989-19.85fps.profile.json");
+  const auto j = json(cli("fit " + file + " --json"));
+  EXPECT_EQ(j["window_from"], "detected release");
+  const double release = j["time_origin_s"].get<double>();
+  EXPECT_NEAR(release, 0.5, 0.01);  // the synth's header: released at t = 0.500 s
+  const rrw::Mode h = hunting(19.85);
+  EXPECT_NEAR(j["zeta"].get<double>(), h.damping_ratio, 2e-3);
+  EXPECT_NEAR(j["wn_rad_s"].get<double>(), h.natural_frequency, 0.015);
+  char from[64];
+  std::snprintf(from, sizeof from, " --from %.17g --json", release);
+  const auto given = json(cli("fit " + file + from));
+  EXPECT_EQ(given["window_from"], "given");
+  EXPECT_DOUBLE_EQ(given["zeta"].get<double>(), j["zeta"].get<double>());
+  const auto flat = json(cli("fit " + file + " --from 0 --json"));
+  EXPECT_GT(std::abs(flat["zeta"].get<double>() - h.damping_ratio), 0.02);
+}
+
 TEST(CliRecordings, RawWithProfileAndProcessedGiveTheSameFit) {
   const auto raw = json(cli("fit " + example("synthetic-vt1989-19.85fps.csv") + " --profile " +
                             example("synthetic-vt1989-19.85fps.profile.json") +
