@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "min_max_envelope.hpp"
 #include "panel_rows.hpp"
@@ -66,6 +67,21 @@ struct TimeHistoryPlot::Impl {
   std::array<QCPItemStraightLine*, PanelCount> cursor{};
   QCPItemText* readout = nullptr;
   std::map<int, RunTraces> runs;
+  std::set<int> live;  // runs still streaming (added, not yet finished)
+  // While any run streams, every trace is drawn with a 1 px cosmetic, aliased pen: Qt's raster
+  // engine strokes wider pens through QStroker (polygon fills), which made the three panels'
+  // redraw on every 16 ms drain the GUI thread's largest cost beside the 3D view (perf,
+  // 2026-12-17). Finished, they get their 1.5 px antialiased pen back for the eye and for export.
+  void applyPens() {
+    const bool fast = !live.empty();
+    for (auto& [id, r] : runs)
+      for (QCPGraph* g : r.graphs) {
+        QPen pen(g->pen().color(), fast ? 1.0 : 1.5);
+        pen.setCosmetic(fast);
+        g->setPen(pen);
+        g->setAntialiased(!fast);
+      }
+  }
   OverlayExtent overlayExtent;  // what recordings drawn over the panels need in view
   double cursorT = 0;
   bool cursorSet = false;  // no cursor line until someone (user, playback) places it
@@ -323,6 +339,8 @@ void TimeHistoryPlot::addRun(int id, const QString& label, const QColor& colour,
   }
   r.graphs[0]->addToLegend(d_->legend);
   d_->runs[id] = r;
+  d_->live.insert(id);
+  d_->applyPens();
   d_->refreshLegendAndHint();
   if (!d_->userView) d_->fit();
   d_->placeCursor();
@@ -372,7 +390,12 @@ void TimeHistoryPlot::appendSamples(int id, const TimeHistory& chunk) {
 
 void TimeHistoryPlot::finishRun(int id) {
   auto it = d_->runs.find(id);
-  if (it == d_->runs.end() || it->second.bucketWidth == 0) return;
+  if (it == d_->runs.end()) return;
+  if (d_->live.erase(id) > 0) {
+    d_->applyPens();
+    d_->plot->replot(QCustomPlot::rpQueuedReplot);
+  }
+  if (it->second.bucketWidth == 0) return;
   for (int p = 0; p < PanelCount; ++p) {
     QVector<double> keys, values;
     Bucket& b = it->second.buckets[static_cast<std::size_t>(p)];
@@ -408,6 +431,7 @@ void TimeHistoryPlot::removeRun(int id) {
   if (it == d_->runs.end()) return;
   for (QCPGraph* g : it->second.graphs) d_->plot->removeGraph(g);
   d_->runs.erase(it);
+  if (d_->live.erase(id) > 0) d_->applyPens();
   d_->refreshLegendAndHint();
   if (!d_->userView) d_->fit();
   d_->placeCursor();
