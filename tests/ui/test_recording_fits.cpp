@@ -60,11 +60,6 @@ QString writeSynthetic(const QString& dir, const QString& stem) {
   return csv;
 }
 
-QImage grabPlot(QWidget* plot) {
-  QTest::qWait(60);  // the plots replot on the next event-loop pass
-  return plot->grab().toImage();
-}
-
 }  // namespace
 
 class TestRecordingFits : public QObject {
@@ -277,11 +272,11 @@ class TestRecordingFits : public QObject {
     const QList<QRect> areas = plot->panelAreas();
     // The second recording is drawn over the first (the same synthetic samples): hide that one.
     const QColor colourB = w->recordingStore().find(b)->colour;
-    const int drawn = test::countColour(grabPlot(plot), areas[1], colourB, 30);
+    const int drawn = test::countColour(test::grabPlot(plot), areas[1], colourB, 30);
     list->recordingItem(b)->setCheckState(0, Qt::Unchecked);
     QVERIFY(!w->recordingStore().find(b)->visible);
     QCOMPARE(panel->list()->topLevelItem(1)->checkState(0), Qt::Unchecked);
-    const int hidden = test::countColour(grabPlot(plot), areas[1], colourB, 30);
+    const int hidden = test::countColour(test::grabPlot(plot), areas[1], colourB, 30);
     QVERIFY2(drawn > 200 && hidden < drawn / 4,
              qPrintable(QStringLiteral("%1 -> %2").arg(drawn).arg(hidden)));
     // Shown again from the dock: the run list's box follows.
@@ -351,8 +346,8 @@ class TestRecordingFits : public QObject {
     const QList<QRect> areas = plot->panelAreas();
     const QList<QRect> locusAreas = locus->panelAreas();
     const QColor purple = ui::recordingFitColour();
-    const QImage before = grabPlot(plot);
-    const QImage locusBefore = grabPlot(locus);
+    const QImage before = test::grabPlot(plot);
+    const QImage locusBefore = test::grabPlot(locus);
 
     // The run from its thesis release, x over all of it: the slow real mode's drift biases
     // zeta by ~5e-4 (docs/recordings.md), so within 1e-3 of the eigenvalue.
@@ -372,7 +367,7 @@ class TestRecordingFits : public QObject {
     QCOMPARE(panel->fitPoints().pointCount(), 1);
     QCOMPARE(panel->fitPoints().simulatedPointCount(), 1);
 
-    const QImage after = grabPlot(plot);
+    const QImage after = test::grabPlot(plot);
     after.save(test::artifactsDir() + "/fit-curves-time-history.png");
     // The dashed purple curves lie inside the lateral panel (hardly a pixel of the colour there
     // before: antialiased edges of other lines); yaw and warp were not fitted and get none.
@@ -385,7 +380,7 @@ class TestRecordingFits : public QObject {
     if (legend.intersects(yaw)) yaw.setTop(legend.bottom() + 1);
     QVERIFY(test::countColour(after, yaw, purple, 40) < 20);
     // Both diamonds on the zeta and wn speed plots.
-    const QImage locusAfter = grabPlot(locus);
+    const QImage locusAfter = test::grabPlot(locus);
     for (int p : {ui::RootLocusPlot::DampingPanel, ui::RootLocusPlot::FrequencyPanel}) {
       const int b0 = test::countColour(locusBefore, locusAreas[p], purple, 10);
       const int b1 = test::countColour(locusAfter, locusAreas[p], purple, 10);

@@ -34,11 +34,6 @@ QString example(const char* name) {
 const char* kRaw = "synthetic-vt1989-14.18fps.csv";
 const char* kRawProfile = "synthetic-vt1989-14.18fps.profile.json";
 
-QImage grabPlot(QWidget* plot) {
-  QTest::qWait(60);  // the plot replots on the next event-loop pass
-  return plot->grab().toImage();
-}
-
 // Chooses `data` in `combo` as a user would (activated is what the dialog listens to).
 void choose(QComboBox* combo, const QVariant& data) {
   const int i = combo->findData(data);
@@ -127,7 +122,7 @@ class TestRecordingImport : public QObject {
     QVERIFY(d);
     ui::RecordingPreviewPlot* plot = d->previewPlot();
     const QColor curve = ui::RecordingPreviewPlot::curveColour();
-    const QImage before = grabPlot(plot);
+    const QImage before = test::grabPlot(plot);
     const QList<QRect> areas = plot->panelAreas();
     QCOMPARE(areas.size(), 3);
     for (int p = 0; p < 3; ++p) {
@@ -143,7 +138,7 @@ class TestRecordingImport : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(
         d->previewRecording() && d->previewRecording()->channel(Channel::X)[500] != x500, 5000);
     QVERIFY(d->importEnabled());
-    const QImage after = grabPlot(plot);
+    const QImage after = test::grabPlot(plot);
     after.save(test::artifactsDir() + "/recording-import-remapped.png");
     for (int p = 0; p < 2; ++p) {
       const int changed = test::countDifferent(before, after, areas[p]);

@@ -62,11 +62,6 @@ void drop(QWidget* target, const QString& file) {
   QApplication::sendEvent(target, &dropEvent);
 }
 
-QImage grabPlot(QWidget* plot) {
-  QTest::qWait(60);  // the plots replot on the next event-loop pass
-  return plot->grab().toImage();
-}
-
 }  // namespace
 
 class TestRecordings : public QObject {
@@ -103,7 +98,7 @@ class TestRecordings : public QObject {
     auto w = test::makeWindow(dir_.filePath("autosave"));
     QVERIFY(w);
     ui::TimeHistoryPlot* plot = w->timeHistoryPlot();
-    const QImage before = grabPlot(plot);
+    const QImage before = test::grabPlot(plot);
     const int id = importSynthetic(*w);
     QVERIFY(id > 0);
     ui::RecordingsPanel* panel = w->recordingsPanel();
@@ -124,7 +119,7 @@ class TestRecordings : public QObject {
     for (int p = 0; p < ui::TimeHistoryPlot::PanelCount; ++p)
       QCOMPARE(panel->overlay().pointCount(id, p), 1001);
 
-    const QImage after = grabPlot(plot);
+    const QImage after = test::grabPlot(plot);
     after.save(test::artifactsDir() + "/recording-overlay.png");
     const QList<QRect> areas = plot->panelAreas();
     for (int p = 0; p < ui::TimeHistoryPlot::PanelCount; ++p) {
@@ -149,7 +144,7 @@ class TestRecordings : public QObject {
              qPrintable(QStringLiteral("%1 -> %2, expected +%3").arg(before0).arg(panel->shift()).arg(expected)));
     // Hidden, its pixels go; removed, the list and the overlay are empty.
     panel->setRecordingVisible(id, false);
-    const QImage hidden = grabPlot(plot);
+    const QImage hidden = test::grabPlot(plot);
     QVERIFY(test::countColour(hidden, areas[0], kFirstRecordingColour, 30) <
             test::countColour(after, areas[0], kFirstRecordingColour, 30) / 4);
     panel->removeRecording(id);
@@ -209,7 +204,7 @@ class TestRecordings : public QObject {
     // transducer, x their mean, so 0.0014 in = 1.2e-4 ft, within 30%.
     QVERIFY2(rms / kFps > 0.7 * 1.18e-4 && rms / kFps < 1.3 * 1.18e-4, qPrintable(QString::number(rms / kFps)));
     QCOMPARE(panel->residualPlot()->pointCount(), 801);
-    const QImage img = grabPlot(panel->residualPlot());
+    const QImage img = test::grabPlot(panel->residualPlot());
     img.save(test::artifactsDir() + "/recording-residual.png");
     const int dark = test::countColour(img, panel->residualPlot()->plotArea(), kFirstRecordingColour, 30);
     QVERIFY2(dark > 100, qPrintable(QString::number(dark)));
@@ -306,7 +301,7 @@ class TestRecordings : public QObject {
     ui::RootLocusPlot* locus = w->rootLocusPlot();
     const QList<QRect> areas = locus->panelAreas();
     const QColor purple = ui::recordingFitColour();
-    const QImage before = grabPlot(locus);
+    const QImage before = test::grabPlot(locus);
     panel->setChannel(Channel::X);
     QSignalSpy fitted(panel, &ui::RecordingsPanel::fitFinished);
     panel->fitSelected();
@@ -324,7 +319,7 @@ class TestRecordings : public QObject {
     QVERIFY(panel->fitText().contains(QString::number(fit.value.zeta, 'f', 4)));
     QCOMPARE(panel->fitPoints().pointCount(), 1);
 
-    const QImage after = grabPlot(locus);
+    const QImage after = test::grabPlot(locus);
     after.save(test::artifactsDir() + "/recording-fit-locus.png");
     for (int p : {ui::RootLocusPlot::DampingPanel, ui::RootLocusPlot::FrequencyPanel}) {
       const int was = test::countColour(before, areas[p], purple, 10);

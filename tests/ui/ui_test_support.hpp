@@ -62,6 +62,12 @@ inline int countDifferent(const QImage& a, const QImage& b, const QRect& area) {
   return n;
 }
 
+// A plot as drawn after the event-loop pass that replots it.
+inline QImage grabPlot(QWidget* plot) {
+  QTest::qWait(60);
+  return plot->grab().toImage();
+}
+
 inline QString artifactsDir() {
   QString dir = qEnvironmentVariable("RRW_TEST_ARTIFACTS");
   if (dir.isEmpty()) dir = QDir::temp().filePath(QStringLiteral("rrw-test-artifacts"));

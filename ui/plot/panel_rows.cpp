@@ -3,7 +3,6 @@
 #include <qcustomplot.h>
 
 #include <cmath>
-#include <memory>
 
 namespace rrw::ui {
 
@@ -11,9 +10,7 @@ void keepPanelRowsEqual(QCustomPlot* plot, std::vector<QCPAxisRect*> rects) {
   if (rects.size() < 2) return;
   // QCPAxisRect's default minimum of 50 px would override the stretch factors in short panels.
   for (QCPAxisRect* r : rects) r->setMinimumSize(0, 12);
-  auto busy = std::make_shared<bool>(false);
-  QObject::connect(plot, &QCustomPlot::afterLayout, plot, [plot, rects, busy] {
-    if (*busy) return;
+  QObject::connect(plot, &QCustomPlot::afterLayout, plot, [plot, rects] {
     // Rows share the available height A in proportion to their stretch (1, ..., 1, s); the top
     // rows lose m_t to their margins, the bottom row m_b = m_t + D. Equal plot areas need
     // A/S - m_t = s A/S - m_b with S = n - 1 + s, so s = (A + D (n - 1)) / (A - D).
@@ -30,9 +27,8 @@ void keepPanelRowsEqual(QCustomPlot* plot, std::vector<QCPAxisRect*> rects) {
     const int row = static_cast<int>(rects.size()) - 1;
     if (std::abs(grid->rowStretchFactors().value(row) - s) < 0.01) return;
     grid->setRowStretchFactor(row, s);
-    *busy = true;
-    grid->update(QCPLayoutElement::upLayout);  // margins are unchanged: only the heights move
-    *busy = false;
+    // Margins are unchanged, only the heights move; this emits no afterLayout of its own.
+    grid->update(QCPLayoutElement::upLayout);
   });
 }
 
