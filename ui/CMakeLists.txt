@@ -59,6 +59,8 @@ add_library(rrw_ui STATIC
   view3d/osg_widget.cpp view3d/osg_widget.hpp
   view3d/osg_viewer_host.cpp view3d/osg_viewer_host.hpp
   view3d/osg_surfaces.cpp view3d/osg_surfaces.hpp
+  view3d/osg_surface_input.cpp view3d/osg_surface_input.hpp
+  view3d/osg_render_thread.cpp view3d/osg_render_thread.hpp
   view3d/frame_recorder.cpp view3d/frame_recorder.hpp
   view3d/nonlinear_indicators.cpp view3d/nonlinear_indicators.hpp
   view3d/scene_shapes.cpp view3d/scene_shapes.hpp

@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
   QCommandLineOption liveOpt("live", "Feed the run in as if it were being computed.");
   QCommandLineOption sizeOpt("size", "Size of the 3D area, WxH pixels.", "WxH", "1280x800");
   QCommandLineOption backendOpt(
-      "backend", "GL surface: window (QOpenGLWindow, the default) or widget (QOpenGLWidget).",
+      "backend", "GL surface: threaded (a native window drawn by a render thread, the default), window "
+      "(QOpenGLWindow, drawn on the GUI thread) or widget (QOpenGLWidget).",
       "NAME");
   QCommandLineOption sceneOpt(
       "scene", "What to draw, for pricing a frame: full, no-hud (the truck without the "
@@ -122,8 +123,8 @@ int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(format);
   if (cli.isSet(backendOpt)) {
     const QString b = cli.value(backendOpt);
-    if (b != "window" && b != "widget") {
-      std::fprintf(stderr, "rollerrig-view3d: --backend is window or widget\n");
+    if (b != "threaded" && b != "window" && b != "widget") {
+      std::fprintf(stderr, "rollerrig-view3d: --backend is threaded, window or widget\n");
       return 2;
     }
     qputenv("RRW_VIEW3D_BACKEND", b.toUtf8());

@@ -140,10 +140,12 @@ const rrw::GeometryChoice kCone{rrw::GeometryKind::Conical, rrw::kDefaultFlangeC
 // The widget or native window a click on the view's picture lands in.
 QObject* pictureOf(rrw::ui::OsgWidget* osg) {
   if (osg->backend() == rrw::ui::OsgBackend::Widget) return osg->surfaceWidget();
+  // The native GL window of either window backend (a QOpenGLWindow, or the threaded backend's
+  // plain QWindow).
   for (QWindow* w : QGuiApplication::allWindows())
-    if (auto* gl = qobject_cast<QOpenGLWindow*>(w); gl && gl->isVisible()) {
-      const QPoint at = gl->mapToGlobal(QPoint(0, 0));
-      if (at == osg->mapToGlobal(QPoint(0, 0))) return gl;
+    if (w->surfaceType() == QSurface::OpenGLSurface && w->parent() && w->isVisible()) {
+      const QPoint at = w->mapToGlobal(QPoint(0, 0));
+      if (at == osg->mapToGlobal(QPoint(0, 0))) return w;
     }
   return nullptr;
 }
@@ -202,6 +204,10 @@ class TestTruckView : public QObject {
   // on-screen path (renderImage() draws an extra frame of its own).
   static QImage onScreen(TruckView& v) {
     auto* osg = v.osgWidget();
+    // The threaded backend may be drawing a frame from before the last change: let it finish
+    // and its report arrive, so the frame waited for below is one with the change in it.
+    osg->sync();
+    QCoreApplication::processEvents();
     QSignalSpy swapped(osg, &rrw::ui::OsgWidget::frameSwapped);
     osg->requestFrame();
     if (!swapped.wait(5000)) return {};
@@ -467,6 +473,21 @@ class TestTruckView : public QObject {
     view_->show();
     QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
     checkProbes(render(), rrw::truckPoses(p_, rrw::State::Zero()), "back in its own window");
+  }
+
+  // The threaded backend's point: a frame reaches the screen while the GUI thread does
+  // something else and never returns to its event loop.
+  void theThreadedBackendDrawsWhileTheGuiThreadIsBusy() {
+    auto* osg = view_->osgWidget();
+    if (osg->backend() != rrw::ui::OsgBackend::Threaded)
+      QSKIP("the window and widget backends draw on the GUI thread");
+    osg->sync();
+    const long long before = osg->framesDrawn();
+    view_->setRun(still(state(0.002, 0.001, 0.003)), kSpeed);
+    QElapsedTimer busy;
+    busy.start();
+    while (osg->framesDrawn() == before && busy.elapsed() < 3000) QThread::msleep(2);
+    QVERIFY2(osg->framesDrawn() > before, "no frame was drawn while the GUI thread was busy");
   }
 
   void drawsThroughTheChosenSurfaceOntoTheScreen() {

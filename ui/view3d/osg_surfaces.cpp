@@ -10,7 +10,9 @@
 #include <QWheelEvent>
 #include <QWidget>
 
-#include "osg_viewer_host.hpp"
+#include "view3d/osg_render_thread.hpp"
+#include "view3d/osg_surface_input.hpp"
+#include "view3d/osg_viewer_host.hpp"
 
 namespace rrw::ui {
 namespace {
@@ -19,50 +21,17 @@ constexpr QSize kMinimumSize(160, 120);
 
 int devicePixels(int logical, double dpr) { return std::max(1, qRound(logical * dpr)); }
 
-// The input handling both surfaces share: events to the host, a frame when one reached it.
-template <class Surface>
-struct Input {
-  OsgViewerHost& host;
-  const SurfaceHooks& hooks;
-  Surface& surface;
-
-  void press(QMouseEvent* e) {
-    if (hooks.pressed) hooks.pressed();
-    if (host.mousePress(*e, surface.devicePixelRatio())) surface.requestFrame();
-  }
-  void release(QMouseEvent* e) {
-    if (host.mouseRelease(*e, surface.devicePixelRatio())) surface.requestFrame();
-  }
-  void move(QMouseEvent* e) {
-    bool moved = false;
-    if (!host.mouseMove(*e, surface.devicePixelRatio(), moved)) return;
-    surface.requestFrame();
-    if (moved && hooks.cameraMovedByUser) hooks.cameraMovedByUser();
-  }
-  void doubleClick(QMouseEvent* e) {
-    host.home();
-    surface.requestFrame();
-    e->accept();
-    if (hooks.cameraMovedByUser) hooks.cameraMovedByUser();
-  }
-  void wheel(QWheelEvent* e) {
-    if (!host.wheel(*e)) return;
-    surface.requestFrame();
-    if (hooks.cameraMovedByUser) hooks.cameraMovedByUser();
-  }
-};
-
 // ---- Widget: QOpenGLWidget, drawn into Qt's FBO and composited by Qt. ----
 
 class GlWidget final : public QOpenGLWidget {
  public:
-  GlWidget(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
-      : QOpenGLWidget(parent), host_(host), hooks_(std::move(hooks)) {
+  GlWidget(OsgSurface& surface, OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
+      : QOpenGLWidget(parent), surface_(surface), host_(host), hooks_(std::move(hooks)) {
     // The keyboard focus is OsgWidget's (it takes it on a click here).
     setFocusPolicy(Qt::NoFocus);
     setMinimumSize(kMinimumSize);
     connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
-      if (hooks_.frameSwapped) hooks_.frameSwapped();
+      if (hooks_.frameSwapped) hooks_.frameSwapped(host_.msSinceFrameStart());
     });
   }
   ~GlWidget() override {
@@ -100,7 +69,7 @@ class GlWidget final : public QOpenGLWidget {
   void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
 
  private:
-  Input<GlWidget> input() { return {host_, hooks_, *this}; }
+  SurfaceInput input() { return {surface_, hooks_}; }
   // The viewer releases the scene's GL objects: that needs this widget's context current, and
   // must happen before Qt destroys it.
   void release() {
@@ -110,6 +79,7 @@ class GlWidget final : public QOpenGLWidget {
     doneCurrent();
   }
 
+  OsgSurface& surface_;
   OsgViewerHost& host_;
   SurfaceHooks hooks_;
   QMetaObject::Connection contextGone_;
@@ -118,10 +88,13 @@ class GlWidget final : public QOpenGLWidget {
 class WidgetSurface final : public OsgSurface {
  public:
   WidgetSurface(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
-      : gl_(new GlWidget(host, std::move(hooks), parent)) {}
+      : host_(host), gl_(new GlWidget(*this, host, std::move(hooks), parent)) {}
   ~WidgetSurface() override { delete gl_; }
 
+  OsgBackend kind() const override { return OsgBackend::Widget; }
   QWidget* widget() override { return gl_; }
+  void post(HostJob job) override { job(host_); }
+  ViewSnapshot view() const override { return host_.snapshot(); }
   void requestFrame() override { gl_->requestFrame(); }
   // Renders one extra frame into Qt's FBO and reads it back.
   QImage grabFrame() override { return gl_->grabFramebuffer(); }
@@ -131,6 +104,7 @@ class WidgetSurface final : public OsgSurface {
   }
 
  private:
+  OsgViewerHost& host_;
   GlWidget* gl_;
 };
 
@@ -138,15 +112,12 @@ class WidgetSurface final : public OsgSurface {
 
 class GlWindow final : public QOpenGLWindow {
  public:
-  GlWindow(OsgViewerHost& host, SurfaceHooks hooks)
-      : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate), host_(host), hooks_(std::move(hooks)) {
-    // A window's own framebuffer has only the buffers its format asks for, and Qt's default asks
-    // for no depth buffer (a QOpenGLWidget's FBO always has one): without it every face drawn
-    // later wins, undersides over tops.
-    QSurfaceFormat f = QSurfaceFormat::defaultFormat();
-    if (f.depthBufferSize() < 24) f.setDepthBufferSize(24);
-    if (f.stencilBufferSize() < 8) f.setStencilBufferSize(8);
-    setFormat(f);
+  GlWindow(OsgSurface& surface, OsgViewerHost& host, SurfaceHooks hooks)
+      : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate),
+        surface_(surface),
+        host_(host),
+        hooks_(std::move(hooks)) {
+    setFormat(windowSurfaceFormat());
     // The native window never takes the keyboard focus: keys go to the focus widget (OsgWidget)
     // in the widget tree, so the shortcuts of the view's parents (the main window's F11 and
     // Ctrl+S, the live rig's arrows) work while the view has focus, and the keys the view does not
@@ -154,7 +125,7 @@ class GlWindow final : public QOpenGLWindow {
     // clears the focus widget when its window is activated).
     setFlag(Qt::WindowDoesNotAcceptFocus);
     connect(this, &QOpenGLWindow::frameSwapped, this, [this] {
-      if (hooks_.frameSwapped) hooks_.frameSwapped();
+      if (hooks_.frameSwapped) hooks_.frameSwapped(host_.msSinceFrameStart());
     });
   }
   ~GlWindow() override {
@@ -210,7 +181,7 @@ class GlWindow final : public QOpenGLWindow {
   void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
 
  private:
-  Input<GlWindow> input() { return {host_, hooks_, *this}; }
+  SurfaceInput input() { return {surface_, hooks_}; }
   void release() {
     if (!host_.hasViewer() || !isValid()) return;
     makeCurrent();
@@ -218,6 +189,7 @@ class GlWindow final : public QOpenGLWindow {
     doneCurrent();
   }
 
+  OsgSurface& surface_;
   OsgViewerHost& host_;
   SurfaceHooks hooks_;
   QMetaObject::Connection contextGone_;
@@ -226,7 +198,8 @@ class GlWindow final : public QOpenGLWindow {
 class WindowSurface final : public OsgSurface {
  public:
   WindowSurface(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
-      : window_(new GlWindow(host, std::move(hooks))),
+      : host_(host),
+        window_(new GlWindow(*this, host, std::move(hooks))),
         container_(QWidget::createWindowContainer(window_, parent)) {
     // Focus stays with OsgWidget (a focused container would activate the native window).
     container_->setFocusPolicy(Qt::NoFocus);
@@ -235,7 +208,10 @@ class WindowSurface final : public OsgSurface {
   // The container owns the window; deleting it closes the window, which releases the viewer.
   ~WindowSurface() override { delete container_; }
 
+  OsgBackend kind() const override { return OsgBackend::Window; }
   QWidget* widget() override { return container_; }
+  void post(HostJob job) override { job(host_); }
+  ViewSnapshot view() const override { return host_.snapshot(); }
   void requestFrame() override { window_->requestFrame(); }
   QImage grabFrame() override { return window_->grabFrame(); }
   double devicePixelRatio() const override { return window_->devicePixelRatio(); }
@@ -244,15 +220,27 @@ class WindowSurface final : public OsgSurface {
   }
 
  private:
+  OsgViewerHost& host_;
   GlWindow* window_;
   QWidget* container_;
 };
 
 }  // namespace
 
+QSurfaceFormat windowSurfaceFormat() {
+  QSurfaceFormat f = QSurfaceFormat::defaultFormat();
+  if (f.depthBufferSize() < 24) f.setDepthBufferSize(24);
+  if (f.stencilBufferSize() < 8) f.setStencilBufferSize(8);
+  return f;
+}
+
 std::unique_ptr<OsgSurface> makeOsgSurface(OsgBackend backend, OsgViewerHost& host,
                                            SurfaceHooks hooks, QWidget* parent) {
   switch (backend) {
+    case OsgBackend::Threaded:
+      if (threadedRenderingSupported())
+        return makeThreadedSurface(host, std::move(hooks), parent);
+      break;
     case OsgBackend::Widget:
       return std::make_unique<WidgetSurface>(host, std::move(hooks), parent);
     case OsgBackend::Window:

@@ -2,10 +2,8 @@
 
 #include <QElapsedTimer>
 #include <QKeyEvent>
-#include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
-#include <QWheelEvent>
 #include <algorithm>
 #include <osg/Camera>
 #include <osg/Node>
@@ -148,6 +146,10 @@ void OsgViewerHost::setClock(const QElapsedTimer* clock) { d_->clock = clock; }
 
 double OsgViewerHost::lastFrameStartMs() const { return d_->frameStartMs; }
 
+double OsgViewerHost::msSinceFrameStart() const {
+  return d_->clock ? static_cast<double>(d_->clock->nsecsElapsed()) / 1e6 - d_->frameStartMs : 0.0;
+}
+
 void OsgViewerHost::setSceneData(osg::Node* scene) {
   d_->scene = scene;
   if (d_->viewer) {
@@ -184,64 +186,61 @@ void OsgViewerHost::setHeadlight(bool on) {
   if (d_->viewer) d_->viewer->setLightingMode(on ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
 }
 
-std::optional<QPointF> OsgViewerHost::project(const QVector3D& point, QSizeF logical) const {
-  const double aspect = static_cast<double>(d_->pixelWidth) / d_->pixelHeight;
+ViewSnapshot OsgViewerHost::snapshot() const {
+  ViewSnapshot v;
+  v.pose = cameraPose();
+  const osg::Matrixd m = d_->manipulator->getInverseMatrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) v.worldToEye[static_cast<std::size_t>(4 * r + c)] = m(r, c);
+  v.pixelWidth = d_->pixelWidth;
+  v.pixelHeight = d_->pixelHeight;
+  v.frames = d_->frames;
+  return v;
+}
+
+std::optional<QPointF> projectPoint(const ViewSnapshot& view, const QVector3D& point,
+                                    QSizeF logical) {
+  const double aspect = static_cast<double>(view.pixelWidth) / view.pixelHeight;
+  osg::Matrixd worldToEye;
+  worldToEye.set(view.worldToEye.data());
   osg::Matrixd projection;
   projection.makePerspective(kFieldOfViewDeg, aspect, kNear, kFar);
-  const osg::Vec4d clip =
-      osg::Vec4d(toOsg(point), 1.0) * d_->manipulator->getInverseMatrix() * projection;
+  const osg::Vec4d clip = osg::Vec4d(toOsg(point), 1.0) * worldToEye * projection;
   if (clip.w() <= 0) return std::nullopt;
   const double nx = clip.x() / clip.w(), ny = clip.y() / clip.w();
   return QPointF((nx + 1) / 2 * logical.width(), (1 - ny) / 2 * logical.height());
 }
 
-bool OsgViewerHost::mousePress(const QMouseEvent& e, double dpr) {
-  auto* q = d_->events();
-  if (!q) return false;
-  q->mouseButtonPress(static_cast<float>(e.position().x() * dpr),
-                      static_cast<float>(e.position().y() * dpr), osgButton(e.button()));
-  return true;
+void OsgViewerHost::pointerPress(QPointF at, Qt::MouseButton button) {
+  if (auto* q = d_->events())
+    q->mouseButtonPress(static_cast<float>(at.x()), static_cast<float>(at.y()), osgButton(button));
 }
 
-bool OsgViewerHost::mouseRelease(const QMouseEvent& e, double dpr) {
-  auto* q = d_->events();
-  if (!q) return false;
-  q->mouseButtonRelease(static_cast<float>(e.position().x() * dpr),
-                        static_cast<float>(e.position().y() * dpr), osgButton(e.button()));
-  return true;
+void OsgViewerHost::pointerRelease(QPointF at, Qt::MouseButton button) {
+  if (auto* q = d_->events())
+    q->mouseButtonRelease(static_cast<float>(at.x()), static_cast<float>(at.y()),
+                          osgButton(button));
 }
 
-bool OsgViewerHost::mouseMove(const QMouseEvent& e, double dpr, bool& movedCamera) {
-  auto* q = d_->events();
-  if (!q) return false;
-  q->mouseMotion(static_cast<float>(e.position().x() * dpr),
-                 static_cast<float>(e.position().y() * dpr));
-  movedCamera = e.buttons() != Qt::NoButton;
-  return true;
+void OsgViewerHost::pointerMove(QPointF at) {
+  if (auto* q = d_->events()) q->mouseMotion(static_cast<float>(at.x()), static_cast<float>(at.y()));
 }
 
-bool OsgViewerHost::wheel(const QWheelEvent& e) {
+void OsgViewerHost::scroll(int dy) {
   auto* q = d_->events();
-  const int dy = e.angleDelta().y();
-  if (!q || dy == 0) return false;
+  if (!q || dy == 0) return;
   q->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP : osgGA::GUIEventAdapter::SCROLL_DOWN);
-  return true;
 }
 
-bool OsgViewerHost::keyPress(const QKeyEvent& e) {
-  const int key = osgKey(e);
-  auto* q = d_->events();
-  if (key == 0 || !q) return false;
-  q->keyPress(key);
-  return true;
-}
+int OsgViewerHost::boundKey(const QKeyEvent& e) { return osgKey(e); }
 
-bool OsgViewerHost::keyRelease(const QKeyEvent& e) {
-  const int key = osgKey(e);
+void OsgViewerHost::key(int k, bool press) {
   auto* q = d_->events();
-  if (key == 0 || !q) return false;
-  q->keyRelease(key);
-  return true;
+  if (k == 0 || !q) return;
+  if (press)
+    q->keyPress(k);
+  else
+    q->keyRelease(k);
 }
 
 }  // namespace rrw::ui

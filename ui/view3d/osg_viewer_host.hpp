@@ -1,25 +1,26 @@
-// The OpenSceneGraph side of the 3D view, shared by the two GL surfaces that can host it (a
-// QOpenGLWindow drawing straight to its window, or a QOpenGLWidget drawing into an FBO that Qt
-// composites): an embedded graphics window, a single-threaded viewer, an orbit manipulator about a
-// vertical axis, and the translation of Qt input events into OSG's.
+// The OpenSceneGraph side of the 3D view, shared by the GL surfaces that can host it
+// (osg_surfaces.hpp): an embedded graphics window, a single-threaded viewer, an orbit manipulator
+// about a vertical axis, and the translation of Qt input into OSG's events.
 //
-// The host owns no GL context. Every call marked "context current" must be made with the
-// surface's context current; the viewer is created in the surface's initialisation and released
-// before its context goes away. The manipulator and the scene outlive viewers, so the camera stays
-// where it was when the context is re-created.
+// The host belongs to the thread that draws (the GUI thread for the window and widget surfaces,
+// the render thread for the threaded one): every call is made there, and the GUI thread learns
+// what it needs from snapshot(). The host owns no GL context. Every call marked "context
+// current" must be made with the surface's context current; the viewer is created in the
+// surface's initialisation and released before its context goes away. The manipulator and the
+// scene outlive viewers, so the camera stays where it was when the context is re-created.
 #pragma once
 
 #include <QColor>
 #include <QPointF>
 #include <QSizeF>
 #include <QVector3D>
+#include <Qt>
+#include <array>
 #include <memory>
 #include <optional>
 
 class QElapsedTimer;
 class QKeyEvent;
-class QMouseEvent;
-class QWheelEvent;
 
 namespace osg {
 class Node;
@@ -33,6 +34,19 @@ struct CameraPose {
   QVector3D centre;
   QVector3D up;
 };
+
+// The view as of the last frame or change: a value the drawing thread hands to the GUI thread.
+struct ViewSnapshot {
+  CameraPose pose;
+  std::array<double, 16> worldToEye{};  // OSG's row-vector matrix, row-major
+  int pixelWidth = 1, pixelHeight = 1;
+  long long frames = 0;
+};
+
+// Where a scene point lands on a surface of `logical` size seen as `view`, in logical pixels
+// from the top left; nothing if it is behind the camera.
+std::optional<QPointF> projectPoint(const ViewSnapshot& view, const QVector3D& point,
+                                    QSizeF logical);
 
 class OsgViewerHost {
  public:
@@ -61,6 +75,8 @@ class OsgViewerHost {
   // The clock frame() reads its start time from (the owner's); lastFrameStartMs() is on it.
   void setClock(const QElapsedTimer* clock);
   double lastFrameStartMs() const;
+  // On that clock, the time since the last frame() began (0 without a clock).
+  double msSinceFrameStart() const;
 
   void setSceneData(osg::Node* scene);
   void setHomePose(const CameraPose& pose);
@@ -70,19 +86,20 @@ class OsgViewerHost {
   void setClearColour(const QColor& colour);
   void setHeadlight(bool on);
 
-  // Where a scene point lands on a surface of `logical` size, in logical pixels from the top left;
-  // nothing if it is behind the camera.
-  std::optional<QPointF> project(const QVector3D& point, QSizeF logical) const;
+  // What the GUI side may know of the view: the host lives on the thread that draws, which may
+  // not be the GUI thread (osg_render_thread.hpp).
+  ViewSnapshot snapshot() const;
 
-  // Input, with `dpr` the surface's device-pixel ratio. Each returns true when the event reached
-  // the viewer (a frame is due); `movedCamera` is set when the user moved the camera.
-  bool mousePress(const QMouseEvent& e, double dpr);
-  bool mouseRelease(const QMouseEvent& e, double dpr);
-  bool mouseMove(const QMouseEvent& e, double dpr, bool& movedCamera);
-  bool wheel(const QWheelEvent& e);
-  // False for keys the manipulator does not bind (only Space: home), which the caller passes on.
-  bool keyPress(const QKeyEvent& e);
-  bool keyRelease(const QKeyEvent& e);
+  // Input, in device pixels from the surface's top left. OSG's event queue takes them; the
+  // manipulator handles them in the next frame. Without a viewer they are dropped.
+  void pointerPress(QPointF devicePos, Qt::MouseButton button);
+  void pointerRelease(QPointF devicePos, Qt::MouseButton button);
+  void pointerMove(QPointF devicePos);
+  void scroll(int angleDeltaY);
+  // The manipulator binds one key (Space: home): its OSG code, or 0 for every other key, which
+  // is the caller's to pass on.
+  static int boundKey(const QKeyEvent& e);
+  void key(int boundKey, bool press);
 
  private:
   struct Impl;

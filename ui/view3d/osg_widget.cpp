@@ -4,6 +4,7 @@
 #include <QKeyEvent>
 #include <QPainter>
 #include <QVBoxLayout>
+#include <osg/Node>
 
 namespace rrw::ui {
 
@@ -22,9 +23,8 @@ OsgWidget::OsgWidget(QWidget* parent, std::optional<OsgBackend> backend)
   SurfaceHooks hooks;
   hooks.resized = [this](int w, int h) { emit viewportResized(w, h); };
   hooks.cameraMovedByUser = [this] { emit cameraMovedByUser(); };
-  hooks.frameSwapped = [this] {
-    d_->lastFrameMs = static_cast<double>(d_->clock.nsecsElapsed()) / 1e6 -
-                      d_->host.lastFrameStartMs();
+  hooks.frameSwapped = [this](double frameMs) {
+    d_->lastFrameMs = frameMs;
     emit frameSwapped();
   };
   hooks.pressed = [this] { setFocus(Qt::MouseFocusReason); };
@@ -48,39 +48,54 @@ void OsgWidget::prepareProcess() {
 }
 
 OsgBackend OsgWidget::defaultBackend() {
-  return qEnvironmentVariable("RRW_VIEW3D_BACKEND") == QLatin1String("widget")
-             ? OsgBackend::Widget
-             : OsgBackend::Window;
+  const QString b = qEnvironmentVariable("RRW_VIEW3D_BACKEND");
+  if (b == QLatin1String("widget")) return OsgBackend::Widget;
+  if (b == QLatin1String("window")) return OsgBackend::Window;
+  return OsgBackend::Threaded;
 }
 
-OsgBackend OsgWidget::backend() const { return d_->backend; }
+OsgBackend OsgWidget::backend() const { return d_->surface->kind(); }
 
 void OsgWidget::setSceneData(osg::Node* scene) {
-  d_->host.setSceneData(scene);
+  // The host keeps its own reference (an osg::ref_ptr) from the job on.
+  osg::ref_ptr<osg::Node> keep(scene);
+  d_->surface->post([keep](OsgViewerHost& host) { host.setSceneData(keep.get()); });
   requestFrame();
 }
 
-void OsgWidget::setHomePose(const CameraPose& pose) { d_->host.setHomePose(pose); }
+void OsgWidget::post(std::function<void()> sceneJob) {
+  d_->surface->post([job = std::move(sceneJob)](OsgViewerHost&) { job(); });
+  requestFrame();
+}
+
+void OsgWidget::sync() { d_->surface->sync(); }
+
+void OsgWidget::setHomePose(const CameraPose& pose) {
+  d_->surface->post([pose](OsgViewerHost& host) { host.setHomePose(pose); });
+}
 
 void OsgWidget::home() {
-  d_->host.home();
+  d_->surface->post([](OsgViewerHost& host) { host.home(); });
   requestFrame();
 }
 
 void OsgWidget::setCameraPose(const CameraPose& pose) {
-  d_->host.setCameraPose(pose);
+  d_->surface->post([pose](OsgViewerHost& host) { host.setCameraPose(pose); });
   requestFrame();
 }
 
-CameraPose OsgWidget::cameraPose() const { return d_->host.cameraPose(); }
+CameraPose OsgWidget::cameraPose() const {
+  d_->surface->sync();
+  return d_->surface->view().pose;
+}
 
 void OsgWidget::setClearColour(const QColor& colour) {
-  d_->host.setClearColour(colour);
+  d_->surface->post([colour](OsgViewerHost& host) { host.setClearColour(colour); });
   requestFrame();
 }
 
 void OsgWidget::setHeadlight(bool on) {
-  d_->host.setHeadlight(on);
+  d_->surface->post([on](OsgViewerHost& host) { host.setHeadlight(on); });
   requestFrame();
 }
 
@@ -89,29 +104,34 @@ void OsgWidget::requestFrame() { d_->surface->requestFrame(); }
 QImage OsgWidget::grabImage() { return d_->surface->grabFrame(); }
 
 std::optional<QPointF> OsgWidget::project(const QVector3D& point) const {
-  return d_->host.project(point, QSizeF(size()));
+  d_->surface->sync();
+  return projectPoint(d_->surface->view(), point, QSizeF(size()));
 }
 
-long long OsgWidget::framesDrawn() const { return d_->host.framesDrawn(); }
+long long OsgWidget::framesDrawn() const { return d_->surface->view().frames; }
 
 double OsgWidget::lastFrameMs() const { return d_->lastFrameMs; }
 
 QSurfaceFormat OsgWidget::actualFormat() const { return d_->surface->actualFormat(); }
 
 void OsgWidget::keyPressEvent(QKeyEvent* e) {
-  if (!d_->host.keyPress(*e)) {
+  const int key = OsgViewerHost::boundKey(*e);
+  if (key == 0) {
     QWidget::keyPressEvent(e);  // ignored: the parents get it
     return;
   }
+  d_->surface->post([key](OsgViewerHost& host) { host.key(key, true); });
   requestFrame();
   emit cameraMovedByUser();
 }
 
 void OsgWidget::keyReleaseEvent(QKeyEvent* e) {
-  if (!d_->host.keyRelease(*e)) {
+  const int key = OsgViewerHost::boundKey(*e);
+  if (key == 0) {
     QWidget::keyReleaseEvent(e);
     return;
   }
+  d_->surface->post([key](OsgViewerHost& host) { host.key(key, false); });
   requestFrame();
 }
 

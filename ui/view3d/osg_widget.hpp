@@ -3,9 +3,11 @@
 // The viewer (OsgViewerHost) uses an embedded graphics window (Qt owns the GL context), runs
 // single-threaded, is handed the target framebuffer id before every frame, and is rebuilt when Qt
 // re-creates the context. Mouse, wheel and keys go to an orbit manipulator about a vertical axis.
-// The GL surface underneath is a QOpenGLWindow in a window container by default, or a
-// QOpenGLWidget (osg_surfaces.hpp says why and when). OSG types stay out of this header: callers
-// hand over an osg::Node and talk in Qt vectors.
+// The GL surface underneath is by default a native window drawn by a render thread of its own,
+// so a frame never holds up the GUI thread; a QOpenGLWindow or a QOpenGLWidget drawn on the GUI
+// thread are the alternatives (osg_surfaces.hpp says why and when). Either way the scene graph
+// belongs to the thread that draws once it is handed over, and is changed through post(). OSG
+// types stay out of this header: callers hand over an osg::Node and talk in Qt vectors.
 //
 // Keyboard: this widget holds the focus (a click on the view gives it), never the GL surface
 // inside. The keys the manipulator binds (Space: back to the home view) go to the viewer; every
@@ -19,6 +21,7 @@
 #include <QPointF>
 #include <QVector3D>
 #include <QWidget>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -46,17 +49,26 @@ class OsgWidget : public QWidget {
   // kept.
   static void prepareProcess();
 
-  // Window, unless the environment says RRW_VIEW3D_BACKEND=widget.
+  // Threaded, unless the environment says RRW_VIEW3D_BACKEND=window or widget.
   static OsgBackend defaultBackend();
+  // The surface in use: the one asked for, or the window where threaded GL is not supported.
   OsgBackend backend() const;
 
   // The graph to draw; the widget keeps a reference. The same node survives context re-creation.
+  // From here on the graph belongs to the thread that draws: change it only through post().
   void setSceneData(osg::Node* scene);
+  // Runs `sceneJob` where the viewer draws (the render thread for the threaded backend, at once
+  // on the GUI thread for the others), after every job posted before it and before the next
+  // frame, and asks for that frame. The job should hold values, not refer to GUI-thread state.
+  void post(std::function<void()> sceneJob);
+  // Returns when every job posted so far has run (and the frame after them, if one was due).
+  void sync();
 
   // The view that home() and a double-click return to.
   void setHomePose(const CameraPose& pose);
   void home();
   void setCameraPose(const CameraPose& pose);
+  // Waits for the jobs posted so far (sync()).
   CameraPose cameraPose() const;
 
   void setClearColour(const QColor& colour);
@@ -71,7 +83,8 @@ class OsgWidget : public QWidget {
   QImage grabImage();
 
   // Where a scene point lands in the widget, in logical pixels from the top left (as QWidget and
-  // QImage::scaled to size() use); nothing if it is behind the camera.
+  // QImage::scaled to size() use); nothing if it is behind the camera. Waits for the jobs posted
+  // so far (sync()).
   std::optional<QPointF> project(const QVector3D& point) const;
 
   // Frames drawn since construction (on screen and for grabs).

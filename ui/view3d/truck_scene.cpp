@@ -266,8 +266,9 @@ void TruckScene::resizeHud(int width, int height, double scale) {
   d_->hud.resize(width, height, scale);
 }
 
-TruckScene::Bounds TruckScene::bounds() const {
-  const Parameters& p = d_->params;
+TruckScene::Bounds TruckScene::bounds() const { return boundsFor(d_->params); }
+
+TruckScene::Bounds TruckScene::boundsFor(const Parameters& p) {
   return {p.half_wheelbase + p.roller_radius, p.half_gauge + 0.12, bodies::tableHeight(p),
           axleHeight(p) + bodies::barHeightAboveAxle() + 0.01};
 }

@@ -78,6 +78,7 @@ class TruckScene {
     double top_z;        // highest point of the truck
   };
   Bounds bounds() const;
+  static Bounds boundsFor(const Parameters& p);
 
  private:
   struct Impl;

@@ -43,8 +43,15 @@ bool sameRunGrown(const TimeHistory& before, const TimeHistory& after) {
 
 struct TruckView::Impl {
   Parameters params = thesisParameterSet().values;
-  std::unique_ptr<TruckScene> scene = std::make_unique<TruckScene>(params);
+  // Built here, then handed to the thread that draws: every change after that is a job posted
+  // to the view (OsgWidget::post), holding the scene and the values to set.
+  std::shared_ptr<TruckScene> scene = std::make_shared<TruckScene>(params);
   OsgWidget* osg = nullptr;
+
+  template <class Change>
+  void changeScene(Change change) {
+    osg->post([s = scene, change] { change(*s); });
+  }
 
   std::shared_ptr<const TimeHistory> run;
   std::shared_ptr<TimeHistory> live;  // owned, when following with appendLive
@@ -91,8 +98,11 @@ TruckView::TruckView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
   d_->osg = new OsgWidget(this);
   d_->osg->setHeadlight(false);  // the scene has its own lights, fixed to the rig
   d_->osg->setSceneData(d_->scene->root());
-  connect(d_->osg, &OsgWidget::viewportResized, this,
-          [this](int w, int h) { d_->scene->resizeHud(w, h, d_->osg->devicePixelRatioF()); });
+  connect(d_->osg, &OsgWidget::viewportResized, this, [this](int w, int h) {
+    d_->changeScene([w, h, dpr = d_->osg->devicePixelRatioF()](TruckScene& s) {
+      s.resizeHud(w, h, dpr);
+    });
+  });
 
   d_->timer = new QTimer(this);
   d_->timer->setTimerType(Qt::PreciseTimer);
@@ -109,7 +119,11 @@ TruckView::TruckView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
   updateControls();
 }
 
-TruckView::~TruckView() = default;
+TruckView::~TruckView() {
+  // The view's render thread ends first: no job of it runs while the rest goes.
+  delete d_->osg;
+  d_->osg = nullptr;
+}
 
 void TruckView::buildControls() {
   auto* layout = new QVBoxLayout(this);
@@ -197,7 +211,7 @@ void TruckView::buildControls() {
 void TruckView::setParameters(const Parameters& p) {
   if (p == d_->params) return;
   d_->params = p;
-  d_->scene->rebuild(p);
+  d_->changeScene([p](TruckScene& s) { s.rebuild(p); });
   refresh();
 }
 
@@ -277,14 +291,18 @@ void TruckView::setWheelIndicatorSource(WheelIndicatorSource source, double metr
   d_->indicators = std::move(source);
   d_->metresPerNewton = metresPerNewton;
   if (!d_->indicators) {
-    d_->scene->setFlangeContact({});
-    d_->scene->setLateralForces(std::nullopt, metresPerNewton);
+    d_->changeScene([metresPerNewton](TruckScene& s) {
+      s.setFlangeContact({});
+      s.setLateralForces(std::nullopt, metresPerNewton);
+    });
   }
   refresh();
 }
 
-void TruckView::setCameraPreset(CameraPreset preset) {
-  const auto b = d_->scene->bounds();
+void TruckView::setCameraPreset(CameraPreset preset) { d_->osg->setCameraPose(presetPose(preset)); }
+
+CameraPose TruckView::presetPose(CameraPreset preset) const {
+  const auto b = TruckScene::boundsFor(d_->params);
   // Aim a little behind the truck centre so the restraining bar's stand is in the picture too.
   const QVector3D centre(-0.03f, 0, static_cast<float>(0.5 * (b.floor_z + b.top_z)));
   const auto dist = static_cast<float>(3.8 * b.half_length + 0.85);
@@ -303,12 +321,13 @@ void TruckView::setCameraPreset(CameraPreset preset) {
       pose = {centre + QVector3D(0, -dist, 0.08f * dist), centre, {0, 0, 1}};
       break;
   }
-  d_->osg->setCameraPose(pose);
+  return pose;
 }
 
 void TruckView::resetCamera() {
-  setCameraPreset(CameraPreset::Isometric);
-  d_->osg->setHomePose(d_->osg->cameraPose());
+  const CameraPose pose = presetPose(CameraPreset::Isometric);
+  d_->osg->setCameraPose(pose);
+  d_->osg->setHomePose(pose);
 }
 
 QImage TruckView::renderImage() { return d_->osg->grabImage(); }
@@ -339,8 +358,7 @@ int TruckView::exportSequence(const QString& directory, double framesPerSecond) 
 OsgWidget* TruckView::osgWidget() const { return d_->osg; }
 
 void TruckView::setHudVisible(bool visible) {
-  d_->scene->setHudVisible(visible);
-  d_->osg->requestFrame();
+  d_->changeScene([visible](TruckScene& s) { s.setHudVisible(visible); });
 }
 
 void TruckView::setTime(double t) { applyTime(t, false); }
@@ -406,18 +424,16 @@ void TruckView::refresh() {
   const TimeHistory& h = d_->run ? *d_->run : empty;
   const State q = stateAt(h, d_->time);
   const Parameters& p = d_->params;
-  d_->scene->setPoses(exaggeratedTruckPoses(p, q, d_->exaggeration));
-  d_->scene->setSpin(wheelSpinAngle(p, d_->speed, d_->time),
-                     rollerSpinAngle(p, d_->speed, d_->time));
-  if (d_->indicators && d_->run) {
-    const WheelIndicators w = d_->indicators(d_->time, q);
-    d_->scene->setFlangeContact(w.flange_contact);
-    d_->scene->setLateralForces(w.lateral_force, d_->metresPerNewton);
-  }
+  const TruckPoses poses = exaggeratedTruckPoses(p, q, d_->exaggeration);
+  const double wheelAngle = wheelSpinAngle(p, d_->speed, d_->time);
+  const double rollerAngle = rollerSpinAngle(p, d_->speed, d_->time);
+  std::optional<WheelIndicators> wheels;
+  if (d_->indicators && d_->run) wheels = d_->indicators(d_->time, q);
   // Re-laying out the overlay's text costs the software renderer several milliseconds a frame;
   // while playing, figures that change every frame are unreadable anyway, so ten updates a
   // second are enough. Paused, scrubbed or exported frames are always exact.
   const bool hudDue = !isPlaying() || !d_->sinceHud.isValid() || d_->sinceHud.elapsed() >= 100;
+  std::optional<HudStatus> hud;
   if (hudDue) {
     HudStatus s;
     s.time = d_->time;
@@ -434,10 +450,19 @@ void TruckView::refresh() {
       s.note = "No run loaded: the truck is shown centred.";
     else if (d_->live)
       s.note = "Following a run as it is computed.";
-    d_->scene->setHudStatus(s);
+    hud = std::move(s);
     d_->sinceHud.start();
   }
-  d_->osg->requestFrame();
+  d_->changeScene([poses, wheelAngle, rollerAngle, wheels, hud,
+                   perNewton = d_->metresPerNewton](TruckScene& s) {
+    s.setPoses(poses);
+    s.setSpin(wheelAngle, rollerAngle);
+    if (wheels) {
+      s.setFlangeContact(wheels->flange_contact);
+      s.setLateralForces(wheels->lateral_force, perNewton);
+    }
+    if (hud) s.setHudStatus(*hud);
+  });
 }
 
 void TruckView::updateControls() {

@@ -17,6 +17,7 @@
 
 #include "rrw/parameters.hpp"
 #include "rrw/state.hpp"
+#include "view3d/osg_viewer_host.hpp"
 #include "view3d/truck_scene.hpp"
 
 class QCheckBox;
@@ -111,6 +112,7 @@ class TruckView : public QWidget {
   void exportImageInteractively();
   void exportSequenceInteractively();
   void applyTime(double t, bool fromSlider);
+  CameraPose presetPose(CameraPreset preset) const;
 
   struct Impl;
   std::unique_ptr<Impl> d_;

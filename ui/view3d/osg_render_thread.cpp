@@ -1,0 +1,332 @@
+#include "view3d/osg_render_thread.hpp"
+
+#include <QExposeEvent>
+#include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QPlatformSurfaceEvent>
+#include <QResizeEvent>
+#include <QThread>
+#include <QWheelEvent>
+#include <QWidget>
+#include <QWindow>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "view3d/osg_surface_input.hpp"
+
+namespace rrw::ui {
+namespace {
+
+constexpr QSize kMinimumSize(160, 120);
+// sync() gives up after this: a wedged driver must not hang the GUI thread for good.
+constexpr auto kSyncTimeout = std::chrono::seconds(5);
+
+class ThreadedSurface;
+
+class RenderWindow final : public QWindow {
+ public:
+  explicit RenderWindow(ThreadedSurface& owner);
+
+ protected:
+  void exposeEvent(QExposeEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
+  bool event(QEvent* e) override;
+  void mousePressEvent(QMouseEvent* e) override { input().press(e); }
+  void mouseReleaseEvent(QMouseEvent* e) override { input().release(e); }
+  void mouseMoveEvent(QMouseEvent* e) override { input().move(e); }
+  void mouseDoubleClickEvent(QMouseEvent* e) override { input().doubleClick(e); }
+  void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
+
+ private:
+  SurfaceInput input();
+  ThreadedSurface& owner_;
+};
+
+class ThreadedSurface final : public OsgSurface {
+ public:
+  ThreadedSurface(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
+      : host_(host), hooks_(std::move(hooks)), format_(windowSurfaceFormat()) {
+    window_ = new RenderWindow(*this);
+    container_ = QWidget::createWindowContainer(window_, parent);
+    // Focus stays with OsgWidget (a focused container would activate the native window).
+    container_->setFocusPolicy(Qt::NoFocus);
+    container_->setMinimumSize(kMinimumSize);
+    // For the jobs that need a context while the window has no native surface (a grab before
+    // the window is re-created, the release at the end). Made here: it must be made on the GUI
+    // thread.
+    offscreen_ = std::make_unique<QOffscreenSurface>();
+    offscreen_->setFormat(format_);
+    offscreen_->create();
+    thread_.reset(QThread::create([this] { run(); }));
+    thread_->setObjectName(QStringLiteral("rrw-render"));  // the CPU figures count it by name
+    thread_->start();
+  }
+
+  ~ThreadedSurface() override {
+    {
+      std::lock_guard lock(m_);
+      quit_ = true;
+    }
+    wake_.notify_all();
+    thread_->wait();  // it releases the viewer in its context
+    delete container_;  // the container owns the window
+  }
+
+  OsgBackend kind() const override { return OsgBackend::Threaded; }
+  QWidget* widget() override { return container_; }
+
+  void post(HostJob job) override {
+    {
+      std::lock_guard lock(m_);
+      jobs_.push_back(std::move(job));
+      ++posted_;
+    }
+    wake_.notify_one();
+  }
+
+  void sync() override { waitForJobs(); }
+
+  ViewSnapshot view() const override {
+    std::lock_guard lock(m_);
+    return snapshot_;
+  }
+
+  void requestFrame() override {
+    {
+      std::lock_guard lock(m_);
+      frameDue_ = true;
+    }
+    wake_.notify_one();
+  }
+
+  QImage grabFrame() override {
+    {
+      std::lock_guard lock(m_);
+      if (!everExposed_) return {};
+    }
+    // Into an FBO of the grab's own, not the window's back buffer (undefined after a swap, and
+    // not ours where the window is covered).
+    auto image = std::make_shared<QImage>();
+    post([image](OsgViewerHost& host) {
+      if (!host.hasViewer() || !QOpenGLContext::currentContext()) return;
+      QOpenGLFramebufferObject fbo(host.pixelWidth(), host.pixelHeight(),
+                                   QOpenGLFramebufferObject::CombinedDepthStencil);
+      host.frame(fbo.handle());
+      *image = fbo.toImage().convertToFormat(QImage::Format_RGB32);
+      QOpenGLFramebufferObject::bindDefault();
+    });
+    if (!waitForJobs()) return {};  // the job may still run: its image is not read
+    return *image;
+  }
+
+  double devicePixelRatio() const override { return window_->devicePixelRatio(); }
+
+  QSurfaceFormat actualFormat() const override {
+    std::lock_guard lock(m_);
+    return actual_ ? *actual_ : format_;
+  }
+
+  const SurfaceHooks& hooks() const { return hooks_; }
+  const QSurfaceFormat& requestedFormat() const { return format_; }
+
+  // ---- From the window, on the GUI thread. ----
+
+  void exposureChanged(bool exposed) {
+    {
+      std::lock_guard lock(m_);
+      exposed_ = exposed;
+      if (exposed) {
+        everExposed_ = true;
+        frameDue_ = true;
+      }
+    }
+    wake_.notify_one();
+  }
+
+  void resized() {
+    const double dpr = window_->devicePixelRatio();
+    const QSize px(std::max(1, qRound(window_->width() * dpr)),
+                   std::max(1, qRound(window_->height() * dpr)));
+    {
+      std::lock_guard lock(m_);
+      pixelSize_ = px;
+      frameDue_ = true;
+    }
+    wake_.notify_one();
+    if (hooks_.resized) hooks_.resized(px.width(), px.height());
+  }
+
+  void surfaceCreated() {
+    {
+      std::lock_guard lock(m_);
+      alive_ = true;
+    }
+    wake_.notify_one();
+  }
+
+  // Qt destroys the native window when this returns: a frame being drawn on it is finished
+  // first, and none starts after.
+  void surfaceAboutToBeDestroyed() {
+    {
+      std::lock_guard lock(m_);
+      alive_ = false;
+    }
+    std::lock_guard wait(surfaceInUse_);
+  }
+
+ private:
+  bool waitForJobs() {
+    std::unique_lock lock(m_);
+    const std::uint64_t target = posted_;
+    return done_.wait_for(lock, kSyncTimeout, [&] { return finished_ >= target; });
+  }
+
+  // The render thread.
+  void run() {
+    QOpenGLContext context;
+    context.setFormat(format_);
+    const bool haveContext = context.create();
+    {
+      std::lock_guard lock(m_);
+      if (haveContext) actual_ = context.format();
+    }
+    const bool alpha = haveContext && context.format().alphaBufferSize() > 0;
+    for (;;) {
+      std::vector<HostJob> jobs;
+      bool draw = false;
+      QSize size;
+      std::uint64_t upTo = 0;
+      {
+        std::unique_lock lock(m_);
+        wake_.wait(lock, [this] {
+          return quit_ || !jobs_.empty() || (frameDue_ && exposed_ && alive_);
+        });
+        if (quit_) break;
+        jobs.swap(jobs_);
+        upTo = posted_;
+        draw = frameDue_ && exposed_ && alive_;
+        if (draw) frameDue_ = false;
+        size = pixelSize_;
+      }
+      double frameMs = -1;
+      if (haveContext) frameMs = drawOnce(context, jobs, draw, size, alpha);
+      jobs.clear();  // what they hold goes here, off the lock
+      {
+        std::lock_guard lock(m_);
+        finished_ = upTo;
+        snapshot_ = host_.snapshot();
+      }
+      done_.notify_all();
+      if (frameMs >= 0)
+        QMetaObject::invokeMethod(
+            container_,
+            [this, frameMs] {
+              if (hooks_.frameSwapped) hooks_.frameSwapped(frameMs);
+            },
+            Qt::QueuedConnection);
+    }
+    if (haveContext && context.makeCurrent(offscreen_.get())) {
+      host_.releaseViewer();
+      context.doneCurrent();
+    }
+  }
+
+  // Runs the jobs and, if `draw`, a frame on the window; returns the frame's time from its
+  // start to the end of the swap in ms, or -1 when none reached the window.
+  double drawOnce(QOpenGLContext& context, std::vector<HostJob>& jobs, bool draw, QSize size,
+                  bool alpha) {
+    std::unique_lock use(surfaceInUse_, std::defer_lock);
+    bool onWindow = false;
+    if (draw) {
+      use.lock();
+      std::lock_guard lock(m_);
+      onWindow = alive_;  // the window may have gone since the frame was decided
+    }
+    if (onWindow && !context.makeCurrent(window_)) onWindow = false;
+    if (!onWindow) {
+      if (use.owns_lock()) use.unlock();
+      if (!context.makeCurrent(offscreen_.get())) return -1;
+    }
+    if (!host_.hasViewer())
+      host_.createViewer(size.width(), size.height());
+    else if (size != QSize(host_.pixelWidth(), host_.pixelHeight()))
+      host_.resize(size.width(), size.height());
+    for (HostJob& job : jobs) job(host_);
+    double frameMs = -1;
+    if (onWindow) {
+      host_.frame(context.defaultFramebufferObject(), alpha);
+      context.swapBuffers(window_);
+      frameMs = host_.msSinceFrameStart();
+    }
+    context.doneCurrent();
+    return frameMs;
+  }
+
+  OsgViewerHost& host_;
+  SurfaceHooks hooks_;
+  QSurfaceFormat format_;
+  RenderWindow* window_ = nullptr;
+  QWidget* container_ = nullptr;
+  std::unique_ptr<QOffscreenSurface> offscreen_;
+  std::unique_ptr<QThread> thread_;
+
+  // The mailbox, under m_.
+  mutable std::mutex m_;
+  std::condition_variable wake_;  // the render thread waits on it
+  std::condition_variable done_;  // sync() waits on it
+  std::vector<HostJob> jobs_;
+  std::uint64_t posted_ = 0, finished_ = 0;
+  bool frameDue_ = false, exposed_ = false, alive_ = false, everExposed_ = false, quit_ = false;
+  QSize pixelSize_{1, 1};
+  ViewSnapshot snapshot_;
+  std::optional<QSurfaceFormat> actual_;
+
+  // Held by the render thread while it draws on the window, so the window's native surface is
+  // not destroyed under it.
+  std::mutex surfaceInUse_;
+};
+
+RenderWindow::RenderWindow(ThreadedSurface& owner) : owner_(owner) {
+  setSurfaceType(QSurface::OpenGLSurface);
+  setFormat(owner.requestedFormat());
+  // As the window surface's: the native window never takes the keyboard focus (see
+  // osg_surfaces.cpp, GlWindow).
+  setFlag(Qt::WindowDoesNotAcceptFocus);
+}
+
+void RenderWindow::exposeEvent(QExposeEvent*) { owner_.exposureChanged(isExposed()); }
+
+void RenderWindow::resizeEvent(QResizeEvent*) { owner_.resized(); }
+
+bool RenderWindow::event(QEvent* e) {
+  if (e->type() == QEvent::PlatformSurface) {
+    switch (static_cast<QPlatformSurfaceEvent*>(e)->surfaceEventType()) {
+      case QPlatformSurfaceEvent::SurfaceCreated:
+        owner_.surfaceCreated();
+        break;
+      case QPlatformSurfaceEvent::SurfaceAboutToBeDestroyed:
+        owner_.surfaceAboutToBeDestroyed();
+        break;
+    }
+  }
+  return QWindow::event(e);
+}
+
+SurfaceInput RenderWindow::input() { return {owner_, owner_.hooks()}; }
+
+}  // namespace
+
+bool threadedRenderingSupported() { return QOpenGLContext::supportsThreadedOpenGL(); }
+
+std::unique_ptr<OsgSurface> makeThreadedSurface(OsgViewerHost& host, SurfaceHooks hooks,
+                                                QWidget* parent) {
+  return std::make_unique<ThreadedSurface>(host, std::move(hooks), parent);
+}
+
+}  // namespace rrw::ui
