@@ -77,6 +77,8 @@ CpuTimes readCpuTimes() {
     const QByteArray comm = readAll(tasks.filePath(tid + QStringLiteral("/comm"))).trimmed();
     if (tid == self)
       t.mainMs += *ms;
+    else if (comm == "rrw-render")
+      t.renderMs += *ms;
     else if (comm.startsWith("llvmpipe"))
       t.llvmpipeMs += *ms;
     else
@@ -89,6 +91,7 @@ CpuTimes readCpuTimes() {
 CpuTimes operator-(const CpuTimes& later, const CpuTimes& earlier) {
   CpuTimes d;
   d.mainMs = later.mainMs - earlier.mainMs;
+  d.renderMs = later.renderMs - earlier.renderMs;
   d.llvmpipeMs = later.llvmpipeMs - earlier.llvmpipeMs;
   d.otherMs = later.otherMs - earlier.otherMs;
   if (later.xServerMs && earlier.xServerMs) d.xServerMs = *later.xServerMs - *earlier.xServerMs;

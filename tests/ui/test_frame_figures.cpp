@@ -55,7 +55,7 @@ class TestFrameFigures : public QObject {
       if (d.mainMs >= 50) break;
     }
     QVERIFY2(d.mainMs >= 50, qPrintable(QString::number(d.mainMs)));
-    QCOMPARE(d.processMs(), d.mainMs + d.llvmpipeMs + d.otherMs);
+    QCOMPARE(d.processMs(), d.mainMs + d.renderMs + d.llvmpipeMs + d.otherMs);
   }
 };
 

@@ -21,11 +21,12 @@ Spread spreadOf(std::span<const double> values) {
 
 QString describe(const FrameFigures& f, const QString& indent) {
   const double n = std::max<double>(1.0, static_cast<double>(f.frames));
-  QString cpu = QStringLiteral("%1CPU per frame: %2 ms in this process (GUI thread %3, llvmpipe "
-                               "threads %4, other threads %5)")
+  QString cpu = QStringLiteral("%1CPU per frame: %2 ms in this process (GUI thread %3, render "
+                               "thread %4, llvmpipe threads %5, other threads %6)")
                     .arg(indent)
                     .arg(f.cpu.processMs() / n, 0, 'f', 1)
                     .arg(f.cpu.mainMs / n, 0, 'f', 1)
+                    .arg(f.cpu.renderMs / n, 0, 'f', 1)
                     .arg(f.cpu.llvmpipeMs / n, 0, 'f', 1)
                     .arg(f.cpu.otherMs / n, 0, 'f', 1);
   if (f.cpu.xServerMs)
