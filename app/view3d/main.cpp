@@ -33,10 +33,6 @@ std::optional<rrw::ui::CameraPreset> cameraByName(const QString& n) {
   return std::nullopt;
 }
 
-const char* backendName(rrw::ui::OsgBackend b) {
-  return b == rrw::ui::OsgBackend::Window ? "QOpenGLWindow" : "QOpenGLWidget";
-}
-
 // Records the frames the view puts on screen over `seconds` of wall time, first while playing
 // (one frame per playback tick, as a user sees it), then with a new frame requested as soon as one
 // is swapped (what the renderer can do), and prints the figures of both.
@@ -52,7 +48,7 @@ void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
   const QSurfaceFormat f = gl->actualFormat();
   std::printf("3D view %dx%d px (%s), GL %d.%d with %d samples, depth %d\n",
               qRound(gl->width() * gl->devicePixelRatioF()),
-              qRound(gl->height() * gl->devicePixelRatioF()), backendName(gl->backend()),
+              qRound(gl->height() * gl->devicePixelRatioF()), rrw::ui::backendName(gl->backend()),
               f.majorVersion(), f.minorVersion(), std::max(0, f.samples()), f.depthBufferSize());
   auto run = std::make_shared<std::function<void(int)>>();
   *run = [&view, gl, seconds, run, recorder](int phase) {

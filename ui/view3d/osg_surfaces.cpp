@@ -227,6 +227,18 @@ class WindowSurface final : public OsgSurface {
 
 }  // namespace
 
+const char* backendName(OsgBackend backend) {
+  switch (backend) {
+    case OsgBackend::Threaded:
+      return "render thread";
+    case OsgBackend::Window:
+      return "QOpenGLWindow";
+    case OsgBackend::Widget:
+      break;
+  }
+  return "QOpenGLWidget";
+}
+
 QSurfaceFormat windowSurfaceFormat() {
   QSurfaceFormat f = QSurfaceFormat::defaultFormat();
   if (f.depthBufferSize() < 24) f.setDepthBufferSize(24);

@@ -41,6 +41,8 @@ struct SurfaceHooks {
 };
 
 enum class OsgBackend { Threaded, Window, Widget };
+// What the measurements print: "render thread", "QOpenGLWindow" or "QOpenGLWidget".
+const char* backendName(OsgBackend backend);
 
 class OsgSurface {
  public:
