@@ -21,6 +21,7 @@ add_library(rrw_ui STATIC
   startup_run.cpp startup_run.hpp
   wheel_sample.cpp wheel_sample.hpp
   wheel_panels_link.cpp wheel_panels_link.hpp
+  plot_split.cpp plot_split.hpp
   locus_view.cpp locus_view.hpp
   whatif_panel.cpp whatif_panel.hpp
   responsiveness_bench.cpp responsiveness_bench.hpp

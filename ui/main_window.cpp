@@ -9,6 +9,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLayout>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -26,6 +27,7 @@
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
 #include "plot/wheel_history_plot.hpp"
+#include "plot_split.hpp"
 #include "recording_store.hpp"
 #include "recordings_panel.hpp"
 #include "rrw/parameter_file.hpp"
@@ -743,11 +745,10 @@ void MainWindow::applyDefaultSizes() {
   resizeDocks({docks_[0], docks_[2]}, {340, 300}, Qt::Horizontal);
   resizeDocks({docks_[0], docks_[1]}, {height() - 300, 250}, Qt::Vertical);
   resizeDocks({docks_[2], docks_[3]}, {360, height() - 360}, Qt::Vertical);
-  // The root locus gets a little more: its three panels hold more detail than the empty traces.
-  if (wheelPlot_->isHidden())
-    central_->setSizes({45, 0, 55});
-  else  // a nonlinear run's wheel panels are up: they need the most height (six panels)
-    central_->setSizes({38, 44, 18});
+  // The plot column in pixels of its real height (see plot_split.hpp): lay the window out first,
+  // which before the first show has not happened yet.
+  layout()->activate();
+  applyDefaultPlotSplit(*central_);
 }
 
 bool MainWindow::saveScreenshot(const QString& path) {

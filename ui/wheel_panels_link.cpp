@@ -1,10 +1,9 @@
 #include "wheel_panels_link.hpp"
 
 #include <QAction>
-#include <QSplitter>
-#include <algorithm>
 
 #include "plot/wheel_history_plot.hpp"
+#include "plot_split.hpp"
 #include "run_store.hpp"
 
 namespace rrw::ui {
@@ -41,15 +40,10 @@ void WheelPanelsLink::updateShown() {
   toggle_->setEnabled(plot_->runCount() > 0);
   const bool show = shown();
   plot_->setVisible(show);
-  if (show && !sizedOnce_ && splitter_->count() == 3) {
-    // First appearance: the truck's three panels keep whole axis labels (38%, at least ~80 px
-    // each), the root locus, the linear model's and less telling for a nonlinear run, shrinks
-    // to its smallest, and the six wheel panels take the rest.
+  if (show && !sizedOnce_) {
+    // First appearance: the default split with the wheel panels (plot_split.hpp).
     sizedOnce_ = true;
-    const int h = splitter_->height();
-    const int truck = std::max(h * 38 / 100, 250);
-    const int locus = splitter_->widget(2)->minimumSizeHint().height();
-    splitter_->setSizes({truck, std::max(h - truck - locus, 0), locus});
+    applyDefaultPlotSplit(*splitter_);
   }
 }
 

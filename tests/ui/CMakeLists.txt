@@ -50,6 +50,7 @@ rrw_ui_test(test_root_locus test_root_locus.cpp ui_test_support.hpp)
 rrw_ui_test(test_screenshots test_screenshots.cpp ui_test_support.hpp)
 rrw_ui_test(test_integration_api test_integration_api.cpp ui_test_support.hpp)
 rrw_ui_test(test_wheel_panels test_wheel_panels.cpp ui_test_support.hpp)
+rrw_ui_test(test_window_layout test_window_layout.cpp ui_test_support.hpp)
 
 # The live rig (issue 7). test_live_pacing runs 10 + 4 s of wall time: the only long test, labelled
 # so (ctest -LE long skips it).
