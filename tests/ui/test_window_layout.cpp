@@ -1,6 +1,7 @@
 // The workbench window's default layout (issue 4): the central column's split between the
 // truck's time panels and the root locus at 1280x800, with and without the wheel panels, the
-// same split back from View > Restore Default Layout, and the rule itself in pixels.
+// same split back from View > Restore Default Layout, the rule itself in pixels, and the truck
+// panels' legend staying inside its panel when the panels are short.
 #include <QAction>
 #include <QMenuBar>
 #include <QSplitter>
@@ -43,6 +44,19 @@ ui::RunRequest nonlinearRequest(double duration) {
   r.initial = thesisInitialState();
   r.pace = 0;
   return r;
+}
+
+// The legend of the truck panels lies inside the top panel's plot area.
+void checkLegendInside(const ui::TimeHistoryPlot* truck, const QString& what) {
+  const QRect legend = truck->legendArea();
+  const QRect panel = truck->panelAreas()[0];
+  const QString text = QStringLiteral("%1: legend %2,%3 %4x%5 in panel %6,%7 %8x%9")
+                           .arg(what)
+                           .arg(legend.x()).arg(legend.y()).arg(legend.width()).arg(legend.height())
+                           .arg(panel.x()).arg(panel.y()).arg(panel.width()).arg(panel.height());
+  qInfo("%s", qPrintable(text));
+  QVERIFY2(!legend.isEmpty(), qPrintable(text));
+  QVERIFY2(panel.contains(legend), qPrintable(text));
 }
 
 // Without wheel panels the truck's panels and the locus each hold a fair share of the column.
@@ -117,10 +131,62 @@ class TestWindowLayout : public QObject {
     QVERIFY2(sizes[1] >= w->wheelHistoryPlot()->minimumHeight(), qPrintable(sizesText(column)));
     QVERIFY(w->saveScreenshot(QDir(test::artifactsDir()).filePath("layout-wheel-panels.png")));
 
+    checkLegendInside(w->timeHistoryPlot(), QStringLiteral("one run"));
+    if (QTest::currentTestFailed()) return;
+
     // Hiding them again gives their height back to the truck and the locus in proportion.
     w->wheelPanelsAction()->setChecked(false);
     QCoreApplication::processEvents();
     QCOMPARE(column->sizes()[1], 0);
+  }
+
+  // Five runs' entries over panels left ~70 px high by the wheel panels, then in a smaller window:
+  // the legend stays inside the top panel, every entry shown.
+  void legendFitsShortTruckPanels() {
+    auto w = test::makeWindow(dir_.filePath("autosave"));
+    QVERIFY(w);
+    for (int i = 0; i < 5; ++i) {
+      ui::RunRequest r = nonlinearRequest(0.2);
+      r.speed *= 1 + 0.1 * i;
+      r.name = QStringLiteral("Run %1").arg(i + 1);
+      const int id = w->runController().submit(r);
+      QVERIFY(test::waitForRun(*w, id));
+    }
+    QTest::qWait(60);
+    QVERIFY(w->wheelHistoryPlot()->isVisible());
+    ui::TimeHistoryPlot* truck = w->timeHistoryPlot();
+    QVERIFY2(truck->panelAreas()[0].height() < 90,
+             qPrintable(QString::number(truck->panelAreas()[0].height())));
+    checkLegendInside(truck, QStringLiteral("five runs, wheel panels"));
+    if (QTest::currentTestFailed()) return;
+    QCOMPARE(truck->legendEntryCount(), 5);
+    QVERIFY(w->saveScreenshot(QDir(test::artifactsDir()).filePath("layout-legend-five-runs.png")));
+
+    w->resize(1000, 640);
+    QTest::qWait(60);
+    checkLegendInside(truck, QStringLiteral("five runs, 1000x640"));
+    if (QTest::currentTestFailed()) return;
+    QCOMPARE(truck->legendEntryCount(), 5);
+    QVERIFY(w->saveScreenshot(QDir(test::artifactsDir()).filePath("layout-legend-small-window.png")));
+
+    // Fifteen entries fit no layout in a 60 px panel: the legend goes rather than spill (the
+    // Runs list still shows each run's colour), and comes back when runs are deleted.
+    std::vector<int> extra;
+    for (int i = 0; i < 10; ++i) {
+      ui::RunRequest r = nonlinearRequest(0.1);
+      r.model = ui::ModelKind::Linear;
+      r.name = QStringLiteral("Linear %1").arg(i + 1);
+      extra.push_back(w->runController().submit(r));
+      QVERIFY(test::waitForRun(*w, extra.back()));
+    }
+    QTest::qWait(60);
+    QCOMPARE(truck->legendEntryCount(), 0);
+    QVERIFY(truck->legendArea().isEmpty());
+    for (int id : extra) w->runStore().remove(id);
+    QTest::qWait(60);
+    checkLegendInside(truck, QStringLiteral("five runs again"));
+    if (QTest::currentTestFailed()) return;
+    QCOMPARE(truck->legendEntryCount(), 5);
   }
 };
 

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "legend_fit.hpp"
 #include "min_max_envelope.hpp"
 #include "panel_rows.hpp"
 #include "plot_canvas.hpp"
@@ -62,6 +63,8 @@ struct TimeHistoryPlot::Impl {
   UnitSystem units;
   std::array<QCPAxisRect*, PanelCount> rects{};
   QCPLegend* legend = nullptr;
+  bool legendWanted = false;  // a visible run or a recording is drawn
+  LegendFitter legendFitter;
   QCPItemText* hint = nullptr;
   std::array<QCPItemStraightLine*, PanelCount> hover{};
   std::array<QCPItemStraightLine*, PanelCount> cursor{};
@@ -98,6 +101,7 @@ struct TimeHistoryPlot::Impl {
   void updateHover(double t, bool show);
   void placeCursor();
   void refreshLegendAndHint();
+  void fitLegend();
 };
 
 void TimeHistoryPlot::Impl::build() {
@@ -154,8 +158,17 @@ void TimeHistoryPlot::Impl::build() {
   legendFont.setPointSizeF(std::max(7.0, legendFont.pointSizeF() - 1));
   legend->setFont(legendFont);
   legend->setRowSpacing(0);
+  // Compact entries (the default 32x18 icon and 7/5 px margins made each row 27 px): the top
+  // panel is ~66 px high with the wheel panels up, and one row should take a third of it at most.
+  legend->setIconSize(24, 10);
+  legend->setMargins(QMargins(5, 1, 5, 1));
   legend->setBorderPen(QPen(QColor(0xbb, 0xbb, 0xbb)));
   legend->setVisible(false);
+  // A little off the panel's frame; QCustomPlot aligns a right-hand inset one pixel past the
+  // plot area, which the right margin takes back.
+  rects[0]->insetLayout()->setMargins(QMargins(0, 2, 3, 0));
+  // After keepPanelRowsEqual's handler (connected above), which settles the panels' heights.
+  QObject::connect(plot, &QCustomPlot::afterLayout, plot, [this] { fitLegend(); });
 
   hint = new QCPItemText(plot);
   hint->setClipAxisRect(rects[1]);
@@ -277,8 +290,16 @@ void TimeHistoryPlot::Impl::placeCursor() {
 void TimeHistoryPlot::Impl::refreshLegendAndHint() {
   bool anyVisible = false;
   for (const auto& [id, r] : runs) anyVisible = anyVisible || r.graphs[0]->visible();
-  legend->setVisible(anyVisible || overlayExtent.valid);
+  legendWanted = anyVisible || overlayExtent.valid;
+  legend->setVisible(legendWanted);  // the next layout hides it again if it cannot fit
   hint->setVisible(runs.empty() && !overlayExtent.valid);
+}
+
+void TimeHistoryPlot::Impl::fitLegend() {
+  QCPLayoutInset* inset = rects[0]->insetLayout();
+  const bool fits = legendFitter.fit(*legend, inset->rect().size());
+  legend->setVisible(legendWanted && fits);
+  inset->update(QCPLayoutElement::upLayout);  // places the legend at its new size
 }
 
 TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
@@ -511,9 +532,13 @@ QCPAxisRect* TimeHistoryPlot::panelRect(int panel) const {
 QCPLegend* TimeHistoryPlot::legend() const { return d_->legend; }
 
 QRect TimeHistoryPlot::legendArea() const {
-  if (!d_->legend->visible() || d_->legend->itemCount() == 0) return {};
+  if (!d_->legend->visible() || legendEntries(*d_->legend) == 0) return {};
   const QRect r = d_->legend->outerRect();
   return QRect(d_->plot->mapTo(this, r.topLeft()), r.size());
+}
+
+int TimeHistoryPlot::legendEntryCount() const {
+  return d_->legend->visible() ? legendEntries(*d_->legend) : 0;
 }
 
 void TimeHistoryPlot::setOverlayExtent(const OverlayExtent& extent) {

@@ -57,6 +57,7 @@ class TimeHistoryPlot : public QWidget {
   QList<QRect> panelAreas() const;
   QPair<double, double> timeRange() const;  // the time axis shown, s
   QRect legendArea() const;  // in this widget's coordinates; empty when no legend is shown
+  int legendEntryCount() const;  // entries the legend shows; 0 when it is hidden
   double timeCursor() const;
 
   // For overlays in ui/plot (recording_overlay.cpp): the canvas, a panel's axis rect, the

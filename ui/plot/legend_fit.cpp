@@ -1,0 +1,41 @@
+#include "legend_fit.hpp"
+
+#include <qcustomplot.h>
+
+namespace rrw::ui {
+
+namespace {
+void arrange(QCPLegend& legend, int columns) {
+  if (legend.wrap() == columns && legend.fillOrder() == QCPLayoutGrid::foColumnsFirst) return;
+  legend.setWrap(columns);
+  legend.setFillOrder(QCPLayoutGrid::foColumnsFirst, true);  // re-adds the entries in order
+}
+}  // namespace
+
+int legendEntries(const QCPLegend& legend) {
+  int n = 0;
+  for (int i = 0; i < legend.itemCount(); ++i) n += legend.item(i) ? 1 : 0;
+  return n;
+}
+
+bool LegendFitter::fit(QCPLegend& legend, const QSize& area) {
+  const int n = legendEntries(legend);
+  if (n == count_ && area == area_ && legend.minimumOuterSizeHint() == size_) return fits_;
+  count_ = n;
+  area_ = area;
+  fits_ = n == 0;
+  for (int limit : {area.height() / 2, area.height()}) {
+    for (int columns = 1; columns <= n && !fits_; ++columns) {
+      arrange(legend, columns);
+      const QSize s = legend.minimumOuterSizeHint();
+      if (s.width() > area.width()) break;  // more columns only make it wider
+      fits_ = s.height() <= limit;
+    }
+    if (fits_) break;
+  }
+  if (!fits_ && n > 0) arrange(legend, 1);
+  size_ = legend.minimumOuterSizeHint();
+  return fits_;
+}
+
+}  // namespace rrw::ui
