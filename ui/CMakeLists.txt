@@ -37,6 +37,7 @@ add_library(rrw_ui STATIC
   plot/root_locus_plot.cpp plot/root_locus_plot.hpp
   plot/panel_rows.cpp plot/panel_rows.hpp
   plot/legend_fit.cpp plot/legend_fit.hpp
+  plot/shared_time_axis.cpp plot/shared_time_axis.hpp
   plot/plot_canvas.cpp plot/plot_canvas.hpp
   plot/plot_palette.cpp plot/plot_palette.hpp
   plot/wheel_history_plot.cpp plot/wheel_history_plot.hpp

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "legend_fit.hpp"
@@ -15,6 +16,7 @@
 #include "panel_rows.hpp"
 #include "plot_canvas.hpp"
 #include "plot_palette.hpp"
+#include "shared_time_axis.hpp"
 
 namespace rrw::ui {
 
@@ -88,9 +90,7 @@ struct TimeHistoryPlot::Impl {
   OverlayExtent overlayExtent;  // what recordings drawn over the panels need in view
   double cursorT = 0;
   bool cursorSet = false;  // no cursor line until someone (user, playback) places it
-  bool userView = false;  // the user zoomed or panned: live data no longer refits the view
-  bool syncing = false;
-  bool following = false;  // followTimeRange is moving the axis: not the user's own zoom
+  std::optional<SharedTimeAxis> time;  // the three panels' one time axis, once built
   QPoint pressPos;
 
   QCPAxis* timeAxis(int panel) const { return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atBottom); }
@@ -137,18 +137,6 @@ void TimeHistoryPlot::Impl::build() {
   }
   plot->plotLayout()->setRowSpacing(2);
   keepPanelRowsEqual(plot, std::vector<QCPAxisRect*>(rects.begin(), rects.end()));
-
-  // One time axis: dragging or zooming any panel moves all three.
-  for (int p = 0; p < PanelCount; ++p) {
-    QObject::connect(timeAxis(p), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), plot,
-                     [this, p](const QCPRange& r) {
-                       if (syncing) return;
-                       syncing = true;
-                       for (int q = 0; q < PanelCount; ++q)
-                         if (q != p) timeAxis(q)->setRange(r);
-                       syncing = false;
-                     });
-  }
 
   legend = new QCPLegend;
   rects[0]->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
@@ -238,9 +226,7 @@ void TimeHistoryPlot::Impl::fit() {
       }
     }
   }
-  syncing = true;
-  for (int p = 0; p < PanelCount; ++p) timeAxis(p)->setRange(tStart, tEnd > tStart ? tEnd : 5);
-  syncing = false;
+  time->setRange(tStart, tEnd > tStart ? tEnd : 5);
   for (int p = 0; p < PanelCount; ++p) {
     const Extent& e = ext[static_cast<std::size_t>(p)];
     if (!e.valid()) continue;
@@ -312,14 +298,19 @@ TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(d_->plot);
   d_->build();
+  // One time axis: dragging or zooming any panel moves all three.
+  std::vector<QCPAxis*> axes;
+  for (int p = 0; p < PanelCount; ++p) axes.push_back(d_->timeAxis(p));
+  d_->time.emplace(std::move(axes),
+                   [this](double lo, double hi) { emit userTimeRangeChanged(lo, hi); });
 
   QCustomPlot* plot = d_->plot;
   connect(plot, &QCustomPlot::mousePress, this,
           [this](QMouseEvent* e) { d_->pressPos = e->pos(); });
-  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->userView = true; });
+  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->time->setUserView(true); });
   connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
     if ((e->buttons() & Qt::LeftButton) && (e->pos() - d_->pressPos).manhattanLength() > 3)
-      d_->userView = true;  // a pan: live data stop refitting the view until Reset
+      d_->time->setUserView(true);  // a pan: live data stop refitting the view until Reset
     const bool inside = std::any_of(d_->rects.begin(), d_->rects.end(), [&](QCPAxisRect* r) {
       return r->rect().contains(e->pos());
     });
@@ -336,11 +327,6 @@ TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
     resetView();
     emit viewResetByUser();
   });
-  // Panel 0's axis carries every panel's change (they are synced above).
-  connect(d_->timeAxis(0), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
-          [this](const QCPRange& r) {
-            if (d_->userView && !d_->following) emit userTimeRangeChanged(r.lower, r.upper);
-          });
 }
 
 TimeHistoryPlot::~TimeHistoryPlot() = default;
@@ -363,7 +349,7 @@ void TimeHistoryPlot::addRun(int id, const QString& label, const QColor& colour,
   d_->live.insert(id);
   d_->applyPens();
   d_->refreshLegendAndHint();
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->placeCursor();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -405,7 +391,7 @@ void TimeHistoryPlot::appendSamples(int id, const TimeHistory& chunk) {
     }
   }
   r.lastT = chunk.back().t;
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -443,7 +429,7 @@ void TimeHistoryPlot::setRunVisible(int id, bool visible) {
   else
     it->second.graphs[0]->removeFromLegend(d_->legend);
   d_->refreshLegendAndHint();
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -454,7 +440,7 @@ void TimeHistoryPlot::removeRun(int id) {
   d_->runs.erase(it);
   if (d_->live.erase(id) > 0) d_->applyPens();
   d_->refreshLegendAndHint();
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->placeCursor();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -479,22 +465,14 @@ void TimeHistoryPlot::setUnits(UnitSystem units) {
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
-QPair<double, double> TimeHistoryPlot::timeRange() const {
-  const QCPRange r = d_->timeAxis(0)->range();
-  return {r.lower, r.upper};
-}
+QPair<double, double> TimeHistoryPlot::timeRange() const { return d_->time->range(); }
 
 void TimeHistoryPlot::followTimeRange(double lo, double hi) {
-  if (!(hi > lo)) return;
-  d_->userView = true;
-  d_->following = true;
-  d_->timeAxis(0)->setRange(lo, hi);
-  d_->following = false;
-  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+  if (d_->time->follow(lo, hi)) d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TimeHistoryPlot::resetView() {
-  d_->userView = false;
+  d_->time->setUserView(false);
   d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -544,7 +522,7 @@ int TimeHistoryPlot::legendEntryCount() const {
 void TimeHistoryPlot::setOverlayExtent(const OverlayExtent& extent) {
   d_->overlayExtent = extent;
   d_->refreshLegendAndHint();
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 

@@ -11,10 +11,12 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include "min_max_envelope.hpp"
 #include "panel_rows.hpp"
 #include "plot_canvas.hpp"
+#include "shared_time_axis.hpp"
 
 namespace rrw::ui {
 
@@ -117,9 +119,7 @@ struct WheelHistoryPlot::Impl {
   std::map<int, RunTraces> runs;
   double cursorT = 0;
   bool cursorSet = false;
-  bool userView = false;
-  bool syncing = false;
-  bool following = false;  // followTimeRange is moving the axis: not the user's own zoom
+  std::optional<SharedTimeAxis> time;  // the six panels' one time axis, once built
   QPoint pressPos;
   // Live data redraw the panels at most this often: six panels of 24 traces a run cost several
   // times the truck's three, and 10 redraws a second read as smooth growth.
@@ -185,18 +185,6 @@ void WheelHistoryPlot::Impl::build() {
   plot->plotLayout()->setRowSpacing(1);
   keepPanelRowsEqual(plot, std::vector<QCPAxisRect*>(rects.begin(), rects.end()));
 
-  // One time axis for the six panels, as the truck's panels share theirs.
-  for (std::size_t p = 0; p < kPanels; ++p) {
-    QObject::connect(timeAxis(p), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), plot,
-                     [this, p](const QCPRange& r) {
-                       if (syncing) return;
-                       syncing = true;
-                       for (std::size_t q = 0; q < kPanels; ++q)
-                         if (q != p) timeAxis(q)->setRange(r);
-                       syncing = false;
-                     });
-  }
-
   QCPLayer* overlay = plot->layer(QStringLiteral("overlay"));
   overlay->setMode(QCPLayer::lmBuffered);
   for (std::size_t p = 0; p < kPanels; ++p) {
@@ -224,9 +212,7 @@ void WheelHistoryPlot::Impl::fit() {
         ext[p].add(r.extent[p].hi);
       }
   }
-  syncing = true;
-  for (std::size_t p = 0; p < kPanels; ++p) timeAxis(p)->setRange(0, tEnd > 0 ? tEnd : 5);
-  syncing = false;
+  time->setRange(0, tEnd > 0 ? tEnd : 5);
   for (std::size_t p = 0; p < kPanels; ++p) {
     if (!ext[p].valid()) continue;
     // A constant trace (zero creepage in a symmetric run) gets a small band around it.
@@ -266,6 +252,11 @@ WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
   layout->addWidget(new WheelKey(this));
   layout->addWidget(d_->plot, 1);
   d_->build();
+  // One time axis for the six panels, as the truck's panels share theirs.
+  std::vector<QCPAxis*> axes;
+  for (std::size_t p = 0; p < kPanels; ++p) axes.push_back(d_->timeAxis(p));
+  d_->time.emplace(std::move(axes),
+                   [this](double lo, double hi) { emit userTimeRangeChanged(lo, hi); });
   setMinimumHeight(6 * 42);
   d_->liveReplot.setSingleShot(true);
   d_->liveReplot.setInterval(Impl::kLiveReplotMs);
@@ -275,10 +266,10 @@ WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
   QCustomPlot* plot = d_->plot;
   connect(plot, &QCustomPlot::mousePress, this,
           [this](QMouseEvent* e) { d_->pressPos = e->pos(); });
-  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->userView = true; });
+  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->time->setUserView(true); });
   connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
     if ((e->buttons() & Qt::LeftButton) && (e->pos() - d_->pressPos).manhattanLength() > 3)
-      d_->userView = true;
+      d_->time->setUserView(true);
   });
   connect(plot, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
     if ((e->pos() - d_->pressPos).manhattanLength() > 3 || e->button() != Qt::LeftButton) return;
@@ -290,11 +281,6 @@ WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
     resetView();
     emit viewResetByUser();
   });
-  // Panel 0's axis carries every panel's change (they are synced above).
-  connect(d_->timeAxis(0), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
-          [this](const QCPRange& r) {
-            if (d_->userView && !d_->following) emit userTimeRangeChanged(r.lower, r.upper);
-          });
 }
 
 WheelHistoryPlot::~WheelHistoryPlot() = default;
@@ -322,7 +308,7 @@ void WheelHistoryPlot::addRun(int id, const QString& runLabel, const QColor& col
       r.graphs[p][static_cast<std::size_t>(w)] = g;
     }
   d_->runs[id] = r;
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->placeCursor();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -364,7 +350,7 @@ void WheelHistoryPlot::appendSamples(int id, const WheelHistory& chunk) {
       r.graphs[p][w]->addData(keys, values, true);
     }
   r.lastT = chunk.back().t;
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   if (!d_->liveReplot.isActive()) d_->liveReplot.start();
 }
 
@@ -399,7 +385,7 @@ void WheelHistoryPlot::setRunVisible(int id, bool visible) {
   it->second.visible = visible;
   for (auto& panel : it->second.graphs)
     for (QCPGraph* g : panel) g->setVisible(visible);
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -409,7 +395,7 @@ void WheelHistoryPlot::removeRun(int id) {
   for (auto& panel : it->second.graphs)
     for (QCPGraph* g : panel) d_->plot->removeGraph(g);
   d_->runs.erase(it);
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->placeCursor();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -441,22 +427,14 @@ void WheelHistoryPlot::setUnits(UnitSystem units) {
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
-QPair<double, double> WheelHistoryPlot::timeRange() const {
-  const QCPRange r = d_->timeAxis(0)->range();
-  return {r.lower, r.upper};
-}
+QPair<double, double> WheelHistoryPlot::timeRange() const { return d_->time->range(); }
 
 void WheelHistoryPlot::followTimeRange(double lo, double hi) {
-  if (!(hi > lo)) return;
-  d_->userView = true;
-  d_->following = true;
-  d_->timeAxis(0)->setRange(lo, hi);
-  d_->following = false;
-  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+  if (d_->time->follow(lo, hi)) d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void WheelHistoryPlot::resetView() {
-  d_->userView = false;
+  d_->time->setUserView(false);
   d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
