@@ -19,6 +19,7 @@
 #include "ui_test_support.hpp"
 
 using namespace rrw;
+using test::nonlinearRequest;
 using ui::WheelHistoryPlot;
 
 namespace {
@@ -32,18 +33,6 @@ Derivatives coreDerivatives(const ParameterSet& set, const GeometryChoice& g, do
                             const State& q) {
   const NonlinearSetup setup = makeNonlinearSetup(set.values, NonlinearOptions{}, g);
   return derivatives(*setup.model, speed, q, SliderState{q[kWarp]});
-}
-
-ui::RunRequest nonlinearRequest(const State& initial, double duration) {
-  ui::RunRequest r;
-  r.model = ui::ModelKind::Nonlinear;
-  r.parameters = thesisParameterSet();
-  r.speed = toSi(19.85, Dimension::Speed, UnitSystem::Imperial);
-  r.duration = duration;
-  r.step = 1e-3;
-  r.initial = initial;
-  r.pace = 0;
-  return r;
 }
 
 }  // namespace

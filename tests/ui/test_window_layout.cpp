@@ -35,15 +35,7 @@ QAction* findAction(QWidget* w, const QString& text) {
 }
 
 ui::RunRequest nonlinearRequest(double duration) {
-  ui::RunRequest r;
-  r.model = ui::ModelKind::Nonlinear;
-  r.parameters = thesisParameterSet();
-  r.speed = toSi(19.85, Dimension::Speed, UnitSystem::Imperial);
-  r.duration = duration;
-  r.step = 1e-3;
-  r.initial = thesisInitialState();
-  r.pace = 0;
-  return r;
+  return test::nonlinearRequest(thesisInitialState(), duration);
 }
 
 // The legend of the truck panels lies inside the top panel's plot area.

@@ -13,8 +13,11 @@
 #include <memory>
 
 #include "main_window.hpp"
+#include "run_request.hpp"
 #include "run_store.hpp"
 #include "rrw/presets.hpp"
+#include "rrw/state.hpp"
+#include "rrw/units.hpp"
 
 namespace rrw::test {
 
@@ -66,6 +69,20 @@ inline int countDifferent(const QImage& a, const QImage& b, const QRect& area) {
 inline QImage grabPlot(QWidget* plot) {
   QTest::qWait(60);
   return plot->grab().toImage();
+}
+
+// A nonlinear run of the thesis truck at 19.85 ft/s (the thesis's Figure 15 case) from
+// `initial`, 1 ms steps, unpaced: it reaches the wheel panels.
+inline ui::RunRequest nonlinearRequest(const State& initial, double duration) {
+  ui::RunRequest r;
+  r.model = ui::ModelKind::Nonlinear;
+  r.parameters = thesisParameterSet();
+  r.speed = toSi(19.85, Dimension::Speed, UnitSystem::Imperial);
+  r.duration = duration;
+  r.step = 1e-3;
+  r.initial = initial;
+  r.pace = 0;
+  return r;
 }
 
 inline QString artifactsDir() {
