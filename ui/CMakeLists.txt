@@ -21,6 +21,7 @@ add_library(rrw_ui STATIC
   startup_run.cpp startup_run.hpp
   wheel_sample.cpp wheel_sample.hpp
   wheel_panels_link.cpp wheel_panels_link.hpp
+  plot_split.cpp plot_split.hpp
   locus_view.cpp locus_view.hpp
   whatif_panel.cpp whatif_panel.hpp
   responsiveness_bench.cpp responsiveness_bench.hpp
@@ -35,6 +36,8 @@ add_library(rrw_ui STATIC
   plot/time_history_plot.cpp plot/time_history_plot.hpp
   plot/root_locus_plot.cpp plot/root_locus_plot.hpp
   plot/panel_rows.cpp plot/panel_rows.hpp
+  plot/legend_fit.cpp plot/legend_fit.hpp
+  plot/shared_time_axis.cpp plot/shared_time_axis.hpp
   plot/plot_canvas.cpp plot/plot_canvas.hpp
   plot/plot_palette.cpp plot/plot_palette.hpp
   plot/wheel_history_plot.cpp plot/wheel_history_plot.hpp

@@ -8,12 +8,15 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
+#include "legend_fit.hpp"
 #include "min_max_envelope.hpp"
 #include "panel_rows.hpp"
 #include "plot_canvas.hpp"
 #include "plot_palette.hpp"
+#include "shared_time_axis.hpp"
 
 namespace rrw::ui {
 
@@ -62,6 +65,8 @@ struct TimeHistoryPlot::Impl {
   UnitSystem units;
   std::array<QCPAxisRect*, PanelCount> rects{};
   QCPLegend* legend = nullptr;
+  bool legendWanted = false;  // a visible run or a recording is drawn
+  LegendFitter legendFitter;
   QCPItemText* hint = nullptr;
   std::array<QCPItemStraightLine*, PanelCount> hover{};
   std::array<QCPItemStraightLine*, PanelCount> cursor{};
@@ -85,9 +90,7 @@ struct TimeHistoryPlot::Impl {
   OverlayExtent overlayExtent;  // what recordings drawn over the panels need in view
   double cursorT = 0;
   bool cursorSet = false;  // no cursor line until someone (user, playback) places it
-  bool userView = false;  // the user zoomed or panned: live data no longer refits the view
-  bool syncing = false;
-  bool following = false;  // followTimeRange is moving the axis: not the user's own zoom
+  std::optional<SharedTimeAxis> time;  // the three panels' one time axis, once built
   QPoint pressPos;
 
   QCPAxis* timeAxis(int panel) const { return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atBottom); }
@@ -98,6 +101,7 @@ struct TimeHistoryPlot::Impl {
   void updateHover(double t, bool show);
   void placeCursor();
   void refreshLegendAndHint();
+  void fitLegend();
 };
 
 void TimeHistoryPlot::Impl::build() {
@@ -134,18 +138,6 @@ void TimeHistoryPlot::Impl::build() {
   plot->plotLayout()->setRowSpacing(2);
   keepPanelRowsEqual(plot, std::vector<QCPAxisRect*>(rects.begin(), rects.end()));
 
-  // One time axis: dragging or zooming any panel moves all three.
-  for (int p = 0; p < PanelCount; ++p) {
-    QObject::connect(timeAxis(p), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), plot,
-                     [this, p](const QCPRange& r) {
-                       if (syncing) return;
-                       syncing = true;
-                       for (int q = 0; q < PanelCount; ++q)
-                         if (q != p) timeAxis(q)->setRange(r);
-                       syncing = false;
-                     });
-  }
-
   legend = new QCPLegend;
   rects[0]->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
   legend->setLayer(QStringLiteral("legend"));
@@ -154,8 +146,17 @@ void TimeHistoryPlot::Impl::build() {
   legendFont.setPointSizeF(std::max(7.0, legendFont.pointSizeF() - 1));
   legend->setFont(legendFont);
   legend->setRowSpacing(0);
+  // Compact entries (the default 32x18 icon and 7/5 px margins made each row 27 px): the top
+  // panel is ~66 px high with the wheel panels up, and one row should take a third of it at most.
+  legend->setIconSize(24, 10);
+  legend->setMargins(QMargins(5, 1, 5, 1));
   legend->setBorderPen(QPen(QColor(0xbb, 0xbb, 0xbb)));
   legend->setVisible(false);
+  // A little off the panel's frame; QCustomPlot aligns a right-hand inset one pixel past the
+  // plot area, which the right margin takes back.
+  rects[0]->insetLayout()->setMargins(QMargins(0, 2, 3, 0));
+  // After keepPanelRowsEqual's handler (connected above), which settles the panels' heights.
+  QObject::connect(plot, &QCustomPlot::afterLayout, plot, [this] { fitLegend(); });
 
   hint = new QCPItemText(plot);
   hint->setClipAxisRect(rects[1]);
@@ -225,9 +226,7 @@ void TimeHistoryPlot::Impl::fit() {
       }
     }
   }
-  syncing = true;
-  for (int p = 0; p < PanelCount; ++p) timeAxis(p)->setRange(tStart, tEnd > tStart ? tEnd : 5);
-  syncing = false;
+  time->setRange(tStart, tEnd > tStart ? tEnd : 5);
   for (int p = 0; p < PanelCount; ++p) {
     const Extent& e = ext[static_cast<std::size_t>(p)];
     if (!e.valid()) continue;
@@ -277,8 +276,16 @@ void TimeHistoryPlot::Impl::placeCursor() {
 void TimeHistoryPlot::Impl::refreshLegendAndHint() {
   bool anyVisible = false;
   for (const auto& [id, r] : runs) anyVisible = anyVisible || r.graphs[0]->visible();
-  legend->setVisible(anyVisible || overlayExtent.valid);
+  legendWanted = anyVisible || overlayExtent.valid;
+  legend->setVisible(legendWanted);  // the next layout hides it again if it cannot fit
   hint->setVisible(runs.empty() && !overlayExtent.valid);
+}
+
+void TimeHistoryPlot::Impl::fitLegend() {
+  QCPLayoutInset* inset = rects[0]->insetLayout();
+  const bool fits = legendFitter.fit(*legend, inset->rect().size());
+  legend->setVisible(legendWanted && fits);
+  inset->update(QCPLayoutElement::upLayout);  // places the legend at its new size
 }
 
 TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
@@ -291,14 +298,19 @@ TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(d_->plot);
   d_->build();
+  // One time axis: dragging or zooming any panel moves all three.
+  std::vector<QCPAxis*> axes;
+  for (int p = 0; p < PanelCount; ++p) axes.push_back(d_->timeAxis(p));
+  d_->time.emplace(std::move(axes),
+                   [this](double lo, double hi) { emit userTimeRangeChanged(lo, hi); });
 
   QCustomPlot* plot = d_->plot;
   connect(plot, &QCustomPlot::mousePress, this,
           [this](QMouseEvent* e) { d_->pressPos = e->pos(); });
-  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->userView = true; });
+  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->time->setUserView(true); });
   connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
     if ((e->buttons() & Qt::LeftButton) && (e->pos() - d_->pressPos).manhattanLength() > 3)
-      d_->userView = true;  // a pan: live data stop refitting the view until Reset
+      d_->time->setUserView(true);  // a pan: live data stop refitting the view until Reset
     const bool inside = std::any_of(d_->rects.begin(), d_->rects.end(), [&](QCPAxisRect* r) {
       return r->rect().contains(e->pos());
     });
@@ -315,11 +327,6 @@ TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
     resetView();
     emit viewResetByUser();
   });
-  // Panel 0's axis carries every panel's change (they are synced above).
-  connect(d_->timeAxis(0), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
-          [this](const QCPRange& r) {
-            if (d_->userView && !d_->following) emit userTimeRangeChanged(r.lower, r.upper);
-          });
 }
 
 TimeHistoryPlot::~TimeHistoryPlot() = default;
@@ -342,7 +349,7 @@ void TimeHistoryPlot::addRun(int id, const QString& label, const QColor& colour,
   d_->live.insert(id);
   d_->applyPens();
   d_->refreshLegendAndHint();
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->placeCursor();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -384,7 +391,7 @@ void TimeHistoryPlot::appendSamples(int id, const TimeHistory& chunk) {
     }
   }
   r.lastT = chunk.back().t;
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -422,7 +429,7 @@ void TimeHistoryPlot::setRunVisible(int id, bool visible) {
   else
     it->second.graphs[0]->removeFromLegend(d_->legend);
   d_->refreshLegendAndHint();
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -433,7 +440,7 @@ void TimeHistoryPlot::removeRun(int id) {
   d_->runs.erase(it);
   if (d_->live.erase(id) > 0) d_->applyPens();
   d_->refreshLegendAndHint();
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->placeCursor();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -458,22 +465,14 @@ void TimeHistoryPlot::setUnits(UnitSystem units) {
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
-QPair<double, double> TimeHistoryPlot::timeRange() const {
-  const QCPRange r = d_->timeAxis(0)->range();
-  return {r.lower, r.upper};
-}
+QPair<double, double> TimeHistoryPlot::timeRange() const { return d_->time->range(); }
 
 void TimeHistoryPlot::followTimeRange(double lo, double hi) {
-  if (!(hi > lo)) return;
-  d_->userView = true;
-  d_->following = true;
-  d_->timeAxis(0)->setRange(lo, hi);
-  d_->following = false;
-  d_->plot->replot(QCustomPlot::rpQueuedReplot);
+  if (d_->time->follow(lo, hi)) d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TimeHistoryPlot::resetView() {
-  d_->userView = false;
+  d_->time->setUserView(false);
   d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -511,15 +510,19 @@ QCPAxisRect* TimeHistoryPlot::panelRect(int panel) const {
 QCPLegend* TimeHistoryPlot::legend() const { return d_->legend; }
 
 QRect TimeHistoryPlot::legendArea() const {
-  if (!d_->legend->visible() || d_->legend->itemCount() == 0) return {};
+  if (!d_->legend->visible() || legendEntries(*d_->legend) == 0) return {};
   const QRect r = d_->legend->outerRect();
   return QRect(d_->plot->mapTo(this, r.topLeft()), r.size());
+}
+
+int TimeHistoryPlot::legendEntryCount() const {
+  return d_->legend->visible() ? legendEntries(*d_->legend) : 0;
 }
 
 void TimeHistoryPlot::setOverlayExtent(const OverlayExtent& extent) {
   d_->overlayExtent = extent;
   d_->refreshLegendAndHint();
-  if (!d_->userView) d_->fit();
+  if (!d_->time->userView()) d_->fit();
   d_->plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
