@@ -29,7 +29,7 @@ constexpr auto kSyncTimeout = std::chrono::seconds(5);
 
 class ThreadedSurface;
 
-class RenderWindow final : public QWindow {
+class RenderWindow final : public ForwardsInput<QWindow> {
  public:
   explicit RenderWindow(ThreadedSurface& owner);
 
@@ -37,14 +37,9 @@ class RenderWindow final : public QWindow {
   void exposeEvent(QExposeEvent* e) override;
   void resizeEvent(QResizeEvent* e) override;
   bool event(QEvent* e) override;
-  void mousePressEvent(QMouseEvent* e) override { input().press(e); }
-  void mouseReleaseEvent(QMouseEvent* e) override { input().release(e); }
-  void mouseMoveEvent(QMouseEvent* e) override { input().move(e); }
-  void mouseDoubleClickEvent(QMouseEvent* e) override { input().doubleClick(e); }
-  void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
 
  private:
-  SurfaceInput input();
+  SurfaceInput input() override;
   ThreadedSurface& owner_;
 };
 
@@ -315,7 +310,7 @@ bool RenderWindow::event(QEvent* e) {
         break;
     }
   }
-  return QWindow::event(e);
+  return ForwardsInput::event(e);
 }
 
 SurfaceInput RenderWindow::input() { return {owner_, owner_.hooks()}; }

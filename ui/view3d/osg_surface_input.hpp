@@ -3,8 +3,8 @@
 // kept past the handler).
 #pragma once
 
-class QMouseEvent;
-class QWheelEvent;
+#include <QMouseEvent>
+#include <QWheelEvent>
 
 namespace rrw::ui {
 
@@ -20,6 +20,22 @@ struct SurfaceInput {
   void move(QMouseEvent* e);
   void doubleClick(QMouseEvent* e);  // back to the home view
   void wheel(QWheelEvent* e);
+};
+
+// A QWidget or QWindow (`Base`) whose mouse and wheel events go to the SurfaceInput that input()
+// returns: the surfaces' one set of handlers.
+template <class Base>
+class ForwardsInput : public Base {
+ public:
+  using Base::Base;
+
+ protected:
+  virtual SurfaceInput input() = 0;
+  void mousePressEvent(QMouseEvent* e) override { input().press(e); }
+  void mouseReleaseEvent(QMouseEvent* e) override { input().release(e); }
+  void mouseMoveEvent(QMouseEvent* e) override { input().move(e); }
+  void mouseDoubleClickEvent(QMouseEvent* e) override { input().doubleClick(e); }
+  void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
 };
 
 }  // namespace rrw::ui

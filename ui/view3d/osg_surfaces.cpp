@@ -23,10 +23,10 @@ int devicePixels(int logical, double dpr) { return std::max(1, qRound(logical * 
 
 // ---- Widget: QOpenGLWidget, drawn into Qt's FBO and composited by Qt. ----
 
-class GlWidget final : public QOpenGLWidget {
+class GlWidget final : public ForwardsInput<QOpenGLWidget> {
  public:
   GlWidget(OsgSurface& surface, OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
-      : QOpenGLWidget(parent), surface_(surface), host_(host), hooks_(std::move(hooks)) {
+      : ForwardsInput(parent), surface_(surface), host_(host), hooks_(std::move(hooks)) {
     // The keyboard focus is OsgWidget's (it takes it on a click here).
     setFocusPolicy(Qt::NoFocus);
     setMinimumSize(kMinimumSize);
@@ -62,14 +62,8 @@ class GlWidget final : public QOpenGLWidget {
   // Qt re-creates its framebuffer object on every resize: hand the current one over each frame.
   void paintGL() override { host_.frame(defaultFramebufferObject()); }
 
-  void mousePressEvent(QMouseEvent* e) override { input().press(e); }
-  void mouseReleaseEvent(QMouseEvent* e) override { input().release(e); }
-  void mouseMoveEvent(QMouseEvent* e) override { input().move(e); }
-  void mouseDoubleClickEvent(QMouseEvent* e) override { input().doubleClick(e); }
-  void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
-
  private:
-  SurfaceInput input() { return {surface_, hooks_}; }
+  SurfaceInput input() override { return {surface_, hooks_}; }
   // The viewer releases the scene's GL objects: that needs this widget's context current, and
   // must happen before Qt destroys it.
   void release() {
@@ -110,10 +104,10 @@ class WidgetSurface final : public OsgSurface {
 
 // ---- Window: QOpenGLWindow in a window container, drawn straight to its window. ----
 
-class GlWindow final : public QOpenGLWindow {
+class GlWindow final : public ForwardsInput<QOpenGLWindow> {
  public:
   GlWindow(OsgSurface& surface, OsgViewerHost& host, SurfaceHooks hooks)
-      : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate),
+      : ForwardsInput(QOpenGLWindow::NoPartialUpdate),
         surface_(surface),
         host_(host),
         hooks_(std::move(hooks)) {
@@ -174,14 +168,8 @@ class GlWindow final : public QOpenGLWindow {
     host_.frame(defaultFramebufferObject(), format().alphaBufferSize() > 0);
   }
 
-  void mousePressEvent(QMouseEvent* e) override { input().press(e); }
-  void mouseReleaseEvent(QMouseEvent* e) override { input().release(e); }
-  void mouseMoveEvent(QMouseEvent* e) override { input().move(e); }
-  void mouseDoubleClickEvent(QMouseEvent* e) override { input().doubleClick(e); }
-  void wheelEvent(QWheelEvent* e) override { input().wheel(e); }
-
  private:
-  SurfaceInput input() { return {surface_, hooks_}; }
+  SurfaceInput input() override { return {surface_, hooks_}; }
   void release() {
     if (!host_.hasViewer() || !isValid()) return;
     makeCurrent();
