@@ -49,6 +49,9 @@ add_library(rrw_ui STATIC
   plot/recording_preview_plot.cpp plot/recording_preview_plot.hpp
   recording_store.cpp recording_store.hpp
   recordings_panel.cpp recordings_panel.hpp
+  recording_comparison.hpp history_columns.hpp colour_swatch.cpp colour_swatch.hpp
+  recording_align_tools.cpp recording_align_tools.hpp
+  recording_fit_tab.cpp recording_fit_tab.hpp
   fit_table.cpp fit_table.hpp
   plot/recording_overlay.cpp plot/recording_overlay.hpp
   plot/fit_curves.cpp plot/fit_curves.hpp

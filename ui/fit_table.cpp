@@ -12,9 +12,16 @@ namespace rrw::ui {
 namespace {
 constexpr double kZ95 = 1.959964;  // two-sided 95% quantile of the normal distribution
 
+QString withError(double value, double se, int decimals) {
+  return QStringLiteral("%1 ± %2")
+      .arg(value, 0, 'f', decimals)
+      .arg(std::isfinite(se) ? QString::number(se, 'g', 2) : QStringLiteral("?"));
+}
+}  // namespace
+
 // A recording's swatch is a filled square, a run's an outlined one: as on the speed plots,
 // where measured fits are filled diamonds and simulated ones open.
-QIcon sourceIcon(const QColor& c, bool simulated) {
+QIcon fitSourceIcon(const QColor& c, bool simulated) {
   QPixmap pm(14, 14);
   pm.fill(Qt::transparent);
   QPainter p(&pm);
@@ -24,13 +31,6 @@ QIcon sourceIcon(const QColor& c, bool simulated) {
   p.drawRoundedRect(QRectF(1.5, 1.5, 11, 11), 2, 2);
   return QIcon(pm);
 }
-
-QString withError(double value, double se, int decimals) {
-  return QStringLiteral("%1 ± %2")
-      .arg(value, 0, 'f', decimals)
-      .arg(std::isfinite(se) ? QString::number(se, 'g', 2) : QStringLiteral("?"));
-}
-}  // namespace
 
 double channelDisplayFactor(Channel c, UnitSystem u) {
   return c == Channel::X ? fromSi(1.0, Dimension::Length, u) : 1000.0;
@@ -118,7 +118,7 @@ void FitTable::setRows(const std::vector<FitTableRow>& rows, UnitSystem units) {
       if (!f.warning.empty()) it->setForeground(QColor(0xb0, 0, 0));
       setItem(r, c, it);
     }
-    item(r, kSource)->setIcon(sourceIcon(row.colour, row.simulated));
+    item(r, kSource)->setIcon(fitSourceIcon(row.colour, row.simulated));
   }
   if (keep >= 0 && keep < rowCount()) selectRow(keep);
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <QColor>
+#include <QIcon>
 #include <QString>
 #include <QTableWidget>
 #include <vector>
@@ -37,6 +38,10 @@ class FitTable : public QTableWidget {
  signals:
   void removeRequested(int row);
 };
+
+// A recording's swatch is a filled square, a run's an outlined one: as on the speed plots,
+// where measured fits are filled diamonds and simulated ones open.
+QIcon fitSourceIcon(const QColor& c, bool simulated);
 
 // x in the length unit, yaw and warp in mrad: the time-history panels' units.
 double channelDisplayFactor(Channel c, UnitSystem u);

@@ -1,11 +1,12 @@
 // The Recordings dock: imported recordings (name, channels, duration, speed, colour, show/hide,
-// rename, remove), their overlay on the time-history plot, the time shift against a chosen
-// simulated run (typed, by the release point, or by cross-correlation), the residual panel with
-// its RMS, and the decaying-sinusoid fit of a channel of a recording or of a simulated run: the
-// fit table, the fitted curve on the time plot, and zeta and wn on the root-locus speed plots.
+// rename, remove), their overlay on the time-history plot, the simulated run and channel they
+// are compared with, and two tabs: the residual panel with its RMS, and the decaying-sinusoid
+// fit (RecordingFitTab: source, window, fit table, the fitted curves and the speed-plot points).
+// The time-shift row (typed, by the release point, or by cross-correlation) is
+// RecordingAlignTools.
 //
 // The recordings themselves live in the RecordingStore (the run list shows them too); this
-// panel owns the fits and follows both stores' signals.
+// panel follows both stores' signals and tells its tabs and tools, in order.
 //
 // Everything slow runs in BackgroundJobs: the file read (progress, cancel, bounded memory), the
 // cross-correlation and the fit (Cancel or Escape stops it at core's next check). The residual
@@ -23,6 +24,7 @@
 #include <optional>
 #include <vector>
 
+#include "recording_fit_tab.hpp"
 #include "recording_loader.hpp"
 #include "recording_store.hpp"
 #include "rrw/decay_fit.hpp"
@@ -31,7 +33,6 @@
 
 class QAction;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -43,33 +44,12 @@ class QTreeWidgetItem;
 namespace rrw::ui {
 
 class BackgroundJobs;
-class FitCurves;
-class FitTable;
-class RecordingFitPoints;
+class RecordingAlignTools;
 class RecordingOverlay;
 class ResidualPlot;
 class RootLocusPlot;
 class RunStore;
 class TimeHistoryPlot;
-
-// What a fit is of: a recording (RecordingStore id) or a simulated run (RunStore id).
-struct FitSource {
-  enum Kind { Recording, Run };
-  Kind kind = Recording;
-  int id = 0;
-  bool operator==(const FitSource&) const = default;
-  explicit operator bool() const { return id != 0; }
-  // One int for both kinds (recordings > 0, runs < 0): the combo's data and the curves' key.
-  int key() const { return kind == Run ? -id : id; }
-  static FitSource fromKey(int key) { return key < 0 ? FitSource{Run, -key} : FitSource{Recording, key}; }
-};
-
-struct FitRecord {
-  FitSource source;
-  Channel channel = Channel::X;
-  DecayFit fit;
-  double from = 0, to = 0;  // the window asked for, s, on the source's own clock
-};
 
 class RecordingsPanel : public QWidget {
   Q_OBJECT
@@ -99,19 +79,17 @@ class RecordingsPanel : public QWidget {
   void selectRecording(int id);
   void setComparedRun(int runId);
   void setChannel(Channel c);
+  // The shift row's (RecordingAlignTools).
   void setShift(double shift);  // of the selected recording
   bool alignByRelease();        // false when no release was detected
   void alignByCrossCorrelation();  // asynchronous: shiftEstimated() follows
-  // What the next fit is of; choosing it sets the default window (a recording: its release to
-  // its end; a run: all of it). Selecting a recording makes it the fit source.
-  void setFitSource(FitSource source);
-  // Fits the fit source's chosen channel over the window, asynchronously: fitFinished() follows
-  // (fitCancelled() first when cancelled). Ignored while a fit runs.
-  void fitSelected();
-  void cancelFit();  // the running fit stops at core's next check (within a millisecond or so)
-  void setFitWindow(double from, double to);
-  void removeFit(FitSource source, Channel channel);
-  void focusFitWindow();  // the keyboard to the window's first field
+  // The Fit tab's (RecordingFitTab). Selecting a recording makes it the fit source.
+  void setFitSource(FitSource source) { fitTab_->setSource(source); }
+  void fitSelected() { fitTab_->fit(); }  // fitFinished() follows
+  void cancelFit() { fitTab_->cancel(); }
+  void setFitWindow(double from, double to) { fitTab_->setWindow(from, to); }
+  void removeFit(FitSource source, Channel channel) { fitTab_->removeFit(source, channel); }
+  void focusFitWindow();  // the Fit tab up, the keyboard to the window's first field
   // Writes the recording as a processed CSV (t, x, yaw, warp in the display units, its header
   // comments kept) on the worker: exportFinished() follows.
   void exportRecording(int id, const QString& path);
@@ -125,19 +103,20 @@ class RecordingsPanel : public QWidget {
   Channel channel() const;
   double shift() const;
   std::optional<double> residualRms() const { return residualRms_; }  // in SI
-  QString fitText() const;
-  FitSource fitSource() const;
-  std::pair<double, double> fitWindow() const;
-  bool fitting() const { return fitCancel_ != nullptr; }
-  const std::vector<FitRecord>& fits() const { return fits_; }
-  const FitRecord* fitOf(FitSource source, Channel channel) const;
-  FitTable* fitTable() const { return fitTable_; }
-  FitCurves& fitCurves() const { return *fitCurves_; }
-  QPushButton* fitButton() const { return fitBtn_; }
+  QString fitText() const { return fitTab_->text(); }
+  FitSource fitSource() const { return fitTab_->source(); }
+  std::pair<double, double> fitWindow() const { return fitTab_->window(); }
+  bool fitting() const { return fitTab_->running(); }
+  const std::vector<FitRecord>& fits() const { return fitTab_->fits(); }
+  const FitRecord* fitOf(FitSource source, Channel channel) const { return fitTab_->fitOf(source, channel); }
+  RecordingFitTab* fitTab() const { return fitTab_; }
+  FitTable* fitTable() const { return fitTab_->table(); }
+  FitCurves& fitCurves() const { return fitTab_->curves(); }
+  QPushButton* fitButton() const { return fitTab_->fitButton(); }
   QString lastError() const { return lastError_; }
   ResidualPlot* residualPlot() const { return residual_; }
   RecordingOverlay& overlay() const { return *overlay_; }
-  RecordingFitPoints& fitPoints() const { return *fitPoints_; }
+  RecordingFitPoints& fitPoints() const { return fitTab_->points(); }
   QTreeWidget* list() const { return tree_; }
 
  signals:
@@ -160,16 +139,8 @@ class RecordingsPanel : public QWidget {
   void addRow(const RecordingEntry& e);
   void refreshRow(const RecordingEntry& e);
   void refillRuns();
-  void refillFitSources();
   void refreshSelection();
   void updateResidual();
-  void updateFitText();
-  void updateFitTable();
-  void updateFitPoints();
-  void removeFitsOf(FitSource source);
-  void setFitRunning(bool running);
-  QString sourceName(FitSource source) const;
-  bool sourceVisible(FitSource source) const;
   void rebuildRecentMenu();
   void rememberRecent(const QString& path);
   void showError(const QString& title, const QString& message);
@@ -179,12 +150,8 @@ class RecordingsPanel : public QWidget {
   TimeHistoryPlot& timePlot_;
   UnitSystem units_;
   std::unique_ptr<RecordingOverlay> overlay_;
-  std::unique_ptr<FitCurves> fitCurves_;
-  std::unique_ptr<RecordingFitPoints> fitPoints_;
   BackgroundJobs* jobs_ = nullptr;
 
-  std::vector<FitRecord> fits_;
-  std::shared_ptr<std::atomic<bool>> fitCancel_;  // set while a fit runs
   int selected_ = 0;
   std::deque<RecordingImportRequest> pending_;
   bool loading_ = false;
@@ -192,7 +159,6 @@ class RecordingsPanel : public QWidget {
   std::optional<double> residualRms_;
   QString lastError_;
   QString lastProfile_;
-  bool updatingShift_ = false;
 
   QAction* importAct_ = nullptr;
   QMenu* recentMenu_ = nullptr;
@@ -203,18 +169,10 @@ class RecordingsPanel : public QWidget {
   QLabel* loadLabel_ = nullptr;
   QComboBox* runCombo_ = nullptr;
   QComboBox* channelCombo_ = nullptr;
-  QDoubleSpinBox* shiftSpin_ = nullptr;
-  QPushButton* releaseBtn_ = nullptr;
-  QPushButton* correlateBtn_ = nullptr;
+  RecordingAlignTools* alignTools_ = nullptr;
   ResidualPlot* residual_ = nullptr;
   QTabWidget* tabs_ = nullptr;
-  FitTable* fitTable_ = nullptr;
-  QComboBox* fitSourceCombo_ = nullptr;
-  QAction* cancelFitAct_ = nullptr;
-  QDoubleSpinBox* fitFrom_ = nullptr;
-  QDoubleSpinBox* fitTo_ = nullptr;
-  QPushButton* fitBtn_ = nullptr;
-  QLabel* fitLabel_ = nullptr;
+  RecordingFitTab* fitTab_ = nullptr;
 };
 
 }  // namespace rrw::ui

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "colour_swatch.hpp"
 #include "recording_store.hpp"
 #include "run_store.hpp"
 #include "unit_text.hpp"
@@ -22,16 +23,6 @@ namespace {
 enum Column { kName, kSet, kModel, kSpeed, kStatus };
 constexpr int kIdRole = Qt::UserRole + 1;
 constexpr int kRecordingRole = Qt::UserRole + 2;  // true on a recording's row
-
-QIcon swatch(const QColor& c) {
-  QPixmap pm(14, 14);
-  pm.fill(Qt::transparent);
-  QPainter p(&pm);
-  p.setPen(c.darker(130));
-  p.setBrush(c);
-  p.drawRoundedRect(QRectF(1, 1, 12, 12), 2, 2);
-  return QIcon(pm);
-}
 
 // A recording's icon: its colour's swatch with a white decaying wave across it, so a measured
 // trace's row never reads as a run's at a glance.
@@ -201,7 +192,7 @@ void RunListWidget::updateRow(int id) {
   if (!r || !it) return;
   updating_ = true;
   it->setText(kName, r->request.name);
-  it->setIcon(kName, swatch(r->colour));
+  it->setIcon(kName, colourSwatch(r->colour));
   it->setCheckState(kName, r->visible ? Qt::Checked : Qt::Unchecked);
   it->setText(kSet, QString::fromStdString(r->request.parameters.name));
   it->setText(kModel, modelShortName(r->request.model));
