@@ -52,7 +52,7 @@ FitTable::FitTable(QWidget* parent) : QTableWidget(parent) {
   horizontalHeaderItem(kOffset)->setToolTip(tr("Constant offset c"));
   horizontalHeaderItem(kRms)->setToolTip(tr("RMS of the residual (data minus fitted curve)"));
   verticalHeader()->hide();
-  verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
+  verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 4);  // compact: 4 rows in the dock
   horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   // The source's name elided to a fixed width, so zeta and wn come into the narrow dock's view;
   // the rest scrolls, and every cell's tooltip says it all.

@@ -89,8 +89,10 @@ RecordingFitTab::RecordingFitTab(RunStore& runs, RecordingStore& recordings,
   label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
   auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 4, 0, 0);
-  layout->setSpacing(4);
+  // Tight spacing: in the default layout the tab has about 190 px, and four of the table's
+  // rows, its header and its scroll bar want about 110 of them.
+  layout->setContentsMargins(0, 2, 0, 0);
+  layout->setSpacing(2);
   layout->addLayout(sourceRow);
   layout->addLayout(windowRow);
   layout->addWidget(table_, 1);
@@ -215,15 +217,15 @@ void RecordingFitTab::fit() {
     if (sim && sim->empty()) sim.reset();
   }
   if (!rec && !sim) {
-    label_->setText(source ? tr("%1 has no %2 samples to fit.").arg(name.toHtmlEscaped(), channelText(c))
-                           : tr("Import a recording or run a simulation to fit."));
+    setLabel(source ? tr("%1 has no %2 samples to fit.").arg(name.toHtmlEscaped(), channelText(c))
+                    : tr("Import a recording or run a simulation to fit."));
     emit fitFinished(false);
     return;
   }
   auto cancel = std::make_shared<std::atomic<bool>>(false);
   cancel_ = cancel;
   setRunning(true);
-  label_->setText(tr("Fitting %1, %2... (Cancel or Esc stops)").arg(name.toHtmlEscaped(), channelText(c)));
+  setLabel(tr("Fitting %1, %2... (Cancel or Esc stops)").arg(name.toHtmlEscaped(), channelText(c)));
   DecayFitOptions options;
   options.from = from_->value();
   options.to = to_->value();
@@ -250,7 +252,7 @@ void RecordingFitTab::fit() {
         cancel_.reset();
         setRunning(false);
         if (o.cancelled) {
-          label_->setText(tr("Fit of %1 cancelled.").arg(name.toHtmlEscaped()));
+          setLabel(tr("Fit of %1 cancelled.").arg(name.toHtmlEscaped()));
           emit statusMessage(tr("Fit of %1 cancelled").arg(name), 4000);
           emit fitCancelled();
           emit fitFinished(false);
@@ -263,7 +265,7 @@ void RecordingFitTab::fit() {
         }
         if (!o.fit) {
           emit fitFailed(o.error);
-          label_->setText(tr("<span style='color:#b00'>Fit failed: %1</span>").arg(o.error.toHtmlEscaped()));
+          setLabel(tr("<span style='color:#b00'>Fit failed: %1</span>").arg(o.error.toHtmlEscaped()));
           emit fitFinished(false);
           return;
         }
@@ -329,9 +331,10 @@ void RecordingFitTab::updateText() {
   const Channel c = choice_.channel();
   const FitRecord* r = fitOf(source, c);
   if (!r) {
-    label_->setText(source ? tr("No fit of %1, %2 yet: choose the window and press Fit.")
-                                 .arg(sourceName(source).toHtmlEscaped(), channelText(c))
-                           : QString());
+    label_->setToolTip(QString());
+    setLabel(source ? tr("No fit of %1, %2 yet: choose the window and press Fit.")
+                          .arg(sourceName(source).toHtmlEscaped(), channelText(c))
+                    : QString());
     return;
   }
   const DecayFit& f = r->fit;
@@ -341,21 +344,45 @@ void RecordingFitTab::updateText() {
                      .arg(kZ95 * f.standard_error.zeta, 0, 'f', 4)
                      .arg(f.value.wn, 0, 'f', 3)
                      .arg(kZ95 * f.standard_error.wn, 0, 'f', 3);
-  label_->setToolTip(tr("%1 of %2, %3: %L4 samples, %5")
-                         .arg(source.kind == FitSource::Run ? tr("Run") : tr("Recording"))
-                         .arg(sourceName(source), channelText(c))
-                         .arg(f.samples)
-                         .arg(QString::fromUtf8(fitStatusName(f.status).data())));
-  if (!f.warning.empty())
-    text += QStringLiteral("<br><span style='color:#b00'>%1</span>")
-                .arg(QString::fromStdString(f.warning).toHtmlEscaped());
-  if (source.kind == FitSource::Recording) {
+  // A second line, elided so that it never wraps: the warning (such a fit is not plotted on
+  // the speed plots), else where the point is plotted. The tooltip has all of it.
+  QString note;
+  if (!f.warning.empty()) {
+    note = QString::fromStdString(f.warning);
+  } else if (source.kind == FitSource::Recording) {
     const RecordingEntry* e = store_.find(source.id);
     if (e && !e->speed)
-      text += runs_.find(choice_.run()) ? tr("<br>Plotted at the run's speed (the file names none).")
-                                        : tr("<br>Not plotted: the file names no speed and there is no run.");
+      note = runs_.find(choice_.run()) ? tr("Plotted at the run's speed (the file names none).")
+                                       : tr("Not plotted: the file names no speed and there is no run.");
   }
-  label_->setText(text);
+  QString tip = tr("%1 of %2, %3: %L4 samples, %5")
+                    .arg(source.kind == FitSource::Run ? tr("Run") : tr("Recording"))
+                    .arg(sourceName(source), channelText(c))
+                    .arg(f.samples)
+                    .arg(QString::fromUtf8(fitStatusName(f.status).data()));
+  if (!note.isEmpty()) tip += QLatin1Char('\n') + note;
+  label_->setToolTip(tip);
+  setLabel(text, note, !f.warning.empty());
+}
+
+void RecordingFitTab::setLabel(const QString& html, const QString& note, bool warning) {
+  labelHtml_ = html;
+  labelNote_ = note;
+  noteIsWarning_ = warning;
+  showLabel();
+}
+
+void RecordingFitTab::showLabel() {
+  if (labelNote_.isEmpty()) return label_->setText(labelHtml_);
+  const QString line = label_->fontMetrics().elidedText(labelNote_, Qt::ElideRight, std::max(width(), 40));
+  label_->setText(labelHtml_ + (noteIsWarning_ ? QStringLiteral("<br><span style='color:#b00'>%1</span>")
+                                               : QStringLiteral("<br>%1"))
+                                   .arg(line.toHtmlEscaped()));
+}
+
+void RecordingFitTab::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  showLabel();  // the note's elision follows the width
 }
 
 void RecordingFitTab::updateTable() {

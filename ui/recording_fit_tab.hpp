@@ -105,8 +105,14 @@ class RecordingFitTab : public QWidget {
   void channelRequested(Channel c);        // a table row was clicked: show its channel
   void statusMessage(const QString& text, int timeoutMs);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
   void setRunning(bool running);
+  // The summary: `html` as it is (it may wrap), then `note` on one line, elided to the width.
+  void setLabel(const QString& html, const QString& note = {}, bool warning = false);
+  void showLabel();
   QString sourceName(FitSource source) const;
   bool sourceVisible(FitSource source) const;
 
@@ -128,6 +134,8 @@ class RecordingFitTab : public QWidget {
   QAction* cancelAct_ = nullptr;
   FitTable* table_ = nullptr;
   QLabel* label_ = nullptr;
+  QString labelHtml_, labelNote_;
+  bool noteIsWarning_ = false;
 };
 
 }  // namespace rrw::ui

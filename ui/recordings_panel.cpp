@@ -18,6 +18,7 @@
 #include <QTabWidget>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -96,10 +97,14 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   progress_->setTextVisible(true);
   cancelBtn_ = new QPushButton(tr("Cancel"));
   connect(cancelBtn_, &QPushButton::clicked, this, &RecordingsPanel::cancelImport);
-  auto* top = new QHBoxLayout;
-  top->addWidget(importBtn);
-  top->addWidget(removeBtn_);
-  top->addStretch();
+  // Import and Remove sit in the tab bar's empty right end: a row of their own above the list
+  // took the height the fit table needs in the default layout.
+  auto* listButtons = new QWidget;
+  auto* listButtonRow = new QHBoxLayout(listButtons);
+  listButtonRow->setContentsMargins(0, 0, 0, 2);
+  listButtonRow->setSpacing(4);
+  listButtonRow->addWidget(importBtn);
+  listButtonRow->addWidget(removeBtn_);
   auto* loadRow = new QHBoxLayout;  // shown while a file loads
   loadRow->addWidget(progress_, 1);
   loadRow->addWidget(cancelBtn_);
@@ -118,8 +123,12 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   tree_->header()->setSectionResizeMode(kName, QHeaderView::Stretch);
   tree_->setTextElideMode(Qt::ElideMiddle);
   tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // No header: a row reads as it is (name, "x yaw warp", "5.00 s", "19.85 ft/s", each with
+  // its tooltip), and the default layout's height goes to the fit table. One row shows in the
+  // default layout, four when the dock is taller.
+  tree_->setHeaderHidden(true);
   tree_->setMaximumHeight(80);
-  tree_->setMinimumHeight(36);  // the header and a row, in the default layout
+  tree_->setMinimumHeight(std::max(tree_->fontMetrics().height(), 16) + 6);
   connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* it) {
     selected_ = it ? it->data(kName, kIdRole).toInt() : 0;
     refreshSelection();
@@ -142,8 +151,8 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   channelCombo_->addItem(tr("x"), static_cast<int>(Channel::X));
   channelCombo_->addItem(tr("yaw"), static_cast<int>(Channel::Yaw));
   channelCombo_->addItem(tr("warp"), static_cast<int>(Channel::Warp));
-  // Two compact rows: the dock shares the right column (about 300 x 320 px) with the run
-  // panel, and the residual plot gets what is left.
+  // One compact row for what every tab compares with: the dock shares the right column (about
+  // 300 x 290 px in the default layout) with the run panel.
   auto* runRow = new QHBoxLayout;
   runRow->addWidget(new QLabel(tr("Run:")));
   runRow->addWidget(runCombo_, 3);
@@ -157,23 +166,29 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   fitTab_ = new RecordingFitTab(runs_, store_, timePlot_, locusPlot, *jobs_, units_, choice);
   addAction(fitTab_->cancelAction());  // Escape stops a fit whichever tab is up
 
-  // The residual and the fit (source, window, table, summary) share the dock's one stretchable
-  // place as two tabs: the dock has about 290 px of the default layout's right column.
+  // The residual with the shift that it measures, and the fit (source, window, table, summary),
+  // share the dock's one stretchable place as two tabs. The fit is on the source's own clock,
+  // so the shift row is not needed beside it, and the fit table gets that height.
+  auto* residualPage = new QWidget;
+  auto* residualLayout = new QVBoxLayout(residualPage);
+  residualLayout->setContentsMargins(0, 4, 0, 0);
+  residualLayout->setSpacing(4);
+  residualLayout->addWidget(alignTools_);
+  residualLayout->addWidget(residual_, 1);
   tabs_ = new QTabWidget;
   tabs_->setObjectName(QStringLiteral("recordingTabs"));
   tabs_->setDocumentMode(true);
-  tabs_->addTab(residual_, tr("Residual"));
+  tabs_->addTab(residualPage, tr("Residual"));
   tabs_->addTab(fitTab_, tr("Fit"));
+  tabs_->setCornerWidget(listButtons, Qt::TopRightCorner);
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->setSpacing(4);
-  layout->addLayout(top);
   layout->addLayout(loadRow);
   layout->addWidget(loadLabel_);
   layout->addWidget(tree_);
   layout->addLayout(runRow);
-  layout->addWidget(alignTools_);
   layout->addWidget(tabs_, 1);
 
   connect(runCombo_, &QComboBox::currentIndexChanged, this, [this] {
@@ -461,6 +476,7 @@ void RecordingsPanel::refreshRow(const RecordingEntry& e) {
     for (Channel c : kChannels)
       if (e.data->has(c)) ch << QString::fromUtf8(channelName(c).data());
     it->setText(kChannelsColumn, ch.join(QLatin1Char(' ')));
+    it->setToolTip(kChannelsColumn, tr("The channels in the file"));
     const double dur = e.data->size() ? e.data->t.back() - e.data->t.front() : 0.0;
     it->setText(kDuration, tr("%1 s").arg(dur, 0, 'f', 2));
     it->setToolTip(kDuration, tr("%L1 samples").arg(e.data->size()));

@@ -9,7 +9,9 @@
 // - a screenshot with a run, a recording over it and both fitted curves.
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QHeaderView>
+#include <QLabel>
 #include <QPushButton>
 #include <QTabWidget>
 #include <QTreeWidget>
@@ -22,6 +24,7 @@
 #include "plot/fit_curves.hpp"
 #include "plot/recording_fit_points.hpp"
 #include "plot/recording_overlay.hpp"
+#include "plot/residual_plot.hpp"
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
 #include "recording_store.hpp"
@@ -391,6 +394,75 @@ class TestRecordingFits : public QObject {
     QVERIFY2(panel->minimumSizeHint().height() <= 270,
              qPrintable(QString::number(panel->minimumSizeHint().height())));
     panel->grab().save(test::artifactsDir() + "/recordings-dock-fits.png");
+  }
+
+  // The Fit tab in the default 1280x800 layout, where the dock shares the right column with
+  // the run panel: with five fits the table shows at least four whole rows (it used to show
+  // one, scrolling), and the summary line below it stays whole.
+  void theFitTableShowsFourRowsInTheDefaultLayout() {
+    auto w = test::makeWindow(dir_.filePath("autosave"));
+    QVERIFY(w);
+    QCOMPARE(w->size(), QSize(1280, 800));
+    ui::RecordingsPanel* panel = w->recordingsPanel();
+    w->runPanel()->setSpeed(kSpeed);
+    w->runPanel()->setDuration(4);
+    const int run = w->startRun();
+    QVERIFY(run > 0 && test::waitForRun(*w, run));
+    const int rec = importSynthetic(*w, "rows");
+    QVERIFY(rec > 0);
+    for (Channel c : {Channel::X, Channel::Yaw, Channel::Warp}) {
+      panel->setChannel(c);
+      panel->setFitSource({ui::FitSource::Run, run});
+      QVERIFY(fit(panel));
+    }
+    panel->selectRecording(rec);
+    for (Channel c : {Channel::X, Channel::Yaw}) {
+      panel->setChannel(c);
+      panel->setFitSource({ui::FitSource::Recording, rec});
+      QVERIFY(fit(panel));
+    }
+    QTest::qWait(50);  // the layout settles after the last row and the tab switch
+
+    ui::FitTable* table = panel->fitTable();
+    QCOMPARE(table->rowCount(), 5);
+    QVERIFY(table->isVisible());  // the Fit tab is up, the dock in front
+    const int rowHeight = table->rowHeight(0);
+    const int viewport = table->viewport()->height();
+    qInfo("dock panel %d px high, fit table %d px, viewport %d px, row %d px: %.2f rows",
+          panel->height(), table->height(), viewport, rowHeight,
+          static_cast<double>(viewport) / rowHeight);
+    QVERIFY(rowHeight > 10);
+    QVERIFY2(viewport >= 4 * rowHeight,
+             qPrintable(QStringLiteral("viewport %1 px, row %2 px").arg(viewport).arg(rowHeight)));
+    // The fourth row lies wholly inside the viewport when scrolled to the top.
+    table->scrollToTop();
+    QVERIFY(table->visualItemRect(table->item(3, ui::FitTable::kSource)).bottom() < viewport);
+    // The summary under the table is inside the panel, not cut off at its bottom.
+    auto* label = panel->findChild<QLabel*>(QStringLiteral("recordingFitLabel"));
+    QVERIFY(label && label->isVisible());
+    const QPoint labelBottom = label->mapTo(panel, QPoint(0, label->height()));
+    QVERIFY2(labelBottom.y() <= panel->height(),
+             qPrintable(QStringLiteral("%1 > %2").arg(labelBottom.y()).arg(panel->height())));
+    // Import and Remove are in the tab bar's right end, beside the tabs, and whole.
+    auto* tabs = panel->findChild<QTabWidget*>(QStringLiteral("recordingTabs"));
+    QVERIFY(tabs);
+    QPushButton* importButton = nullptr;
+    for (QPushButton* b : panel->findChildren<QPushButton*>())
+      if (b->text() == QStringLiteral("Import...")) importButton = b;
+    QVERIFY(importButton && importButton->isVisible());
+    QVERIFY(tabs->cornerWidget(Qt::TopRightCorner)->isAncestorOf(importButton));
+    QVERIFY(importButton->mapTo(panel, QPoint(importButton->width(), 0)).x() <= panel->width());
+    panel->grab().save(test::artifactsDir() + "/recordings-dock-fit-table.png");
+    QVERIFY(w->saveScreenshot(test::artifactsDir() + "/recordings-dock-fit-table-window.png"));
+
+    // The shift row is on the Residual tab, over the residual it changes.
+    auto* shift = panel->findChild<QDoubleSpinBox*>(QStringLiteral("recordingShift"));
+    QVERIFY(shift && !shift->isVisible());
+    tabs->setCurrentIndex(0);
+    QVERIFY(shift->isVisible() && panel->residualPlot()->isVisible());
+    QVERIFY(shift->mapTo(panel, QPoint(0, shift->height())).y() <= panel->residualPlot()->mapTo(panel, QPoint(0, 0)).y());
+    QVERIFY2(panel->residualPlot()->height() >= 90, qPrintable(QString::number(panel->residualPlot()->height())));
+    panel->grab().save(test::artifactsDir() + "/recordings-dock-residual-tab.png");
   }
 };
 
