@@ -22,6 +22,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <filesystem>
+#include <utility>
 
 #include "app_settings.hpp"
 #include "background_jobs.hpp"
@@ -339,7 +340,7 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   if (!path.isEmpty())
     setPath(path);
   else
-    refreshNow();
+    startCheck();
 }
 
 RecordingImportDialog::~RecordingImportDialog() {
@@ -396,7 +397,7 @@ void RecordingImportDialog::setPath(const QString& path) {
   fileInfo_->setText(info);
   refreshMappingPage();
   updateProfileState();
-  refreshNow();
+  startCheck();
 }
 
 void RecordingImportDialog::refreshTable() {
@@ -626,7 +627,15 @@ RecordingImportRequest RecordingImportDialog::request() const {
   return r;
 }
 
-void RecordingImportDialog::schedulePreview() { previewTimer_->start(); }
+void RecordingImportDialog::schedulePreview() {
+  // A result still computing is for settings that are gone: it is dropped when it comes, and
+  // Import waits for the check of these.
+  ++previewGeneration_;
+  setChecking(true);
+  previewTimer_->start();
+}
+
+void RecordingImportDialog::startCheck() { startPreview(false); }
 
 void RecordingImportDialog::refreshNow() {
   previewTimer_->stop();
@@ -634,6 +643,16 @@ void RecordingImportDialog::refreshNow() {
 }
 
 void RecordingImportDialog::refreshPreview() { startPreview(false); }
+
+void RecordingImportDialog::setChecking(bool checking) {
+  checking_ = checking;
+  if (checking) {
+    ok_->setEnabled(false);
+    ok_->setToolTip(tr("Checking the first lines with these settings..."));
+  } else {
+    ok_->setToolTip(QString());
+  }
+}
 
 QString RecordingImportDialog::mappingProblem() const {
   QString error = source_.error;
@@ -651,6 +670,8 @@ QString RecordingImportDialog::mappingProblem() const {
 void RecordingImportDialog::startPreview(bool now) {
   previewTimer_->stop();
   const int generation = ++previewGeneration_;
+  setChecking(true);
+  // Core's checks of the fields alone (no file is read): on this thread, at once.
   const QString problem = mappingProblem();
   if (!problem.isEmpty()) {
     PreviewRecording none;
@@ -663,8 +684,9 @@ void RecordingImportDialog::startPreview(bool now) {
     showPreview(ui::previewRecording(source_, req));
     return;
   }
-  // Off the GUI thread: 20 000 lines take a few ms optimised but ~0.1 s in a debug build, and
-  // typing must not wait for them. Only the latest edit's result is shown.
+  // Off the GUI thread: up to 2 MiB and 20 000 lines take a few ms optimised but ~0.1 s in a
+  // debug build, and neither typing nor Import may wait for them. The result comes back by the
+  // worker thread's queued finished signal; only the latest settings' result is shown.
   jobs_->run<PreviewRecording>(
       [source = source_, req] { return ui::previewRecording(source, req); },
       [this, generation](PreviewRecording pr) {
@@ -673,6 +695,14 @@ void RecordingImportDialog::startPreview(bool now) {
 }
 
 void RecordingImportDialog::showPreview(PreviewRecording pr) {
+  showCheckResult(std::move(pr));
+  emit checkFinished(ok_->isEnabled());
+  // Import pressed (or accept() called) while the check ran: it goes ahead if it passed.
+  if (std::exchange(acceptWhenChecked_, false) && ok_->isEnabled()) finishAccept();
+}
+
+void RecordingImportDialog::showCheckResult(PreviewRecording pr) {
+  setChecking(false);
   const RecordingFileKind kind = effectiveKind();
   QString error = pr.error;
   previewRec_ = std::move(pr.recording);
@@ -735,9 +765,20 @@ QString RecordingImportDialog::validationMessage() const { return error_; }
 
 bool RecordingImportDialog::importEnabled() const { return ok_->isEnabled(); }
 
+bool RecordingImportDialog::workersBusy() const { return jobs_->busy(); }
+
 void RecordingImportDialog::accept() {
-  refreshNow();
-  if (!ok_->isEnabled()) return;
+  // The settings' check is done on the worker, never here: while it runs (or waits for the
+  // typing to pause) the accept waits for its verdict.
+  if (checking_) {
+    acceptWhenChecked_ = true;
+    if (previewTimer_->isActive()) startCheck();
+    return;
+  }
+  if (ok_->isEnabled()) finishAccept();
+}
+
+void RecordingImportDialog::finishAccept() {
   const RecordingImportRequest r = request();
   if (r.kind == RecordingFileKind::Raw && !r.profilePath.isEmpty())
     AppSettings::setLastImportProfile(r.profilePath);

@@ -6,7 +6,10 @@
 //    profile (RawMappingEditor: sensor columns, gain, offset, sign, b and 2 d, units), or the
 //    t/x/yaw/warp columns and units of a processed file;
 //  * x, yaw and warp as core's reader computes them from the first kPreviewLines lines, redrawn
-//    as the mapping changes; core's message when it cannot, and Import is disabled then;
+//    as the mapping changes; core's message when it cannot, and Import is disabled then. That
+//    check runs on a worker thread after each change (Import is disabled until the latest
+//    settings' verdict is in; results for older settings are dropped): the GUI thread never
+//    parses the preview's lines;
 //  * import profiles: the user's saved ones and the bundled ones to apply, Save profile... (core's
 //    atomic save, into the per-user profiles directory or any file), the last one used offered.
 #pragma once
@@ -55,8 +58,14 @@ class RecordingImportDialog : public QDialog {
   ImportProfile editedProfile() const;
   RecordingFileKind effectiveKind() const;
 
-  // For tests: the parts, and recomputing the preview now rather than after the short delay
-  // that coalesces typing.
+  // Starts the check of the current settings on the worker now (the dialog itself does it a
+  // moment after the last edit, or at once on Import): checkFinished() follows.
+  void startCheck();
+  // True from a change of the settings until their check's result is shown.
+  bool checking() const { return checking_; }
+
+  // For tests: the parts, and recomputing the preview now, on the calling thread, rather than
+  // on the worker after the short delay that coalesces typing (the dialog never does this).
   QTableWidget* previewTable() const { return table_; }
   RecordingPreviewPlot* previewPlot() const { return plot_; }
   RawMappingEditor* rawEditor() const { return raw_; }
@@ -69,8 +78,14 @@ class RecordingImportDialog : public QDialog {
   const PreviewTable& table() const { return tableData_; }
   const std::optional<Recording>& previewRecording() const { return previewRec_; }
   void refreshNow();
+  bool workersBusy() const;  // a check still computing, current or dropped
 
+  // Accepts once the current settings' check has passed (at once if it has).
   void accept() override;
+
+ signals:
+  // The latest settings' check is shown: Import is enabled (ok) or core's message is.
+  void checkFinished(bool ok);
 
  private:
   void loadSource();
@@ -82,6 +97,9 @@ class RecordingImportDialog : public QDialog {
   QString mappingProblem() const;  // a field or profile core refuses, before any reading
   void startPreview(bool now);     // now: on this thread; else on a worker
   void showPreview(PreviewRecording pr);
+  void showCheckResult(PreviewRecording pr);
+  void setChecking(bool checking);
+  void finishAccept();
   void rebuildProfileList(const QString& select);
   void onProfileChosen();
   void updateProfileState();
@@ -112,6 +130,8 @@ class RecordingImportDialog : public QDialog {
   QTimer* previewTimer_ = nullptr;
   BackgroundJobs* jobs_ = nullptr;
   int previewGeneration_ = 0;  // the latest preview asked for; older results are dropped
+  bool checking_ = false;
+  bool acceptWhenChecked_ = false;
 
   PreviewSource source_;
   PreviewTable tableData_;

@@ -9,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QSignalSpy>
 #include <QTableWidget>
 #include <atomic>
 #include <fstream>
@@ -52,6 +53,8 @@ std::unique_ptr<RecordingImportDialog> openDialog(const QString& path) {
   d->resize(1180, 740);
   d->show();
   if (!QTest::qWaitForWindowExposed(d.get())) return nullptr;
+  // The file's check runs on the worker: its verdict is what the tests look at.
+  if (!QTest::qWaitFor([&] { return !d->checking(); }, 10000)) return nullptr;
   return d;
 }
 
@@ -267,6 +270,8 @@ class TestRecordingImport : public QObject {
     choose(b->profileCombo(), QString());  // none
     choose(b->profileCombo(), saved);
     QCOMPARE(b->editedProfile(), e);
+    QVERIFY(b->checking() && !b->importEnabled());  // until the worker's verdict on it
+    QTRY_VERIFY_WITH_TIMEOUT(!b->checking(), 10000);
     QVERIFY(b->importEnabled());
     // And the import reads the whole file with it, as previewed.
     const ui::RecordingImportRequest r = b->request();
@@ -337,6 +342,73 @@ class TestRecordingImport : public QObject {
     const ui::LoadOutcome out = ui::loadRecording(d->request(), {}, cancel);
     QVERIFY2(out.recording, qPrintable(out.error));
     QVERIFY(out.recording->channel(Channel::X) == r.channel(Channel::X));
+  }
+
+  // The settings' check runs on the worker: three settings in a row, each check started before
+  // the event loop runs again, so all three compute at once and finish in any order. Only the
+  // last settings' verdict is shown (one checkFinished, its x, no message); Import stays disabled
+  // until then, and an Import pressed meanwhile waits for that verdict.
+  void onlyTheLatestSettingsCheckIsShown() {
+    const QString file = dir_.filePath("quick.csv");
+    {
+      std::ofstream out(file.toStdString());
+      out << "time,a,b,c\n";  // no x/yaw/warp names: the columns are chosen by hand
+      for (int i = 0; i < 5000; ++i) out << i * 0.01 << ',' << i << ',' << 10 * i << ',' << 100 * i << '\n';
+    }
+    auto d = openDialog(file);
+    QVERIFY(d);
+    d->findChild<QComboBox*>("recordingKind")->setCurrentIndex(2);  // processed
+    d->refreshNow();
+    QCOMPARE(d->validationMessage(), QStringLiteral("quick.csv:1: no column chosen for x, yaw or warp"));
+    ui::ProcessedMappingEditor* m = d->processedEditor();
+    QComboBox* x = m->column(1);
+    d->findChild<QComboBox*>("recordingLengthUnit")->setCurrentText("m");
+    QSignalSpy verdicts(d.get(), &RecordingImportDialog::checkFinished);
+    QSignalSpy accepted(d.get(), &QDialog::accepted);
+
+    x->setCurrentIndex(x->findData(2));  // x from "a": valid
+    QVERIFY(d->checking() && !d->importEnabled());
+    d->startCheck();
+    x->setCurrentIndex(x->findData(0));  // no x: core's message
+    d->startCheck();
+    x->setCurrentIndex(x->findData(4));  // x from "c": the last word
+    d->startCheck();
+    QVERIFY(d->checking() && !d->importEnabled());
+    d->accept();  // waits for the verdict rather than checking on this thread
+    QCOMPARE(accepted.count(), 0);
+    QVERIFY(d->isVisible());
+
+    QTRY_VERIFY_WITH_TIMEOUT(!d->workersBusy(), 10000);  // the dropped ones have come back too
+    QTest::qWait(20);  // and their queued results have been delivered (and dropped)
+    QCOMPARE(verdicts.count(), 1);
+    QCOMPARE(verdicts.front().at(0).toBool(), true);
+    QVERIFY(!d->checking());
+    QVERIFY2(d->importEnabled(), qPrintable(d->validationMessage()));
+    QCOMPARE(d->validationMessage(), QString());
+    QVERIFY(d->previewRecording());
+    const Recording& r = *d->previewRecording();
+    QCOMPARE(r.size(), std::size_t{5000});
+    QCOMPARE(r.channel(Channel::X)[7], 700.0);  // column c in m, not a's 7
+    QCOMPARE(accepted.count(), 1);  // the Import pressed while it ran went ahead
+
+    // A change after the verdict disables Import again until its own verdict (an error here,
+    // shown inline; a stale valid result of the previous settings must not enable Import).
+    auto e = openDialog(file);
+    QVERIFY(e);
+    e->findChild<QComboBox*>("recordingKind")->setCurrentIndex(2);
+    ui::ProcessedMappingEditor* n = e->processedEditor();
+    QSignalSpy eVerdicts(e.get(), &RecordingImportDialog::checkFinished);
+    n->column(1)->setCurrentIndex(n->column(1)->findData(3));
+    e->startCheck();
+    n->column(1)->setCurrentIndex(n->column(1)->findData(0));
+    e->startCheck();
+    QTRY_VERIFY_WITH_TIMEOUT(!e->workersBusy(), 10000);
+    QTest::qWait(20);
+    QCOMPARE(eVerdicts.count(), 1);
+    QCOMPARE(eVerdicts.front().at(0).toBool(), false);
+    QVERIFY(!e->importEnabled());
+    QCOMPARE(e->validationMessage(), QStringLiteral("quick.csv:1: no column chosen for x, yaw or warp"));
+    QVERIFY(e->findChild<QLabel*>("recordingValidation")->text().contains("no column chosen"));
   }
 
   void thesisOutputFilesPreviewTheirOneCoordinate() {
