@@ -355,9 +355,29 @@ RecordingImportDialog::~RecordingImportDialog() {
 }
 
 void RecordingImportDialog::setPath(const QString& path) {
-  const QSignalBlocker block(path_);
-  path_->setText(path);
-  source_ = readPreviewSource(path);
+  {
+    const QSignalBlocker block(path_);
+    path_->setText(path);
+  }
+  // The first lines (up to 2 MiB) are read on the worker: a slow disk or a network share must
+  // not stop the window. Until they are in, Import waits and no check runs (the settings shown
+  // are the previous file's); a path given again meanwhile drops this read.
+  const int generation = ++sourceGeneration_;
+  ++previewGeneration_;  // a check of the previous file is of no use now
+  previewTimer_->stop();
+  reading_ = true;
+  setChecking(true);
+  fileInfo_->setText(tr("Reading the first lines of %1...").arg(QFileInfo(path).fileName()));
+  jobs_->run<PreviewSource>([path] { return readPreviewSource(path); },
+                            [this, generation, path](PreviewSource source) {
+                              if (generation != sourceGeneration_) return;
+                              reading_ = false;
+                              applySource(path, std::move(source));
+                            });
+}
+
+void RecordingImportDialog::applySource(const QString& path, PreviewSource source) {
+  source_ = std::move(source);
   profileError_.clear();
   applied_.reset();
   appliedPath_.clear();
@@ -671,6 +691,7 @@ void RecordingImportDialog::startPreview(bool now) {
   previewTimer_->stop();
   const int generation = ++previewGeneration_;
   setChecking(true);
+  if (reading_) return;  // the new file's lines are not in yet: its arrival starts the check
   // Core's checks of the fields alone (no file is read): on this thread, at once.
   const QString problem = mappingProblem();
   if (!problem.isEmpty()) {

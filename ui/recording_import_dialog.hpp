@@ -44,6 +44,8 @@ class RecordingImportDialog : public QDialog {
   ~RecordingImportDialog() override;
 
   RecordingImportRequest request() const;
+  // Reads the file's first lines on the worker, then shows them and checks the settings
+  // (checking() until that check's verdict is in).
   void setPath(const QString& path);
   // The last profile used, offered for files without one beside them (default: AppSettings').
   void setFallbackProfile(const QString& profile) { fallbackProfile_ = profile; }
@@ -88,7 +90,7 @@ class RecordingImportDialog : public QDialog {
   void checkFinished(bool ok);
 
  private:
-  void loadSource();
+  void applySource(const QString& path, PreviewSource source);
   void refreshTable();
   void refreshMappingPage();
   RecordingFileKind detectedKind() const;
@@ -130,6 +132,8 @@ class RecordingImportDialog : public QDialog {
   QTimer* previewTimer_ = nullptr;
   BackgroundJobs* jobs_ = nullptr;
   int previewGeneration_ = 0;  // the latest preview asked for; older results are dropped
+  int sourceGeneration_ = 0;   // the latest file asked for; older reads are dropped
+  bool reading_ = false;       // its first lines are still being read
   bool checking_ = false;
   bool acceptWhenChecked_ = false;
 

@@ -6,6 +6,7 @@
 // previewed.
 #include <QComboBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
@@ -409,6 +410,29 @@ class TestRecordingImport : public QObject {
     QVERIFY(!e->importEnabled());
     QCOMPARE(e->validationMessage(), QStringLiteral("quick.csv:1: no column chosen for x, yaw or warp"));
     QVERIFY(e->findChild<QLabel*>("recordingValidation")->text().contains("no column chosen"));
+  }
+
+  // A file's first lines are read on the worker too: setPath returns at once with Import
+  // disabled and "Reading..." shown; of two paths given in a row only the second is shown.
+  void aNewFileIsReadOnTheWorkerAndOnlyTheLastIsShown() {
+    const QString first = dir_.filePath("quick.csv");  // written by the test above
+    QVERIFY(QFileInfo::exists(first));
+    auto d = openDialog(example(kRaw));
+    QVERIFY(d && d->importEnabled());
+    QSignalSpy verdicts(d.get(), &RecordingImportDialog::checkFinished);
+    auto* info = d->findChild<QLabel*>("recordingFileInfo");
+    d->setPath(first);
+    QVERIFY(d->checking() && !d->importEnabled());
+    QVERIFY2(info->text().startsWith("Reading the first lines of quick.csv"), qPrintable(info->text()));
+    d->setPath(example(kRaw));
+    QTRY_VERIFY_WITH_TIMEOUT(!d->workersBusy() && !d->checking(), 10000);
+    QTest::qWait(20);
+    QCOMPARE(verdicts.count(), 1);
+    QVERIFY(d->importEnabled());
+    QCOMPARE(d->previewTable()->columnCount(), 5);
+    QCOMPARE(d->previewTable()->horizontalHeaderItem(1)->text(), QStringLiteral("lat_front_V"));
+    QVERIFY2(info->text().startsWith(QString::fromUtf8(kRaw)), qPrintable(info->text()));
+    QCOMPARE(d->previewRecording()->size(), std::size_t{1001});
   }
 
   void thesisOutputFilesPreviewTheirOneCoordinate() {

@@ -334,6 +334,7 @@ class TestRecordings : public QObject {
     ui::RecordingImportDialog dialog(csv);
     dialog.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    QTRY_VERIFY_WITH_TIMEOUT(!dialog.checking(), 10000);  // the file is read on the worker
     const ui::RecordingImportRequest r = dialog.request();
     QCOMPARE(r.path, csv);
     QVERIFY(r.profilePath.endsWith("dialog.profile.json"));
