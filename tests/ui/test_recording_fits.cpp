@@ -78,6 +78,15 @@ class TestRecordingFits : public QObject {
     return panel->recordings().back().id;
   }
 
+  // The Run dock's linear run from its thesis release, 4 s at the synthetic recordings' speed;
+  // its id once finished, 0 otherwise.
+  static int linearRunAtTheRecordingsSpeed(ui::MainWindow& w) {
+    w.runPanel()->setSpeed(kSpeed);
+    w.runPanel()->setDuration(4);
+    const int run = w.startRun();
+    return run > 0 && test::waitForRun(w, run) ? run : 0;
+  }
+
   static bool fit(ui::RecordingsPanel* panel) {
     QSignalSpy fitted(panel, &ui::RecordingsPanel::fitFinished);
     panel->fitSelected();
@@ -338,10 +347,8 @@ class TestRecordingFits : public QObject {
     auto w = test::makeWindow(dir_.filePath("autosave"));
     QVERIFY(w);
     ui::RecordingsPanel* panel = w->recordingsPanel();
-    w->runPanel()->setSpeed(kSpeed);
-    w->runPanel()->setDuration(4);
-    const int run = w->startRun();
-    QVERIFY(run > 0 && test::waitForRun(*w, run));
+    const int run = linearRunAtTheRecordingsSpeed(*w);
+    QVERIFY(run > 0);
     const int rec = importSynthetic(*w, "synthetic");
     QVERIFY(rec > 0);
     ui::TimeHistoryPlot* plot = w->timeHistoryPlot();
@@ -404,10 +411,8 @@ class TestRecordingFits : public QObject {
     QVERIFY(w);
     QCOMPARE(w->size(), QSize(1280, 800));
     ui::RecordingsPanel* panel = w->recordingsPanel();
-    w->runPanel()->setSpeed(kSpeed);
-    w->runPanel()->setDuration(4);
-    const int run = w->startRun();
-    QVERIFY(run > 0 && test::waitForRun(*w, run));
+    const int run = linearRunAtTheRecordingsSpeed(*w);
+    QVERIFY(run > 0);
     const int rec = importSynthetic(*w, "rows");
     QVERIFY(rec > 0);
     for (Channel c : {Channel::X, Channel::Yaw, Channel::Warp}) {
