@@ -37,6 +37,7 @@ add_library(rrw_core STATIC
   src/tabulated_creep.cpp
   src/truck_kinematics.cpp
   src/history_interpolation.cpp
+  src/chunked_history.cpp
   src/live_intents.cpp
   src/live_clock.cpp
   src/live_classification.cpp

@@ -19,6 +19,7 @@ add_executable(rrw_core_tests
   core/test_tabulated_creep.cpp
   core/test_truck_kinematics.cpp
   core/test_history_interpolation.cpp
+  core/test_chunked_history.cpp
   core/test_live_simulation.cpp
   core/test_recording_alignment.cpp
 )

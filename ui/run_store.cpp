@@ -39,13 +39,13 @@ RunRecord* RunStore::findMutable(int id) { return const_cast<RunRecord*>(std::as
 std::shared_ptr<const TimeHistory> RunStore::snapshot(int id) const {
   const RunRecord* r = find(id);
   if (!r) return nullptr;
-  if (!r->snapshot) {
-    TimeHistory joined;
-    joined.reserve(r->sampleCount);
-    for (const TimeHistory& c : r->chunks) joined.insert(joined.end(), c.begin(), c.end());
-    r->snapshot = std::make_shared<const TimeHistory>(std::move(joined));
-  }
+  if (!r->snapshot) r->snapshot = std::make_shared<const TimeHistory>(r->chunks.joined());
   return r->snapshot;
+}
+
+ChunkedHistory RunStore::chunks(int id) const {
+  const RunRecord* r = find(id);
+  return r ? r->chunks : ChunkedHistory{};
 }
 
 std::shared_ptr<const WheelHistory> RunStore::wheelSnapshot(int id) const {
@@ -97,9 +97,10 @@ void RunStore::append(int id, TimeHistory&& chunk) {
   RunRecord* r = findMutable(id);
   if (!r || chunk.empty()) return;
   r->sampleCount += chunk.size();
-  r->chunks.push_back(std::move(chunk));
+  auto stored = std::make_shared<const TimeHistory>(std::move(chunk));
+  r->chunks.append(stored);
   r->snapshot.reset();
-  emit samplesAppended(id, r->chunks.back());
+  emit samplesAppended(id, *stored);
 }
 
 void RunStore::append(int id, StagedChunk&& chunk) {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "rrw/chunked_history.hpp"
 #include "run_request.hpp"
 #include "staging_buffer.hpp"
 
@@ -28,8 +29,9 @@ struct RunRecord {
   RunStatus status = RunStatus::Queued;
   QString message;  // why it failed
   // The samples as the worker staged them: each drained chunk is moved in whole, so the GUI
-  // thread never copies (or page-faults) a long run's history while it streams.
-  std::vector<TimeHistory> chunks;
+  // thread never copies (or page-faults) a long run's history while it streams; views that
+  // follow the run share the chunks (the 3D view).
+  ChunkedHistory chunks;
   std::size_t sampleCount = 0;
   mutable std::shared_ptr<const TimeHistory> snapshot;  // cache; reset when a chunk arrives
   // A nonlinear run with diagnostics: the wheel values of the same instants, chunk by chunk
@@ -55,6 +57,8 @@ class RunStore : public QObject {
   const std::vector<RunRecord>& runs() const { return runs_; }
 
   std::shared_ptr<const TimeHistory> snapshot(int id) const;
+  // The run's samples as stored, shared, not joined (empty for an unknown id).
+  ChunkedHistory chunks(int id) const;
   // The run's wheel values (empty for a run without them), joined and cached as snapshot().
   std::shared_ptr<const WheelHistory> wheelSnapshot(int id) const;
   // Some run in the list has (or is streaming) wheel values.

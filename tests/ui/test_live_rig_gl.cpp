@@ -37,9 +37,9 @@ class TestLiveRigGl : public QObject {
     const double t = panel.lastStatus().t;
     QVERIFY(waitFor([&] { return panel.lastStatus().t > t + 5; }, 120000));
     // The view shows the newest sample of a bounded snapshot (2 s).
-    QVERIFY(view->run());
-    QVERIFY(view->run()->back().t - view->run()->front().t <= 2.0 + 1e-9);
-    QCOMPARE(view->time(), view->run()->back().t);
+    QVERIFY(!view->run().empty());
+    QVERIFY(view->run().back().t - view->run().front().t <= 2.0 + 1e-9);
+    QCOMPARE(view->time(), view->run().back().t);
     const QImage a = view->renderImage();
     QTest::qWait(150);
     const QImage b = view->renderImage();

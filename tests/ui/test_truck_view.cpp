@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "main_window.hpp"
+#include "rrw/history_interpolation.hpp"
 #include "rrw/presets.hpp"
 #include "rrw/truck_kinematics.hpp"
 #include "run_store.hpp"
@@ -438,7 +439,15 @@ class TestTruckView : public QObject {
     QCOMPARE(view_->time(), 0.09);
     view_->appendLive(std::span(samples->data() + 10, 20), kSpeed);
     QCOMPARE(view_->time(), 0.29);
-    QCOMPARE(view_->run()->size(), std::size_t{30});
+    QCOMPARE(view_->run().size(), std::size_t{30});
+
+    // A chunk handed over whole (the run store's) is shared, not copied.
+    auto chunk = std::make_shared<const rrw::TimeHistory>(samples->begin() + 30, samples->end());
+    view_->appendLive(chunk, kSpeed);
+    QCOMPARE(view_->run().size(), samples->size());
+    QCOMPARE(&view_->run()[30], &(*chunk)[0]);
+    QCOMPARE(view_->time(), samples->back().t);  // still following the newest sample
+    QCOMPARE(view_->run().stateAt(0.555), rrw::stateAt(*samples, 0.555));
   }
 
   void exportsAnImageAndASequence() {

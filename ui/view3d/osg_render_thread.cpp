@@ -18,6 +18,14 @@
 #include <optional>
 #include <vector>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <cerrno>
+#endif
+
 #include "view3d/osg_surface_input.hpp"
 
 namespace rrw::ui {
@@ -26,6 +34,29 @@ namespace {
 constexpr QSize kMinimumSize(160, 120);
 // sync() gives up after this: a wedged driver must not hang the GUI thread for good.
 constexpr auto kSyncTimeout = std::chrono::seconds(5);
+// Frames start at least this far apart. Requests come from playback ticks (60 Hz), the run
+// drains and the time cursor; drawing each one as it comes could reach 100 frames a second of
+// software rendering that no display shows. The cap sits above 60 Hz so it never delays a
+// playback tick's frame by more than the tick's own jitter.
+constexpr auto kMinFramePeriod = std::chrono::microseconds(13'000);
+// The render thread (and the llvmpipe threads it starts, which inherit it) runs this much nicer
+// than the GUI thread: where they compete for the cores, input, timers and plots come first and
+// the 3D view gives up frames (docs/performance.md).
+constexpr int kRenderNiceness = 4;
+
+using Clock = std::chrono::steady_clock;
+
+// Lowers the calling thread's priority by `delta` nice levels (Linux: nice is per thread).
+void beNicer(int delta) {
+#ifdef __linux__
+  const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
+  errno = 0;
+  const int now = ::getpriority(PRIO_PROCESS, tid);
+  if (errno == 0) ::setpriority(PRIO_PROCESS, tid, std::min(19, now + delta));
+#else
+  (void)delta;
+#endif
+}
 
 class ThreadedSurface;
 
@@ -184,6 +215,7 @@ class ThreadedSurface final : public OsgSurface {
 
   // The render thread.
   void run() {
+    beNicer(kRenderNiceness);  // first: llvmpipe's threads start with the context
     QOpenGLContext context;
     context.setFormat(format_);
     const bool haveContext = context.create();
@@ -192,6 +224,7 @@ class ThreadedSurface final : public OsgSurface {
       if (haveContext) actual_ = context.format();
     }
     const bool alpha = haveContext && context.format().alphaBufferSize() > 0;
+    Clock::time_point nextFrame = Clock::now();
     for (;;) {
       std::vector<HostJob> jobs;
       bool draw = false;
@@ -203,10 +236,18 @@ class ThreadedSurface final : public OsgSurface {
           return quit_ || !jobs_.empty() || (frameDue_ && exposed_ && alive_);
         });
         if (quit_) break;
+        if (frameDue_ && exposed_ && alive_ && Clock::now() < nextFrame) {
+          // Too soon after the last frame: the jobs that arrive meanwhile join this one.
+          wake_.wait_until(lock, nextFrame, [this] { return quit_; });
+          if (quit_) break;
+        }
         jobs.swap(jobs_);
         upTo = posted_;
         draw = frameDue_ && exposed_ && alive_;
-        if (draw) frameDue_ = false;
+        if (draw) {
+          frameDue_ = false;
+          nextFrame = Clock::now() + kMinFramePeriod;
+        }
         size = pixelSize_;
       }
       double frameMs = -1;

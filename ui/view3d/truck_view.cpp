@@ -34,7 +34,7 @@ constexpr double kRates[] = {0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0};
 // (the machine was busy) starts a new grid rather than firing a burst to catch up.
 constexpr double kFramePeriodNs = 1e9 / 60.0;
 
-bool sameRunGrown(const TimeHistory& before, const TimeHistory& after) {
+bool sameRunGrown(const ChunkedHistory& before, const ChunkedHistory& after) {
   if (before.empty() || after.size() < before.size()) return false;
   return before.front().t == after.front().t && before.front().q == after.front().q;
 }
@@ -53,8 +53,8 @@ struct TruckView::Impl {
     osg->post([s = scene, change] { change(*s); });
   }
 
-  std::shared_ptr<const TimeHistory> run;
-  std::shared_ptr<TimeHistory> live;  // owned, when following with appendLive
+  ChunkedHistory run;  // shares the chunks it is given
+  bool live = false;   // following a run with appendLive
   double speed = 0;
   double time = 0;
   double exaggeration = 10;
@@ -90,8 +90,8 @@ struct TruckView::Impl {
   QCheckBox* loopBox = nullptr;
   QDoubleSpinBox* exaggerationBox = nullptr;
 
-  double start() const { return run ? startTime(*run) : 0.0; }
-  double end() const { return run ? endTime(*run) : 0.0; }
+  double start() const { return run.startTime(); }
+  double end() const { return run.endTime(); }
 };
 
 TruckView::TruckView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
@@ -218,10 +218,14 @@ void TruckView::setParameters(const Parameters& p) {
 const Parameters& TruckView::parameters() const { return d_->params; }
 
 void TruckView::setRun(std::shared_ptr<const TimeHistory> run, double speed) {
-  const bool grown = d_->run && run && sameRunGrown(*d_->run, *run);
-  const bool wasAtEnd = d_->run && d_->time >= d_->end() - 1e-12;
+  setRun(ChunkedHistory(std::move(run)), speed);
+}
+
+void TruckView::setRun(ChunkedHistory run, double speed) {
+  const bool grown = sameRunGrown(d_->run, run);
+  const bool wasAtEnd = !d_->run.empty() && d_->time >= d_->end() - 1e-12;
   d_->run = std::move(run);
-  d_->live.reset();
+  d_->live = false;
   d_->speed = speed;
   if (!grown) pause();
   double t = grown ? d_->time : d_->start();
@@ -232,20 +236,22 @@ void TruckView::setRun(std::shared_ptr<const TimeHistory> run, double speed) {
 }
 
 void TruckView::appendLive(std::span<const Sample> samples, double speed) {
-  if (!d_->live || d_->run != d_->live) {
-    d_->live = std::make_shared<TimeHistory>();
-    d_->run = d_->live;
-    d_->time = 0;
-  }
-  const bool wasAtEnd = d_->live->empty() || d_->time >= d_->end() - 1e-12;
-  d_->live->insert(d_->live->end(), samples.begin(), samples.end());
+  auto chunk = samples.empty() ? nullptr
+                              : std::make_shared<const TimeHistory>(samples.begin(), samples.end());
+  appendLive(std::move(chunk), speed);
+}
+
+void TruckView::appendLive(std::shared_ptr<const TimeHistory> chunk, double speed) {
+  const bool wasAtEnd = d_->run.empty() || d_->time >= d_->end() - 1e-12;
+  d_->live = true;  // carries on from the run shown
+  d_->run.append(std::move(chunk));
   d_->speed = speed;
   updateControls();
   if (wasAtEnd && !isPlaying()) applyTime(d_->end(), false);
   refresh();
 }
 
-std::shared_ptr<const TimeHistory> TruckView::run() const { return d_->run; }
+const ChunkedHistory& TruckView::run() const { return d_->run; }
 double TruckView::time() const { return d_->time; }
 double TruckView::duration() const { return d_->end(); }
 bool TruckView::isPlaying() const { return d_->playing; }
@@ -335,7 +341,7 @@ QImage TruckView::renderImage() { return d_->osg->grabImage(); }
 bool TruckView::exportImage(const QString& file) { return renderImage().save(file, "PNG"); }
 
 int TruckView::exportSequence(const QString& directory, double framesPerSecond) {
-  if (!d_->run || d_->run->empty() || framesPerSecond <= 0) return 0;
+  if (d_->run.empty() || framesPerSecond <= 0) return 0;
   if (!QDir().mkpath(directory)) return 0;
   pause();
   const double keep = d_->time;
@@ -380,7 +386,7 @@ void TruckView::play() { setPlaying(true); }
 void TruckView::pause() { setPlaying(false); }
 
 void TruckView::setPlaying(bool playing) {
-  if (playing && (!d_->run || d_->run->size() < 2)) playing = false;
+  if (playing && d_->run.size() < 2) playing = false;
   if (playing == isPlaying()) {
     updateControls();
     return;
@@ -420,15 +426,13 @@ void TruckView::advance() {
 }
 
 void TruckView::refresh() {
-  const TimeHistory empty;
-  const TimeHistory& h = d_->run ? *d_->run : empty;
-  const State q = stateAt(h, d_->time);
+  const State q = d_->run.stateAt(d_->time);
   const Parameters& p = d_->params;
   const TruckPoses poses = exaggeratedTruckPoses(p, q, d_->exaggeration);
   const double wheelAngle = wheelSpinAngle(p, d_->speed, d_->time);
   const double rollerAngle = rollerSpinAngle(p, d_->speed, d_->time);
   std::optional<WheelIndicators> wheels;
-  if (d_->indicators && d_->run) wheels = d_->indicators(d_->time, q);
+  if (d_->indicators && !d_->run.empty()) wheels = d_->indicators(d_->time, q);
   // Re-laying out the overlay's text costs the software renderer several milliseconds a frame;
   // while playing, figures that change every frame are unreadable anyway, so ten updates a
   // second are enough. Paused, scrubbed or exported frames are always exact.
@@ -446,7 +450,7 @@ void TruckView::refresh() {
     s.playing = isPlaying();
     s.live = !playbackControlsVisible();
     s.wheel_indicators = static_cast<bool>(d_->indicators);
-    if (!d_->run || d_->run->empty())
+    if (d_->run.empty())
       s.note = "No run loaded: the truck is shown centred.";
     else if (d_->live)
       s.note = "Following a run as it is computed.";
@@ -472,9 +476,9 @@ void TruckView::updateControls() {
     d_->play->setChecked(playing);
   }
   d_->play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
-  d_->play->setEnabled(d_->run && d_->run->size() >= 2);
+  d_->play->setEnabled(d_->run.size() >= 2);
   const QSignalBlocker block(d_->slider);
-  d_->slider->setEnabled(d_->run && !d_->run->empty());
+  d_->slider->setEnabled(!d_->run.empty());
   d_->slider->setRange(0, static_cast<int>(std::lround((d_->end() - d_->start()) * 1000)));
   d_->slider->setValue(static_cast<int>(std::lround((d_->time - d_->start()) * 1000)));
   d_->timeLabel->setText(
@@ -490,7 +494,7 @@ void TruckView::exportImageInteractively() {
 }
 
 void TruckView::exportSequenceInteractively() {
-  if (!d_->run || d_->run->empty()) {
+  if (d_->run.empty()) {
     QMessageBox::information(this, tr("Save the run as frames"), tr("There is no run to save."));
     return;
   }

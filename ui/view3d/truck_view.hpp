@@ -15,6 +15,7 @@
 #include <optional>
 #include <span>
 
+#include "rrw/chunked_history.hpp"
 #include "rrw/parameters.hpp"
 #include "rrw/state.hpp"
 #include "view3d/osg_viewer_host.hpp"
@@ -56,9 +57,13 @@ class TruckView : public QWidget {
   // snapshot of the run being shown keeps the time, or follows the newest sample when the view
   // was at the end. A null run clears the view.
   void setRun(std::shared_ptr<const TimeHistory> run, double speed);
-  // Adds samples to the run being followed live (starting one if there is none).
+  // The same for a run kept in chunks (the run store's): they are shared, not copied.
+  void setRun(ChunkedHistory run, double speed);
+  // Adds samples to the run being followed live (carrying on from the run shown). The chunk
+  // overload shares the chunk (the run store's, immutable); the span one copies the samples.
   void appendLive(std::span<const Sample> samples, double speed);
-  std::shared_ptr<const TimeHistory> run() const;
+  void appendLive(std::shared_ptr<const TimeHistory> chunk, double speed);
+  const ChunkedHistory& run() const;
 
   double time() const;
   double duration() const;  // time of the last sample

@@ -33,20 +33,18 @@ TruckView* attachTruckView(MainWindow& window) {
   QObject::connect(&window.document(), &ParameterDocument::changed, view,
                    [view, &window] { view->setParameters(window.document().values()); });
 
-  // Showing a run: its whole snapshot once, then only the new chunks (appendLive), so a long
-  // streaming run is never copied again per chunk.
+  // Showing a run: the run store's chunks, shared with the view (never joined or copied), then
+  // each new chunk as it is stored, so following a long streaming run costs nothing per sample.
   QObject::connect(&window, &MainWindow::currentRunChanged, view, [view, &window](int id) {
     // The model is built once per run shown, here; each frame only evaluates it.
     view->setWheelIndicatorSource(indicatorsFor(window.runStore(), id));
-    view->setRun(id ? window.runSnapshot(id) : nullptr, runSpeed(window.runStore(), id));
+    view->setRun(window.runStore().chunks(id), runSpeed(window.runStore(), id));
   });
   QObject::connect(&window.runStore(), &RunStore::samplesAppended, view,
-                   [view, &window](int id, const TimeHistory& chunk) {
+                   [view, &window](int id, const TimeHistory&) {
                      if (id != window.currentRun()) return;
-                     if (!view->run() || view->run()->empty())
-                       view->setRun(window.runSnapshot(id), runSpeed(window.runStore(), id));
-                     else
-                       view->appendLive(chunk, runSpeed(window.runStore(), id));
+                     const RunRecord* r = window.runStore().find(id);
+                     if (r) view->appendLive(r->chunks.lastChunk(), r->request.speed);
                    });
 
   // The time cursor, both ways: each side emits only on a real change, so no echo loop.
