@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "view3d/osg_widget.hpp"
 
@@ -46,11 +47,18 @@ QString describe(const FrameFigures& f, const QString& indent) {
       .arg(cpu);
 }
 
-FrameRecorder::FrameRecorder(OsgWidget& view, QObject* parent) : QObject(parent), view_(view) {
+FrameRecorder::FrameRecorder(OsgWidget& view, QObject* parent)
+    : QObject(parent), view_(view), trace_(qEnvironmentVariableIntValue("RRW_BENCH_TRACE") != 0) {
   connect(&view_, &OsgWidget::frameSwapped, this, [this] {
     if (!running_) return;
     const double now = static_cast<double>(clock_.nsecsElapsed()) / 1e6;
-    if (lastSwapMs_ >= 0) intervals_.push_back(now - lastSwapMs_);
+    if (lastSwapMs_ >= 0) {
+      intervals_.push_back(now - lastSwapMs_);
+      // RRW_BENCH_TRACE=1: each frame that came late, to find what delays it.
+      if (trace_ && now - lastSwapMs_ > 25)
+        std::fprintf(stderr, "    late frame: %.1f ms after the last, at %.0f ms, drawn in %.1f ms\n",
+                     now - lastSwapMs_, now, view_.lastFrameMs());
+    }
     lastSwapMs_ = now;
     draws_.push_back(view_.lastFrameMs());
   });

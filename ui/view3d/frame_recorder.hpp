@@ -46,6 +46,7 @@ class FrameRecorder : public QObject {
 
  private:
   OsgWidget& view_;
+  bool trace_ = false;
   bool running_ = false;
   QElapsedTimer clock_;
   double lastSwapMs_ = -1;

@@ -197,13 +197,13 @@ class ThreadedSurface final : public OsgSurface {
   }
 
   // Qt destroys the native window when this returns: a frame being drawn on it is finished
-  // first, and none starts after.
+  // first, the context stops being current on it, and no frame starts after.
   void surfaceAboutToBeDestroyed() {
-    {
-      std::lock_guard lock(m_);
-      alive_ = false;
-    }
-    std::lock_guard wait(surfaceInUse_);
+    std::unique_lock lock(m_);
+    alive_ = false;
+    releaseWindow_ = true;
+    wake_.notify_one();
+    done_.wait_for(lock, kSyncTimeout, [this] { return !releaseWindow_ || stopped_; });
   }
 
  private:
@@ -233,9 +233,17 @@ class ThreadedSurface final : public OsgSurface {
       {
         std::unique_lock lock(m_);
         wake_.wait(lock, [this] {
-          return quit_ || !jobs_.empty() || (frameDue_ && exposed_ && alive_);
+          return quit_ || releaseWindow_ || !jobs_.empty() || (frameDue_ && exposed_ && alive_);
         });
         if (quit_) break;
+        if (releaseWindow_) {
+          // Between frames, so nothing is drawing on the window (see surfaceAboutToBeDestroyed).
+          if (onWindow_) context.doneCurrent();
+          onWindow_ = false;
+          releaseWindow_ = false;
+          done_.notify_all();
+          continue;
+        }
         if (frameDue_ && exposed_ && alive_ && Clock::now() < nextFrame) {
           // Too soon after the last frame: the jobs that arrive meanwhile join this one.
           wake_.wait_until(lock, nextFrame, [this] { return quit_; });
@@ -267,41 +275,36 @@ class ThreadedSurface final : public OsgSurface {
             },
             Qt::QueuedConnection);
     }
+    onWindow_ = false;
     if (haveContext && context.makeCurrent(offscreen_.get())) {
       host_.releaseViewer();
       context.doneCurrent();
     }
+    {
+      std::lock_guard lock(m_);
+      stopped_ = true;  // the window may go now without asking
+    }
+    done_.notify_all();
   }
 
   // Runs the jobs and, if `draw`, a frame on the window; returns the frame's time from its
   // start to the end of the swap in ms, or -1 when none reached the window.
   double drawOnce(QOpenGLContext& context, std::vector<HostJob>& jobs, bool draw, QSize size,
                   bool alpha) {
-    std::unique_lock use(surfaceInUse_, std::defer_lock);
-    bool onWindow = false;
-    if (draw) {
-      use.lock();
-      std::lock_guard lock(m_);
-      onWindow = alive_;  // the window may have gone since the frame was decided
-    }
-    if (onWindow && !context.makeCurrent(window_)) onWindow = false;
-    if (!onWindow) {
-      if (use.owns_lock()) use.unlock();
-      if (!context.makeCurrent(offscreen_.get())) return -1;
-    }
+    // The context stays current on the window from one frame to the next (making it current
+    // again costs Mesa a round trip to the X server each frame); it leaves the window only for
+    // the offscreen surface or when the window goes.
+    if (draw && !onWindow_) onWindow_ = context.makeCurrent(window_);
+    if (!onWindow_ && !context.makeCurrent(offscreen_.get())) return -1;
     if (!host_.hasViewer())
       host_.createViewer(size.width(), size.height());
     else if (size != QSize(host_.pixelWidth(), host_.pixelHeight()))
       host_.resize(size.width(), size.height());
     for (HostJob& job : jobs) job(host_);
-    double frameMs = -1;
-    if (onWindow) {
-      host_.frame(context.defaultFramebufferObject(), alpha);
-      context.swapBuffers(window_);
-      frameMs = host_.msSinceFrameStart();
-    }
-    context.doneCurrent();
-    return frameMs;
+    if (!draw || !onWindow_) return -1;
+    host_.frame(context.defaultFramebufferObject(), alpha);
+    context.swapBuffers(window_);
+    return host_.msSinceFrameStart();
   }
 
   OsgViewerHost& host_;
@@ -323,9 +326,9 @@ class ThreadedSurface final : public OsgSurface {
   ViewSnapshot snapshot_;
   std::optional<QSurfaceFormat> actual_;
 
-  // Held by the render thread while it draws on the window, so the window's native surface is
-  // not destroyed under it.
-  std::mutex surfaceInUse_;
+  bool releaseWindow_ = false;  // the GUI thread asks the context off the window (under m_)
+  bool stopped_ = false;        // the render thread has ended (under m_)
+  bool onWindow_ = false;       // the render thread's: the context is current on the window
 };
 
 RenderWindow::RenderWindow(ThreadedSurface& owner) : owner_(owner) {
