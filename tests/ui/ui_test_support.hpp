@@ -7,6 +7,7 @@
 #include <QImage>
 #include <QRect>
 #include <QSignalSpy>
+#include <QFileInfo>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -21,11 +22,15 @@
 
 namespace rrw::test {
 
-// Settings and data go to the test locations, never the user's.
+// Settings and data go to the test locations, never the user's, and each test program to its
+// own: ctest runs them in parallel, and one program's remembered import profile (or its cleared
+// profiles folder) must not show up in another's dialog halfway through.
 inline void useTestPaths() {
   QStandardPaths::setTestModeEnabled(true);
   QCoreApplication::setOrganizationName(QStringLiteral("rollerrig-tests"));
-  QCoreApplication::setApplicationName(QStringLiteral("rollerrig-tests"));
+  QCoreApplication::setApplicationName(
+      QStringLiteral("rollerrig-tests-") +
+      QFileInfo(QCoreApplication::applicationFilePath()).completeBaseName());
 }
 
 inline std::unique_ptr<ui::MainWindow> makeWindow(const QString& autosaveDir,
