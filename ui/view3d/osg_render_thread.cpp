@@ -4,7 +4,6 @@
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
-#include <QOpenGLFramebufferObject>
 #include <QPlatformSurfaceEvent>
 #include <QResizeEvent>
 #include <QThread>
@@ -136,17 +135,8 @@ class ThreadedSurface final : public OsgSurface {
       std::lock_guard lock(m_);
       if (!everExposed_) return {};
     }
-    // Into an FBO of the grab's own, not the window's back buffer (undefined after a swap, and
-    // not ours where the window is covered).
     auto image = std::make_shared<QImage>();
-    post([image](OsgViewerHost& host) {
-      if (!host.hasViewer() || !QOpenGLContext::currentContext()) return;
-      QOpenGLFramebufferObject fbo(host.pixelWidth(), host.pixelHeight(),
-                                   QOpenGLFramebufferObject::CombinedDepthStencil);
-      host.frame(fbo.handle());
-      *image = fbo.toImage().convertToFormat(QImage::Format_RGB32);
-      QOpenGLFramebufferObject::bindDefault();
-    });
+    post([image](OsgViewerHost& host) { *image = host.grabFrame(); });
     if (!waitForJobs()) return {};  // the job may still run: its image is not read
     return *image;
   }

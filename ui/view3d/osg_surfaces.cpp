@@ -3,7 +3,6 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
-#include <QOpenGLFramebufferObject>
 #include <QOpenGLWidget>
 #include <QOpenGLWindow>
 #include <QSurfaceFormat>
@@ -131,16 +130,10 @@ class GlWindow final : public ForwardsInput<QOpenGLWindow> {
   double devicePixelRatio() const { return QOpenGLWindow::devicePixelRatio(); }
 
   QImage grabFrame() {
-    // Not QOpenGLWindow::grabFramebuffer: it reads the back buffer, which is undefined after a
-    // swap and not owned by us where the window is covered. A frame drawn into an FBO of our own
-    // is exact whatever the window's state.
+    // Not QOpenGLWindow::grabFramebuffer, which reads the back buffer (OsgViewerHost::grabFrame).
     if (!isValid() || !host_.hasViewer()) return {};
     makeCurrent();
-    QOpenGLFramebufferObject fbo(host_.pixelWidth(), host_.pixelHeight(),
-                                 QOpenGLFramebufferObject::CombinedDepthStencil);
-    host_.frame(fbo.handle());
-    QImage img = fbo.toImage().convertToFormat(QImage::Format_RGB32);
-    QOpenGLFramebufferObject::bindDefault();
+    QImage img = host_.grabFrame();
     doneCurrent();
     return img;
   }

@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
 #include <algorithm>
 #include <osg/Camera>
@@ -140,11 +141,17 @@ void OsgViewerHost::frame(unsigned fbo, bool opaqueAlpha) {
   gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-long long OsgViewerHost::framesDrawn() const { return d_->frames; }
+QImage OsgViewerHost::grabFrame() {
+  if (!d_->viewer || !QOpenGLContext::currentContext()) return {};
+  QOpenGLFramebufferObject fbo(d_->pixelWidth, d_->pixelHeight,
+                               QOpenGLFramebufferObject::CombinedDepthStencil);
+  frame(fbo.handle());
+  QImage img = fbo.toImage().convertToFormat(QImage::Format_RGB32);
+  QOpenGLFramebufferObject::bindDefault();
+  return img;
+}
 
 void OsgViewerHost::setClock(const QElapsedTimer* clock) { d_->clock = clock; }
-
-double OsgViewerHost::lastFrameStartMs() const { return d_->frameStartMs; }
 
 double OsgViewerHost::msSinceFrameStart() const {
   return d_->clock ? static_cast<double>(d_->clock->nsecsElapsed()) / 1e6 - d_->frameStartMs : 0.0;

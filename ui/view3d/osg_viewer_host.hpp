@@ -11,6 +11,7 @@
 #pragma once
 
 #include <QColor>
+#include <QImage>
 #include <QPointF>
 #include <QSizeF>
 #include <QVector3D>
@@ -71,10 +72,12 @@ class OsgViewerHost {
   // compositors show as fringes); a target without alpha does not need it, and under llvmpipe the
   // masked clear is a pass over every pixel.
   void frame(unsigned fbo, bool opaqueAlpha = true);
-  long long framesDrawn() const;
-  // The clock frame() reads its start time from (the owner's); lastFrameStartMs() is on it.
+  // Context current: draws one frame into an FBO of its own and returns it (RGB32, the host's
+  // pixel size); null without a viewer. Not the window's back buffer: that is undefined after a
+  // swap, and not ours where the window is covered.
+  QImage grabFrame();
+  // The clock frame() reads its start time from (the owner's).
   void setClock(const QElapsedTimer* clock);
-  double lastFrameStartMs() const;
   // On that clock, the time since the last frame() began (0 without a clock).
   double msSinceFrameStart() const;
 

@@ -9,7 +9,6 @@
 namespace rrw::ui {
 
 struct OsgWidget::Impl {
-  OsgBackend backend = OsgBackend::Window;
   OsgViewerHost host;
   std::unique_ptr<OsgSurface> surface;
   QElapsedTimer clock;
@@ -19,7 +18,6 @@ struct OsgWidget::Impl {
 
 OsgWidget::OsgWidget(QWidget* parent, std::optional<OsgBackend> backend)
     : QWidget(parent), d_(std::make_unique<Impl>()) {
-  d_->backend = backend.value_or(defaultBackend());
   SurfaceHooks hooks;
   hooks.resized = [this](int w, int h) { emit viewportResized(w, h); };
   hooks.cameraMovedByUser = [this] { emit cameraMovedByUser(); };
@@ -30,7 +28,7 @@ OsgWidget::OsgWidget(QWidget* parent, std::optional<OsgBackend> backend)
   hooks.pressed = [this] { setFocus(Qt::MouseFocusReason); };
   d_->clock.start();
   d_->host.setClock(&d_->clock);
-  d_->surface = makeOsgSurface(d_->backend, d_->host, std::move(hooks), this);
+  d_->surface = makeOsgSurface(backend.value_or(defaultBackend()), d_->host, std::move(hooks), this);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(d_->surface->widget());
