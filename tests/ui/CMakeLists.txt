@@ -22,17 +22,17 @@ function(rrw_gl_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rrw_ui Qt6::Test rrw_options)
   add_test(NAME ${name} COMMAND ${name})
+  # On screen under one X server: a GL test's window may cover another's, and the truck-view
+  # tests read back what the X server shows, so no two of them run at once.
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RRW_GL_TEST_ENV}" TIMEOUT 300
-                       LABELS gl)
+                       LABELS gl RESOURCE_LOCK x_screen)
 endfunction()
 
 rrw_gl_test(test_truck_view test_truck_view.cpp ui_test_support.hpp)
 # The same tests on the QOpenGLWidget surface (the window container is the default).
 add_test(NAME test_truck_view_widget_backend COMMAND test_truck_view)
 set_tests_properties(test_truck_view_widget_backend PROPERTIES
-                     ENVIRONMENT "${RRW_GL_TEST_ENV};RRW_VIEW3D_BACKEND=widget" TIMEOUT 300 LABELS gl)
-# They read back what the X server shows, so two of them must not share the screen at once.
-set_tests_properties(test_truck_view test_truck_view_widget_backend PROPERTIES
+                     ENVIRONMENT "${RRW_GL_TEST_ENV};RRW_VIEW3D_BACKEND=widget" TIMEOUT 300 LABELS gl
                      RESOURCE_LOCK x_screen)
 rrw_ui_test(test_nonlinear_indicators test_nonlinear_indicators.cpp)
 rrw_ui_test(test_hud_painter test_hud_painter.cpp ui_test_support.hpp)
