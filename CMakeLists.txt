@@ -48,6 +48,11 @@ if(RRW_FUZZ)
   target_link_options(rrw_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The tree's dependency rules (which folder may include what), checked on every build.
+add_custom_target(check_layers ALL
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMENT "Checking the layer rules (cmake/check_layers.cmake)" VERBATIM)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 

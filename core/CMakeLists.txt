@@ -13,13 +13,12 @@ add_library(rrw_core STATIC
   src/recording_data.cpp
   src/recording_profile.cpp
   src/recording_reader_common.cpp
-  src/recording_processed.cpp
-  src/recording_raw.cpp
+  src/recording_readers.cpp
   src/recording_csv.cpp
   src/decay_fit.cpp
   src/oscillation_extrema.cpp
   src/recording_synth.cpp
-  src/conical_geometry.cpp
+  src/contact_conical_geometry.cpp
   src/nonlinear_forces.cpp
   src/bearing_friction.cpp
   src/nonlinear_model.cpp
@@ -30,11 +29,9 @@ add_library(rrw_core STATIC
   src/resources.cpp
   src/table_interpolation.cpp
   src/contact_table.cpp
-  src/table_geometry.cpp
-  src/hertz_contact.cpp
-  src/kalker_coefficients.cpp
-  src/hertz_kalker_creep.cpp
-  src/tabulated_creep.cpp
+  src/contact_table_geometry.cpp
+  src/contact_mechanics.cpp
+  src/contact_tabulated_creep.cpp
   src/truck_kinematics.cpp
   src/history_interpolation.cpp
   src/chunked_history.cpp

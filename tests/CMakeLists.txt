@@ -16,7 +16,7 @@ add_executable(rrw_core_tests
   core/test_table8_nonlinear.cpp
   core/test_contact_table.cpp
   core/test_contact_mechanics.cpp
-  core/test_tabulated_creep.cpp
+  core/test_contact_tabulated_creep.cpp
   core/test_truck_kinematics.cpp
   core/test_history_interpolation.cpp
   core/test_chunked_history.cpp
@@ -28,7 +28,7 @@ gtest_discover_tests(rrw_core_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1")
 
 # The CLI as scripts use it: run the real binary, parse its JSON and CSV.
-add_executable(rrw_cli_tests core/cli_runner.cpp core/test_cli.cpp core/test_cli_recordings.cpp)
+add_executable(rrw_cli_tests cli/cli_runner.cpp cli/test_cli.cpp cli/test_cli_recordings.cpp)
 target_link_libraries(rrw_cli_tests PRIVATE rrw_core GTest::gtest_main nlohmann_json::nlohmann_json
                       rrw_options)
 target_compile_definitions(rrw_cli_tests PRIVATE RRW_CLI_PATH="$<TARGET_FILE:rollerrig-cli>"

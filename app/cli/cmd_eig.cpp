@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
-#include "rrw/csv_export.hpp"
+#include "rrw/time_history_csv.hpp"
 #include "rrw/modal_analysis.hpp"
 
 namespace rrw::cli {

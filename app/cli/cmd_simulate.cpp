@@ -7,7 +7,7 @@
 
 #include "cli_common.hpp"
 #include "cli_nonlinear.hpp"
-#include "rrw/csv_export.hpp"
+#include "rrw/time_history_csv.hpp"
 #include "rrw/linear_response.hpp"
 #include "rrw/nonlinear_csv.hpp"
 

@@ -1,8 +1,8 @@
 #include "rrw/nonlinear_setup.hpp"
 
 #include "rrw/contact_mechanics.hpp"
-#include "rrw/contact_table.hpp"
-#include "rrw/tabulated_creep.hpp"
+#include "rrw/contact_table_geometry.hpp"
+#include "rrw/contact_tabulated_creep.hpp"
 
 namespace rrw {
 

@@ -1,6 +1,6 @@
 #include <iomanip>
 
-#include "rrw/csv_export.hpp"
+#include "rrw/time_history_csv.hpp"
 
 namespace rrw {
 

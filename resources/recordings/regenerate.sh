@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the SYNTHETIC example recordings with the program itself (the thesis's own
-# recordings are not available). tests/core/test_cli_recordings.cpp runs this into a scratch
+# recordings are not available). tests/cli/test_cli_recordings.cpp runs this into a scratch
 # directory and checks that the committed files are what it makes.
 #
 #   resources/recordings/regenerate.sh build/release/app/cli/rollerrig-cli [output-dir]

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "rrw/contact_mechanics.hpp"
-#include "rrw/contact_table.hpp"
+#include "rrw/contact_table_geometry.hpp"
 #include "rrw/presets.hpp"
 
 using namespace rrw;

@@ -12,7 +12,7 @@
 #include <vector>
 #include <unistd.h>
 
-#include "rrw/contact_table.hpp"
+#include "rrw/contact_table_geometry.hpp"
 #include "rrw/presets.hpp"
 #include "rrw/resources.hpp"
 #include "rrw/table_interpolation.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "rrw/conical_geometry.hpp"
+#include "rrw/contact_conical_geometry.hpp"
 #include "rrw/decay_fit.hpp"
 #include "rrw/linear_model.hpp"
 #include "rrw/modal_analysis.hpp"

@@ -9,7 +9,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "rrw/conical_geometry.hpp"
+#include "rrw/contact_conical_geometry.hpp"
 #include "rrw/linear_model.hpp"
 #include "rrw/nonlinear_simulation.hpp"
 #include "rrw/ode_steppers.hpp"

@@ -6,11 +6,12 @@ set(RRW_UI_TEST_ENV "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=detect_leaks=0"
 function(rrw_ui_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rrw_ui Qt6::Test rrw_options)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RRW_UI_TEST_ENV}" TIMEOUT 300)
 endfunction()
 
-rrw_ui_test(test_main_window test_main_window.cpp)
+rrw_ui_test(test_main_window shell/test_main_window.cpp)
 
 # GL tests: a QOpenGLWidget cannot run on the offscreen platform (Qt crashes inside), so these
 # leave QT_QPA_PLATFORM alone and need an X server: CI runs ctest under xvfb-run (scripts/setup.sh),
@@ -21,6 +22,7 @@ set(RRW_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0"
 function(rrw_gl_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rrw_ui Qt6::Test rrw_options)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
   # On screen under one X server: a GL test's window may cover another's, and the truck-view
   # tests read back what the X server shows, so no two of them run at once.
@@ -28,37 +30,36 @@ function(rrw_gl_test name)
                        LABELS gl RESOURCE_LOCK x_screen)
 endfunction()
 
-rrw_gl_test(test_truck_view test_truck_view.cpp ui_test_support.hpp)
+rrw_gl_test(test_truck_view view3d/test_truck_view.cpp ui_test_support.hpp)
 # The same tests on the QOpenGLWidget surface (the window container is the default).
 add_test(NAME test_truck_view_widget_backend COMMAND test_truck_view)
 set_tests_properties(test_truck_view_widget_backend PROPERTIES
                      ENVIRONMENT "${RRW_GL_TEST_ENV};RRW_VIEW3D_BACKEND=widget" TIMEOUT 300 LABELS gl
                      RESOURCE_LOCK x_screen)
-rrw_ui_test(test_nonlinear_indicators test_nonlinear_indicators.cpp)
-rrw_ui_test(test_hud_painter test_hud_painter.cpp ui_test_support.hpp)
-rrw_ui_test(test_frame_figures test_frame_figures.cpp)
+rrw_ui_test(test_nonlinear_indicators view3d/test_nonlinear_indicators.cpp)
+rrw_ui_test(test_hud_painter view3d/test_hud_painter.cpp ui_test_support.hpp)
+rrw_ui_test(test_frame_figures view3d/test_frame_figures.cpp)
 # The scene graph's meshes, checked without a GL context: the test reads OSG's arrays itself.
-rrw_ui_test(test_truck_scene_geometry test_truck_scene_geometry.cpp)
-target_include_directories(test_truck_scene_geometry SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS}
-                           ${CMAKE_SOURCE_DIR}/ui/view3d)
+rrw_ui_test(test_truck_scene_geometry view3d/test_truck_scene_geometry.cpp)
+target_include_directories(test_truck_scene_geometry SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
 target_link_libraries(test_truck_scene_geometry PRIVATE ${OPENSCENEGRAPH_LIBRARIES})
-rrw_ui_test(test_parameter_editor test_parameter_editor.cpp ui_test_support.hpp)
-rrw_ui_test(test_parameter_files test_parameter_files.cpp ui_test_support.hpp)
-rrw_ui_test(test_autosave test_autosave.cpp ui_test_support.hpp)
-rrw_ui_test(test_runs test_runs.cpp ui_test_support.hpp)
-rrw_ui_test(test_root_locus test_root_locus.cpp ui_test_support.hpp)
-rrw_ui_test(test_screenshots test_screenshots.cpp ui_test_support.hpp)
-rrw_ui_test(test_integration_api test_integration_api.cpp ui_test_support.hpp)
-rrw_ui_test(test_wheel_panels test_wheel_panels.cpp ui_test_support.hpp)
-rrw_ui_test(test_window_layout test_window_layout.cpp ui_test_support.hpp)
+rrw_ui_test(test_parameter_editor parameters/test_parameter_editor.cpp ui_test_support.hpp)
+rrw_ui_test(test_parameter_files parameters/test_parameter_files.cpp ui_test_support.hpp)
+rrw_ui_test(test_autosave model/test_autosave.cpp ui_test_support.hpp)
+rrw_ui_test(test_runs runs/test_runs.cpp ui_test_support.hpp)
+rrw_ui_test(test_root_locus plot/test_root_locus.cpp ui_test_support.hpp)
+rrw_ui_test(test_screenshots shell/test_screenshots.cpp ui_test_support.hpp)
+rrw_ui_test(test_integration_api shell/test_integration_api.cpp ui_test_support.hpp)
+rrw_ui_test(test_wheel_panels shell/test_wheel_panels.cpp ui_test_support.hpp)
+rrw_ui_test(test_window_layout shell/test_window_layout.cpp ui_test_support.hpp)
 
-# The live rig (issue 7). test_live_pacing runs 10 + 4 s of wall time: the only long test, labelled
+# The live rig. test_live_pacing runs 10 + 4 s of wall time: the only long test, labelled
 # so (ctest -LE long skips it).
-rrw_ui_test(test_live_rig test_live_rig.cpp ui_test_support.hpp live_test_support.hpp)
-rrw_ui_test(test_live_demo test_live_demo.cpp ui_test_support.hpp live_test_support.hpp)
-rrw_ui_test(test_live_pacing test_live_pacing.cpp live_test_support.hpp)
+rrw_ui_test(test_live_rig live/test_live_rig.cpp ui_test_support.hpp live_test_support.hpp)
+rrw_ui_test(test_live_demo live/test_live_demo.cpp ui_test_support.hpp live_test_support.hpp)
+rrw_ui_test(test_live_pacing live/test_live_pacing.cpp live_test_support.hpp)
 set_tests_properties(test_live_pacing PROPERTIES LABELS long)
-rrw_gl_test(test_live_rig_gl test_live_rig_gl.cpp ui_test_support.hpp live_test_support.hpp)
-rrw_ui_test(test_recordings test_recordings.cpp ui_test_support.hpp)
-rrw_ui_test(test_recording_import test_recording_import.cpp ui_test_support.hpp)
-rrw_ui_test(test_recording_fits test_recording_fits.cpp ui_test_support.hpp)
+rrw_gl_test(test_live_rig_gl live/test_live_rig_gl.cpp ui_test_support.hpp live_test_support.hpp)
+rrw_ui_test(test_recordings recordings/test_recordings.cpp ui_test_support.hpp)
+rrw_ui_test(test_recording_import recordings/test_recording_import.cpp ui_test_support.hpp)
+rrw_ui_test(test_recording_fits recordings/test_recording_fits.cpp ui_test_support.hpp)

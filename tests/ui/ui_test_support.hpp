@@ -13,9 +13,9 @@
 #include <QtTest>
 #include <memory>
 
-#include "main_window.hpp"
-#include "run_request.hpp"
-#include "run_store.hpp"
+#include "shell/main_window.hpp"
+#include "model/run_request.hpp"
+#include "model/run_store.hpp"
 #include "rrw/presets.hpp"
 #include "rrw/state.hpp"
 #include "rrw/units.hpp"

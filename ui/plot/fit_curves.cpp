@@ -1,12 +1,12 @@
-#include "fit_curves.hpp"
+#include "plot/fit_curves.hpp"
 
 #include <qcustomplot.h>
 
 #include <map>
 #include <utility>
 
-#include "recording_fit_points.hpp"
-#include "time_history_plot.hpp"
+#include "plot/recording_fit_points.hpp"
+#include "plot/time_history_plot.hpp"
 
 namespace rrw::ui {
 

@@ -1,4 +1,4 @@
-#include "legend_fit.hpp"
+#include "plot/legend_fit.hpp"
 
 #include <qcustomplot.h>
 

@@ -1,4 +1,4 @@
-#include "live_scroll_plot.hpp"
+#include "plot/live_scroll_plot.hpp"
 
 #include <qcustomplot.h>
 
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "plot_canvas.hpp"
-#include "plot_palette.hpp"
+#include "plot/plot_canvas.hpp"
+#include "model/palette.hpp"
 
 namespace rrw::ui {
 

@@ -1,4 +1,4 @@
-#include "panel_rows.hpp"
+#include "plot/panel_rows.hpp"
 
 #include <qcustomplot.h>
 

@@ -1,4 +1,4 @@
-#include "plot_canvas.hpp"
+#include "plot/plot_canvas.hpp"
 
 namespace rrw::ui {
 

@@ -1,11 +1,11 @@
-#include "recording_fit_points.hpp"
+#include "plot/recording_fit_points.hpp"
 
 #include <qcustomplot.h>
 
 #include <algorithm>
 #include <array>
 
-#include "root_locus_plot.hpp"
+#include "plot/root_locus_plot.hpp"
 
 namespace rrw::ui {
 

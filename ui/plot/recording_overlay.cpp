@@ -1,4 +1,4 @@
-#include "recording_overlay.hpp"
+#include "plot/recording_overlay.hpp"
 
 #include <qcustomplot.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <map>
 
-#include "time_history_plot.hpp"
+#include "plot/time_history_plot.hpp"
 
 namespace rrw::ui {
 

@@ -1,4 +1,4 @@
-#include "recording_preview_plot.hpp"
+#include "plot/recording_preview_plot.hpp"
 
 #include <qcustomplot.h>
 

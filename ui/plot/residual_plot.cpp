@@ -1,6 +1,6 @@
-#include "residual_plot.hpp"
+#include "plot/residual_plot.hpp"
 
-#include "plot_canvas.hpp"
+#include "plot/plot_canvas.hpp"
 #include <qcustomplot.h>
 
 #include <QVBoxLayout>

@@ -1,4 +1,4 @@
-#include "root_locus_plot.hpp"
+#include "plot/root_locus_plot.hpp"
 
 #include <qcustomplot.h>
 
@@ -7,8 +7,8 @@
 #include <array>
 #include <cmath>
 
-#include "plot_canvas.hpp"
-#include "plot_palette.hpp"
+#include "plot/plot_canvas.hpp"
+#include "model/palette.hpp"
 
 namespace rrw::ui {
 

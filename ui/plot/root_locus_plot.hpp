@@ -9,7 +9,7 @@
 #include <QWidget>
 #include <memory>
 
-#include "locus_view.hpp"
+#include "model/locus_view.hpp"
 
 class QCPAxisRect;
 class QCPLegend;

@@ -1,4 +1,4 @@
-#include "shared_time_axis.hpp"
+#include "plot/shared_time_axis.hpp"
 
 #include <qcustomplot.h>
 

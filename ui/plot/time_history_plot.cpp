@@ -1,4 +1,4 @@
-#include "time_history_plot.hpp"
+#include "plot/time_history_plot.hpp"
 
 #include <qcustomplot.h>
 
@@ -11,12 +11,12 @@
 #include <optional>
 #include <set>
 
-#include "legend_fit.hpp"
-#include "min_max_envelope.hpp"
-#include "panel_rows.hpp"
-#include "plot_canvas.hpp"
-#include "plot_palette.hpp"
-#include "shared_time_axis.hpp"
+#include "plot/legend_fit.hpp"
+#include "plot/min_max_envelope.hpp"
+#include "plot/panel_rows.hpp"
+#include "plot/plot_canvas.hpp"
+#include "model/palette.hpp"
+#include "plot/shared_time_axis.hpp"
 
 namespace rrw::ui {
 

@@ -1,4 +1,4 @@
-#include "wheel_history_plot.hpp"
+#include "plot/wheel_history_plot.hpp"
 
 #include <qcustomplot.h>
 
@@ -13,10 +13,10 @@
 #include <numbers>
 #include <optional>
 
-#include "min_max_envelope.hpp"
-#include "panel_rows.hpp"
-#include "plot_canvas.hpp"
-#include "shared_time_axis.hpp"
+#include "plot/min_max_envelope.hpp"
+#include "plot/panel_rows.hpp"
+#include "plot/plot_canvas.hpp"
+#include "plot/shared_time_axis.hpp"
 
 namespace rrw::ui {
 

@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "rrw/units.hpp"
-#include "wheel_sample.hpp"
+#include "model/wheel_sample.hpp"
 
 namespace rrw::ui {
 

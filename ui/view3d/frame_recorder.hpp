@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "cpu_usage.hpp"
+#include "model/cpu_usage.hpp"
 
 namespace rrw::ui {
 

@@ -37,7 +37,7 @@ PerWheelFlag flangeContacts(const NonlinearModel& m, const State& q, const Deriv
 // The nonlinear model of one run, built once, evaluated per displayed state.
 class NonlinearIndicators {
  public:
-  // The options and geometry the GUI's nonlinear runs use (ui/run_request.cpp runModel).
+  // The options and geometry the GUI's nonlinear runs use (ui/model/run_request.cpp runModel).
   NonlinearIndicators(const Parameters& p, double speed, const NonlinearOptions& o = {},
                       const GeometryChoice& g = {});
 

@@ -1,4 +1,4 @@
-#include "osg_surfaces.hpp"
+#include "view3d/osg_surfaces.hpp"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

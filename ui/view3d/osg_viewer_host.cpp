@@ -1,4 +1,4 @@
-#include "osg_viewer_host.hpp"
+#include "view3d/osg_viewer_host.hpp"
 
 #include <QElapsedTimer>
 #include <QKeyEvent>

@@ -1,4 +1,4 @@
-#include "osg_widget.hpp"
+#include "view3d/osg_widget.hpp"
 
 #include <QElapsedTimer>
 #include <QKeyEvent>

@@ -1,4 +1,4 @@
-#include "scene_shapes.hpp"
+#include "view3d/scene_shapes.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "truck_bodies.hpp"
+#include "view3d/truck_bodies.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "rrw/truck_kinematics.hpp"
-#include "scene_shapes.hpp"
+#include "view3d/scene_shapes.hpp"
 
 namespace rrw::ui::bodies {
 namespace {

@@ -1,4 +1,4 @@
-#include "truck_hud.hpp"
+#include "view3d/truck_hud.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <osg/Geode>
 #include <vector>
 
-#include "hud_painter.hpp"
-#include "truck_bodies.hpp"
+#include "view3d/hud_painter.hpp"
+#include "view3d/truck_bodies.hpp"
 
 namespace rrw::ui {
 namespace {

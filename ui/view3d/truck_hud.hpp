@@ -12,7 +12,7 @@
 #include <osg/Texture2D>
 #include <osg/ref_ptr>
 
-#include "truck_scene.hpp"
+#include "view3d/truck_scene.hpp"
 
 namespace rrw::ui {
 

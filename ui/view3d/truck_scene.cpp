@@ -1,4 +1,4 @@
-#include "truck_scene.hpp"
+#include "view3d/truck_scene.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -8,9 +8,9 @@
 #include <osg/LightSource>
 #include <osg/MatrixTransform>
 
-#include "scene_shapes.hpp"
-#include "truck_bodies.hpp"
-#include "truck_hud.hpp"
+#include "view3d/scene_shapes.hpp"
+#include "view3d/truck_bodies.hpp"
+#include "view3d/truck_hud.hpp"
 
 namespace rrw::ui {
 namespace {

@@ -5,7 +5,7 @@
 // of the thesis's equations 3.3.19-3.3.21. Pure functions, SI units throughout (m, N, Pa, rad).
 #pragma once
 
-#include "rrw/creep_coefficient_source.hpp"
+#include "rrw/contact_creep_source.hpp"
 
 namespace rrw {
 

@@ -13,7 +13,7 @@
 
 #include "rrw/bearing_friction.hpp"
 #include "rrw/contact_geometry.hpp"
-#include "rrw/creep_coefficient_source.hpp"
+#include "rrw/contact_creep_source.hpp"
 #include "rrw/nonlinear_forces.hpp"
 #include "rrw/parameters.hpp"
 #include "rrw/state.hpp"

@@ -6,9 +6,9 @@
 #include <memory>
 #include <string_view>
 
-#include "rrw/conical_geometry.hpp"
+#include "rrw/contact_conical_geometry.hpp"
 #include "rrw/contact_geometry.hpp"
-#include "rrw/creep_coefficient_source.hpp"
+#include "rrw/contact_creep_source.hpp"
 #include "rrw/nonlinear_model.hpp"
 
 namespace rrw {
@@ -25,7 +25,7 @@ std::string_view geometryKindName(GeometryKind k);
 enum class CreepKind {
   Constant,     // the parameter set's f11..f33 (what LINMOD uses)
   // NLINMOD CREEP/FAST1's per-wheel Hertz/Kalker coefficients, tabulated when the setup is built
-  // against the contact's rolling curvature (tabulated_creep.hpp: the same numbers to < 4e-6
+  // against the contact's rolling curvature (contact_tabulated_creep.hpp: the same numbers to < 4e-6
   // relative, the derivative evaluation 2.4 times faster).
   HertzKalker,
   // The same recomputed from the contact at every wheel and evaluation, as NLINMOD does (the

@@ -1,0 +1,116 @@
+// The parameter editor: grouped rows from core's table, inline validation with core's
+// messages, units following the unit switch, undo and redo of every edit.
+#include <QLabel>
+#include <QLineEdit>
+#include <QUndoStack>
+
+#include "model/parameter_document.hpp"
+#include "parameters/parameter_editor.hpp"
+#include "ui_test_support.hpp"
+#include "model/unit_text.hpp"
+
+using namespace rrw;
+
+class TestParameterEditor : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir autosaves_;
+
+  static void type(QLineEdit* field, const QString& text) {
+    field->setFocus();
+    field->selectAll();
+    QTest::keyClick(field, Qt::Key_Backspace);
+    QTest::keyClicks(field, text);
+  }
+
+ private slots:
+  void initTestCase() { test::useTestPaths(); }
+
+  void everyParameterHasARow() {
+    auto w = test::makeWindow(autosaves_.path());
+    QVERIFY(w);
+    for (const ParameterInfo& info : parameterTable()) {
+      QLineEdit* field = w->parameterEditor()->field(info.key);
+      QVERIFY2(field, info.key.data());
+      QVERIFY(field->toolTip().contains(QString::fromUtf8(info.source.data()).toHtmlEscaped()));
+    }
+    QCOMPARE(w->parameterEditor()->field("half_gauge")->text(), QStringLiteral("0.5"));
+  }
+
+  void rejectedValueShowsCoresMessageAndChangesNothing() {
+    auto w = test::makeWindow(autosaves_.path());
+    QVERIFY(w);
+    const ParameterInfo& creep = *findParameter("creep_factor");
+    QLineEdit* field = w->parameterEditor()->field("creep_factor");
+    type(field, "2");
+    const QString expected = QString::fromStdString(*checkValue(creep, 2.0));
+    QCOMPARE(w->parameterEditor()->message("creep_factor"), expected);
+    QTest::keyClick(field, Qt::Key_Return);
+    QCOMPARE(w->document().values().creep_factor, 0.70);
+    QVERIFY(!w->document().isModified());
+    QCOMPARE(w->document().undoStack()->count(), 0);
+
+    type(field, "abc");
+    QVERIFY(w->parameterEditor()->message("creep_factor").contains("not a number"));
+    type(field, "0.5");
+    QVERIFY(w->parameterEditor()->message("creep_factor").isEmpty());
+    QTest::keyClick(field, Qt::Key_Return);
+    QCOMPARE(w->document().values().creep_factor, 0.5);
+  }
+
+  void editsUndoAndRedo() {
+    auto w = test::makeWindow(autosaves_.path());
+    QVERIFY(w);
+    const double before = w->document().values().yaw_stiffness;
+    QLineEdit* field = w->parameterEditor()->field("yaw_stiffness");
+    type(field, "300");
+    QTest::keyClick(field, Qt::Key_Return);
+    const double after = toSi(300, Dimension::RotationalStiffness, UnitSystem::Imperial);
+    QCOMPARE(w->document().values().yaw_stiffness, after);
+    QVERIFY(w->document().isModified());
+    QVERIFY(w->isWindowModified());
+    QVERIFY(w->windowTitle().contains("[*]"));
+
+    type(w->parameterEditor()->field("conicity"), "0.1");
+    QTest::keyClick(w->parameterEditor()->field("conicity"), Qt::Key_Return);
+    QCOMPARE(w->document().undoStack()->count(), 2);
+
+    QUndoStack* undo = w->document().undoStack();
+    undo->undo();
+    QCOMPARE(w->document().values().conicity, 0.05);
+    undo->undo();
+    QCOMPARE(w->document().values().yaw_stiffness, before);
+    QCOMPARE(field->text(), QStringLiteral("350"));
+    QVERIFY(!w->document().isModified());
+    undo->redo();
+    QCOMPARE(w->document().values().yaw_stiffness, after);
+    QCOMPARE(field->text(), QStringLiteral("300"));
+  }
+
+  void unitsFollowTheSwitch() {
+    auto w = test::makeWindow(autosaves_.path());
+    QVERIFY(w);
+    w->setUnits(UnitSystem::SI);
+    QLineEdit* field = w->parameterEditor()->field("half_gauge");
+    QCOMPARE(field->text(), ui::formatValue(0.5 * kMetresPerFoot));
+    // A value typed in SI lands in the document as SI.
+    type(field, "0.2");
+    QTest::keyClick(field, Qt::Key_Return);
+    QCOMPARE(w->document().values().half_gauge, 0.2);
+    w->setUnits(UnitSystem::Imperial);
+    QCOMPARE(field->text(), ui::formatValue(0.2 / kMetresPerFoot));
+  }
+
+  void presetIsOneUndoableStep() {
+    auto w = test::makeWindow(autosaves_.path());
+    QVERIFY(w);
+    w->document().replaceSet(*findPreset("vt-1989-yaw0-warp227.6"), "preset");
+    QCOMPARE(w->document().values().yaw_stiffness, 0.0);
+    QCOMPARE(w->parameterEditor()->field("yaw_stiffness")->text(), QStringLiteral("0"));
+    w->document().undoStack()->undo();
+    QCOMPARE(w->document().set(), thesisParameterSet());
+  }
+};
+
+QTEST_MAIN(TestParameterEditor)
+#include "test_parameter_editor.moc"

@@ -1,0 +1,52 @@
+# ui/model: what the widgets show and the threads that compute it, without a widget: the
+# parameter document, run and recording stores, the run worker and its staging buffer, background
+# jobs, autosave, settings, unit text and the palette. Qt Core and Gui only.
+rrw_ui_library(rrw_ui_model
+  app_settings.cpp
+  app_settings.hpp
+  autosave_store.cpp
+  autosave_store.hpp
+  background_jobs.cpp
+  background_jobs.hpp
+  colour_swatch.cpp
+  colour_swatch.hpp
+  cpu_usage.cpp
+  cpu_usage.hpp
+  history_columns.hpp
+  import_profiles.cpp
+  import_profiles.hpp
+  live_rig_worker.cpp
+  live_rig_worker.hpp
+  locus_view.cpp
+  locus_view.hpp
+  palette.cpp
+  palette.hpp
+  parameter_diff.cpp
+  parameter_diff.hpp
+  parameter_document.cpp
+  parameter_document.hpp
+  recording_comparison.hpp
+  recording_loader.cpp
+  recording_loader.hpp
+  recording_preview.cpp
+  recording_preview.hpp
+  recording_store.cpp
+  recording_store.hpp
+  run_controller.cpp
+  run_controller.hpp
+  run_export.cpp
+  run_export.hpp
+  run_request.cpp
+  run_request.hpp
+  run_store.cpp
+  run_store.hpp
+  run_worker.cpp
+  run_worker.hpp
+  staging_buffer.cpp
+  staging_buffer.hpp
+  unit_text.cpp
+  unit_text.hpp
+  wheel_sample.cpp
+  wheel_sample.hpp
+)
+target_link_libraries(rrw_ui_model PUBLIC rrw_core Qt6::Core Qt6::Gui)

@@ -1,0 +1,91 @@
+// The run list's data: every queued, running and finished run with its name, parameter set,
+// model, speed, colour, visibility and samples. Lives on the GUI thread.
+//
+// Samples are handed out as immutable snapshots (std::shared_ptr<const TimeHistory>), so another
+// view (the 3D animation, a playback cursor) can hold a run while the list changes. A snapshot is
+// joined from the run's chunks on request and kept until the next chunk arrives, so a finished
+// run is joined once.
+#pragma once
+
+#include <QColor>
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "rrw/chunked_history.hpp"
+#include "model/run_request.hpp"
+#include "model/staging_buffer.hpp"
+
+namespace rrw::ui {
+
+enum class RunStatus { Queued, Running, Completed, Cancelled, Failed };
+QString statusName(RunStatus s);
+
+struct RunRecord {
+  RunRequest request;
+  QColor colour;
+  bool visible = true;
+  RunStatus status = RunStatus::Queued;
+  QString message;  // why it failed
+  // The samples as the worker staged them: each drained chunk is moved in whole, so the GUI
+  // thread never copies (or page-faults) a long run's history while it streams; views that
+  // follow the run share the chunks (the 3D view).
+  ChunkedHistory chunks;
+  std::size_t sampleCount = 0;
+  mutable std::shared_ptr<const TimeHistory> snapshot;  // cache; reset when a chunk arrives
+  // A nonlinear run with diagnostics: the wheel values of the same instants, chunk by chunk
+  // (one per sample); empty for every other run.
+  std::vector<WheelHistory> wheelChunks;
+  std::size_t wheelSampleCount = 0;
+  mutable std::shared_ptr<const WheelHistory> wheelSnapshot;
+
+  bool hasWheelValues() const { return ui::hasWheelValues(request); }
+
+  int id() const { return request.id; }
+};
+
+class RunStore : public QObject {
+  Q_OBJECT
+
+ public:
+  using QObject::QObject;
+
+  // Assigns the id, a colour and (if empty) a name; returns the id.
+  int add(RunRequest request);
+  const RunRecord* find(int id) const;
+  const std::vector<RunRecord>& runs() const { return runs_; }
+
+  std::shared_ptr<const TimeHistory> snapshot(int id) const;
+  // The run's samples as stored, shared, not joined (empty for an unknown id).
+  ChunkedHistory chunks(int id) const;
+  // The run's wheel values (empty for a run without them), joined and cached as snapshot().
+  std::shared_ptr<const WheelHistory> wheelSnapshot(int id) const;
+  // Some run in the list has (or is streaming) wheel values.
+  bool anyWheelValues() const;
+
+  void setName(int id, const QString& name);
+  void setVisible(int id, bool visible);
+  void remove(int id);
+
+  // Used by the run controller.
+  void setStatus(int id, RunStatus status, const QString& message = {});
+  void append(int id, TimeHistory&& chunk);
+  void append(int id, StagedChunk&& chunk);
+
+ signals:
+  void runAdded(int id);
+  void runChanged(int id);  // name, visibility or status
+  void runRemoved(int id);
+  void samplesAppended(int id, const rrw::TimeHistory& chunk);
+  // After samplesAppended, for the same chunk's wheel values.
+  void wheelSamplesAppended(int id, const rrw::ui::WheelHistory& chunk);
+
+ private:
+  RunRecord* findMutable(int id);
+
+  std::vector<RunRecord> runs_;
+  int nextId_ = 1;
+};
+
+}  // namespace rrw::ui

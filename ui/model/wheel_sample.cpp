@@ -1,0 +1,31 @@
+#include "model/wheel_sample.hpp"
+
+namespace rrw::ui {
+
+WheelSample wheelSample(const NonlinearSample& s) {
+  WheelSample w;
+  w.t = s.t;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const WheelDiagnostics& d = s.diagnostics.wheels[i];
+    w.wheels[i] = {d.forces.lateral,  d.creepage.longitudinal, d.creepage.lateral,
+                   d.creepage.spin,   d.saturation_ratio,      d.contact.contact_angle};
+  }
+  return w;
+}
+
+void writeWheelCsvHeader(std::ostream& out) {
+  for (int i = 1; i <= 4; ++i)
+    for (const char* c : {"F_la", "gamma_lo", "gamma_la", "gamma_sp", "sat", "delta"})
+      out << ',' << c << '_' << i;
+}
+
+void writeWheelCsvValues(std::ostream& out, const WheelSample& w, UnitSystem units) {
+  const double force = 1.0 / toSiFactor(Dimension::Force, units);
+  const double len = 1.0 / toSiFactor(Dimension::Length, units);
+  for (const WheelValues& v : w.wheels)
+    out << ',' << v.lateral_force * force << ',' << v.creep_longitudinal << ','
+        << v.creep_lateral << ',' << v.creep_spin / len << ',' << v.saturation_ratio << ','
+        << v.contact_angle;
+}
+
+}  // namespace rrw::ui

@@ -1,0 +1,34 @@
+# ui/plot: every QCustomPlot panel (time histories, wheels, root locus, recordings' overlays,
+# residuals, previews). The only folder that includes qcustomplot.h (a translation unit including
+# it costs ~17 s to compile, so it stays in the .cpp files).
+rrw_ui_library(rrw_ui_plot
+  fit_curves.cpp
+  fit_curves.hpp
+  legend_fit.cpp
+  legend_fit.hpp
+  live_scroll_plot.cpp
+  live_scroll_plot.hpp
+  min_max_envelope.hpp
+  panel_rows.cpp
+  panel_rows.hpp
+  plot_canvas.cpp
+  plot_canvas.hpp
+  recording_fit_points.cpp
+  recording_fit_points.hpp
+  recording_overlay.cpp
+  recording_overlay.hpp
+  recording_preview_plot.cpp
+  recording_preview_plot.hpp
+  residual_plot.cpp
+  residual_plot.hpp
+  root_locus_plot.cpp
+  root_locus_plot.hpp
+  shared_time_axis.cpp
+  shared_time_axis.hpp
+  time_history_plot.cpp
+  time_history_plot.hpp
+  wheel_history_plot.cpp
+  wheel_history_plot.hpp
+)
+target_link_libraries(rrw_ui_plot PUBLIC rrw_ui_model Qt6::Widgets
+                      PRIVATE Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)

@@ -1,0 +1,258 @@
+#include "runs/run_list_widget.hpp"
+
+#include <QAction>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPixmap>
+#include <QPushButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+#include <cmath>
+#include <numbers>
+
+#include "model/colour_swatch.hpp"
+#include "model/recording_store.hpp"
+#include "model/run_store.hpp"
+#include "model/unit_text.hpp"
+
+namespace rrw::ui {
+
+namespace {
+enum Column { kName, kSet, kModel, kSpeed, kStatus };
+constexpr int kIdRole = Qt::UserRole + 1;
+constexpr int kRecordingRole = Qt::UserRole + 2;  // true on a recording's row
+
+// A recording's icon: its colour's swatch with a white decaying wave across it, so a measured
+// trace's row never reads as a run's at a glance.
+QIcon recordingIcon(const QColor& c) {
+  QPixmap pm(14, 14);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(c.darker(130));
+  p.setBrush(c);
+  p.drawRoundedRect(QRectF(1, 1, 12, 12), 2, 2);
+  QPainterPath wave;
+  for (int i = 0; i <= 20; ++i) {
+    const double x = 2.5 + 9.0 * i / 20.0;
+    const double y = 7.0 - 3.5 * std::exp(-1.2 * i / 20.0) * std::sin(2 * std::numbers::pi * 1.5 * i / 20.0);
+    i == 0 ? wave.moveTo(x, y) : wave.lineTo(x, y);
+  }
+  p.setPen(QPen(Qt::white, 1.3));
+  p.setBrush(Qt::NoBrush);
+  p.drawPath(wave);
+  return QIcon(pm);
+}
+
+bool isRecordingRow(const QTreeWidgetItem* it) { return it->data(kName, kRecordingRole).toBool(); }
+}  // namespace
+
+RunListWidget::RunListWidget(RunStore& store, RecordingStore* recordings, UnitSystem units,
+                             QWidget* parent)
+    : QWidget(parent), store_(store), recordings_(recordings), units_(units) {
+  tree_ = new QTreeWidget;
+  tree_->setObjectName(QStringLiteral("runList"));
+  tree_->setRootIsDecorated(false);
+  tree_->setUniformRowHeights(true);
+  tree_->setHeaderLabels({tr("Name"), tr("Parameters"), tr("Model"), tr("Speed"), tr("Status")});
+  tree_->header()->setStretchLastSection(false);
+  tree_->header()->setMinimumSectionSize(30);
+  tree_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // The name takes what is left; the narrow dock never scrolls sideways.
+  tree_->header()->setSectionResizeMode(kName, QHeaderView::Stretch);
+  tree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  tree_->setTextElideMode(Qt::ElideMiddle);
+  tree_->setSelectionMode(QAbstractItemView::SingleSelection);
+  tree_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  tree_->setContextMenuPolicy(Qt::ActionsContextMenu);
+
+  auto* rename = new QAction(tr("Rename"), tree_);
+  rename->setShortcut(Qt::Key_F2);
+  rename->setShortcutContext(Qt::WidgetShortcut);
+  connect(rename, &QAction::triggered, this, [this] {
+    if (auto* it = tree_->currentItem()) tree_->editItem(it, kName);
+  });
+  fit_ = new QAction(tr("Fit Decaying Sinusoid..."), tree_);
+  fit_->setToolTip(tr("Fit A exp(-ζ ωₙ t) sin(ωₙ √(1-ζ²) t + φ) + c to this run or recording in "
+                      "the Recordings dock (choose the window and channel there)"));
+  connect(fit_, &QAction::triggered, this, [this] {
+    if (int id = selectedRun()) emit fitRunRequested(id);
+    else if (int rec = selectedRecording()) emit fitRecordingRequested(rec);
+  });
+  auto* exportAct = new QAction(tr("Export CSV..."), tree_);
+  connect(exportAct, &QAction::triggered, this, [this] {
+    if (int id = selectedRun()) emit exportRequested(id);
+    else if (int rec = selectedRecording()) emit recordingExportRequested(rec);
+  });
+  auto* del = new QAction(tr("Delete"), tree_);
+  del->setShortcut(QKeySequence::Delete);
+  del->setShortcutContext(Qt::WidgetShortcut);
+  connect(del, &QAction::triggered, this, &RunListWidget::deleteSelected);
+  tree_->addActions({rename, fit_, exportAct, del});
+
+  export_ = new QPushButton(tr("Export..."));
+  export_->setToolTip(tr("A run: its samples (CSV) and its parameter set (JSON). A recording: "
+                         "its samples as a processed CSV (t, x, yaw, warp)."));
+  delete_ = new QPushButton(tr("Delete"));
+  connect(export_, &QPushButton::clicked, exportAct, &QAction::trigger);
+  connect(delete_, &QPushButton::clicked, this, &RunListWidget::deleteSelected);
+  auto* buttons = new QHBoxLayout;
+  buttons->addStretch(1);
+  buttons->addWidget(export_);
+  buttons->addWidget(delete_);
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(4, 4, 4, 4);
+  column->addWidget(tree_);
+  column->addLayout(buttons);
+
+  connect(tree_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* it, int col) {
+    if (updating_ || col != kName) return;
+    const int id = it->data(kName, kIdRole).toInt();
+    const bool on = it->checkState(kName) == Qt::Checked;
+    const QString name = it->text(kName).trimmed();
+    if (isRecordingRow(it)) {
+      recordings_->setVisible(id, on);
+      recordings_->setName(id, name);
+      updateRecordingRow(id);  // an emptied name comes back
+    } else {
+      store_.setVisible(id, on);
+      store_.setName(id, name);
+      updateRow(id);
+    }
+  });
+  connect(tree_, &QTreeWidget::itemSelectionChanged, this, &RunListWidget::selectionChanged);
+  connect(&store_, &RunStore::runAdded, this, &RunListWidget::addRow);
+  connect(&store_, &RunStore::runChanged, this, &RunListWidget::updateRow);
+  connect(&store_, &RunStore::runRemoved, this, &RunListWidget::removeRow);
+  if (recordings_) {
+    connect(recordings_, &RecordingStore::recordingAdded, this, &RunListWidget::addRecordingRow);
+    connect(recordings_, &RecordingStore::recordingChanged, this, &RunListWidget::updateRecordingRow);
+    connect(recordings_, &RecordingStore::recordingRemoved, this, &RunListWidget::removeRecordingRow);
+    connect(recordings_, &RecordingStore::shiftChanged, this, &RunListWidget::updateRecordingRow);
+    for (const RecordingEntry& e : recordings_->recordings()) addRecordingRow(e.id);
+  }
+  for (const RunRecord& r : store_.runs()) addRow(r.id());
+  selectionChanged();
+}
+
+void RunListWidget::setUnits(UnitSystem units) {
+  units_ = units;
+  for (const RunRecord& r : store_.runs()) updateRow(r.id());
+  if (recordings_)
+    for (const RecordingEntry& e : recordings_->recordings()) updateRecordingRow(e.id);
+}
+
+int RunListWidget::selectedRun() const {
+  const auto items = tree_->selectedItems();
+  return items.isEmpty() || isRecordingRow(items.front()) ? 0 : items.front()->data(kName, kIdRole).toInt();
+}
+
+int RunListWidget::selectedRecording() const {
+  const auto items = tree_->selectedItems();
+  return items.isEmpty() || !isRecordingRow(items.front()) ? 0 : items.front()->data(kName, kIdRole).toInt();
+}
+
+void RunListWidget::selectRun(int id) {
+  if (auto* it = item(id, false)) tree_->setCurrentItem(it);
+}
+
+void RunListWidget::selectRecording(int id) {
+  if (auto* it = item(id, true)) tree_->setCurrentItem(it);
+}
+
+QTreeWidgetItem* RunListWidget::runItem(int id) const { return item(id, false); }
+QTreeWidgetItem* RunListWidget::recordingItem(int id) const { return item(id, true); }
+
+void RunListWidget::selectionChanged() {
+  const int run = selectedRun(), rec = selectedRecording();
+  export_->setEnabled(run != 0 || rec != 0);
+  delete_->setEnabled(run != 0 || rec != 0);
+  fit_->setEnabled(run != 0 || rec != 0);
+  emit selectedRunChanged(run);
+  if (rec) emit selectedRecordingChanged(rec);
+}
+
+void RunListWidget::addRow(int id) {
+  auto* it = new QTreeWidgetItem;
+  it->setData(kName, kIdRole, id);
+  it->setData(kName, kRecordingRole, false);
+  it->setFlags(it->flags() | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
+  // Runs above the recordings: a new run goes after the last run.
+  int at = 0;
+  while (at < tree_->topLevelItemCount() && !isRecordingRow(tree_->topLevelItem(at))) ++at;
+  tree_->insertTopLevelItem(at, it);
+  updateRow(id);
+}
+
+void RunListWidget::updateRow(int id) {
+  const RunRecord* r = store_.find(id);
+  QTreeWidgetItem* it = item(id, false);
+  if (!r || !it) return;
+  updating_ = true;
+  it->setText(kName, r->request.name);
+  it->setIcon(kName, colourSwatch(r->colour));
+  it->setCheckState(kName, r->visible ? Qt::Checked : Qt::Unchecked);
+  it->setText(kSet, QString::fromStdString(r->request.parameters.name));
+  it->setText(kModel, modelShortName(r->request.model));
+  it->setToolTip(kModel, modelName(r->request.model));
+  it->setText(kSpeed, QStringLiteral("%1 %2")
+                          .arg(fromSi(r->request.speed, Dimension::Speed, units_), 0, 'f', 2)
+                          .arg(unitText(Dimension::Speed, units_)));
+  it->setText(kStatus, statusName(r->status));
+  it->setToolTip(kStatus, r->message);
+  updating_ = false;
+}
+
+void RunListWidget::removeRow(int id) { delete item(id, false); }
+
+void RunListWidget::addRecordingRow(int id) {
+  auto* it = new QTreeWidgetItem;
+  it->setData(kName, kIdRole, id);
+  it->setData(kName, kRecordingRole, true);
+  it->setFlags(it->flags() | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
+  tree_->addTopLevelItem(it);
+  updateRecordingRow(id);
+}
+
+void RunListWidget::updateRecordingRow(int id) {
+  const RecordingEntry* e = recordings_ ? recordings_->find(id) : nullptr;
+  QTreeWidgetItem* it = item(id, true);
+  if (!e || !it) return;
+  updating_ = true;
+  it->setText(kName, e->name);
+  it->setIcon(kName, recordingIcon(e->colour));
+  it->setToolTip(kName, tr("Recording %1%2").arg(e->path, e->data->synthetic()
+                                                             ? tr("\nSYNTHETIC (made by a program)")
+                                                             : QString()));
+  it->setCheckState(kName, e->visible ? Qt::Checked : Qt::Unchecked);
+  it->setText(kSet, QString::fromUtf8(recordingKindName(e->data->kind).data()));
+  it->setToolTip(kSet, tr("The file's kind"));
+  it->setText(kModel, tr("recording"));
+  it->setToolTip(kModel, tr("An imported recording (measured, or synthetic), not a simulation"));
+  it->setText(kSpeed, e->speed ? QStringLiteral("%1 %2")
+                                     .arg(fromSi(*e->speed, Dimension::Speed, units_), 0, 'f', 2)
+                                     .arg(unitText(Dimension::Speed, units_))
+                               : tr("?"));
+  it->setText(kStatus, tr("%L1 samples").arg(e->data->size()));
+  it->setToolTip(kStatus, tr("Time shift %1 s (the Recordings dock sets it)").arg(e->shift, 0, 'f', 4));
+  updating_ = false;
+}
+
+void RunListWidget::removeRecordingRow(int id) { delete item(id, true); }
+
+QTreeWidgetItem* RunListWidget::item(int id, bool recording) const {
+  for (int i = 0; i < tree_->topLevelItemCount(); ++i) {
+    QTreeWidgetItem* it = tree_->topLevelItem(i);
+    if (it->data(kName, kIdRole).toInt() == id && isRecordingRow(it) == recording) return it;
+  }
+  return nullptr;
+}
+
+void RunListWidget::deleteSelected() {
+  if (int id = selectedRun()) store_.remove(id);
+  else if (int rec = selectedRecording(); rec && recordings_) recordings_->remove(rec);
+}
+
+}  // namespace rrw::ui

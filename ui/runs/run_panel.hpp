@@ -1,0 +1,68 @@
+// The run panel: model, speed, duration, initial condition and integrator settings, with Run and
+// Cancel, the progress of the running run and the length of the queue.
+#pragma once
+
+#include <QWidget>
+
+#include "model/run_request.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace rrw::ui {
+
+class RunPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  RunPanel(UnitSystem units, QWidget* parent = nullptr);
+
+  // The request the panel describes; the caller adds the parameter set and a name.
+  RunRequest request() const;
+  double speed() const;  // m/s
+  void setSpeed(double speed_si);
+  void setDuration(double seconds);
+  void setModel(ModelKind model);
+  void setPace(double pace);
+  // Nonlinear model: the contact geometry and creep source (core's GeometryChoice kinds).
+  void setGeometry(GeometryKind kind, CreepKind creep);
+  void setWheelDiagnostics(bool on);
+  void setUnits(UnitSystem units);
+
+  void setBusy(bool busy, int queued);
+  void setProgress(double fraction);
+
+ signals:
+  void runRequested();
+  void cancelRequested();
+  void speedChanged(double speed_si);
+
+ private:
+  void fillMethods();
+  void modelChanged();
+  UnitSystem units_;
+  QComboBox* model_;
+  QDoubleSpinBox* speed_;
+  QDoubleSpinBox* duration_;
+  QDoubleSpinBox* step_;
+  QDoubleSpinBox* x0_;
+  QDoubleSpinBox* yaw0_;
+  QDoubleSpinBox* warp0_;
+  QComboBox* method_;
+  QComboBox* pace_;
+  QComboBox* geometry_;
+  QComboBox* creep_;
+  QCheckBox* wheels_;
+  QPushButton* run_;
+  QPushButton* cancel_;
+  QProgressBar* progress_;
+  QLabel* queue_;
+  QLabel* speedUnit_;
+  QLabel* x0Unit_;
+};
+
+}  // namespace rrw::ui

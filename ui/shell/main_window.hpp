@@ -1,0 +1,179 @@
+// The workbench's main window: the plots in the middle (time histories above, root locus below),
+// docks around them (parameters, what-if, run panel, run list), menus, settings and autosave.
+//
+// Integration points for other views (the 3D truck, a playback bar):
+//   addViewDock(widget, title)        a dock in the window's layout, saved with it
+//   setTimeCursor(t) / timeCursorMoved(t)   the plots' shared time cursor
+//   runSnapshot(id), currentRun(), currentRunChanged(id), runFinished(id)
+//                                     immutable samples of any run, to animate or scrub
+#pragma once
+
+#include <QMainWindow>
+#include <QTimer>
+#include <memory>
+
+#include "model/autosave_store.hpp"
+#include "rrw/parameters.hpp"
+#include "rrw/state.hpp"
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QSplitter;
+
+namespace rrw::ui {
+
+class ParameterDocument;
+class ParameterEditor;
+class RecordingStore;
+class RecordingsPanel;
+class RootLocusPlot;
+class RunController;
+class RunListWidget;
+class RunPanel;
+class RunStore;
+class TimeHistoryPlot;
+class WheelHistoryPlot;
+class WheelPanelsLink;
+class WhatIfPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  struct Options {
+    // Restore layout and units from QSettings; off for --screenshot (the default layout).
+    bool restoreSettings = true;
+    // Where autosaves go; empty for AutosaveStore::defaultDirectory().
+    QString autosaveDirectory;
+  };
+
+  explicit MainWindow(ParameterSet set, QWidget* parent = nullptr);
+  MainWindow(ParameterSet set, Options options, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  const ParameterSet& parameterSet() const;
+  UnitSystem units() const { return units_; }
+  void setUnits(UnitSystem units);
+
+  // ---- integration API ----------------------------------------------------------------------
+  // Adds `view` in a dock (floatable, closable, remembered in the saved layout) and a toggle for
+  // it in the View menu. The dock's object name derives from `title`, so keep titles stable.
+  QDockWidget* addViewDock(QWidget* view, const QString& title,
+                           Qt::DockWidgetArea area = Qt::RightDockWidgetArea);
+  // A run's samples as an immutable snapshot (SI), safe to keep while runs come and go.
+  std::shared_ptr<const TimeHistory> runSnapshot(int id) const;
+  // The selected run, else the running one, else the newest; 0 when there is none.
+  int currentRun() const;
+
+  // ---- parts, for tests and the benchmark ---------------------------------------------------
+  ParameterDocument& document() { return *doc_; }
+  RunStore& runStore() { return *runs_; }
+  RunController& runController() { return *controller_; }
+  TimeHistoryPlot* timeHistoryPlot() const { return timePlot_; }
+  // The nonlinear runs' per-wheel panels (hidden while no run has wheel values) and their
+  // View-menu toggle.
+  WheelHistoryPlot* wheelHistoryPlot() const { return wheelPlot_; }
+  QAction* wheelPanelsAction() const { return wheelPanelsAct_; }
+  RootLocusPlot* rootLocusPlot() const { return locusPlot_; }
+  ParameterEditor* parameterEditor() const { return editor_; }
+  WhatIfPanel* whatIfPanel() const { return whatIf_; }
+  RunPanel* runPanel() const { return runPanel_; }
+  RunListWidget* runList() const { return runList_; }
+  RecordingsPanel* recordingsPanel() const { return recordings_; }
+  RecordingStore& recordingStore() { return *recordingStore_; }
+
+  // ---- actions ------------------------------------------------------------------------------
+  bool openFile(const QString& path);  // false (with a message box) when core rejects the file
+  bool saveTo(const QString& path);
+  // Submits the run panel's request with the current parameters; returns the run id, 0 if the
+  // request was rejected.
+  int startRun();
+  void autosaveNow();
+  AutosaveStore& autosave() { return *autosave_; }
+  // Asks whether to recover what a crashed session left (call once the window is shown).
+  void offerRecovery();
+  void recover(const RecoverableSession& session);
+  // Lays out, draws the plots and saves a PNG of the whole window.
+  bool saveScreenshot(const QString& path);
+
+ public slots:
+  void setTimeCursor(double t);
+
+ signals:
+  void timeCursorMoved(double t);
+  void currentRunChanged(int id);
+  void runFinished(int id);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildDocks();
+  void buildActions();
+  void buildMenus();
+  void connectParts();
+  void updateTitle();
+  void recomputeLocus();
+  void rebuildRecentMenu();
+  // Asks to save unsaved changes; false when the user cancels.
+  bool maybeSave();
+  bool save();
+  bool saveAs();
+  void compareWith(const ParameterSet& other, const QString& name);
+  void exportPlot(bool timeHistory);
+  void exportSelectedRun();
+  void exportRecording(int id);
+  // "Fit decaying sinusoid..." from the run list: the Recordings dock in front, set to fit it.
+  void showFitFor(bool recording, int id);
+  void about();
+  void restoreDefaultLayout();
+  void applyDefaultSizes();
+
+  Options options_;
+  UnitSystem units_;
+  std::unique_ptr<ParameterDocument> doc_;
+  RunStore* runs_;
+  RecordingStore* recordingStore_;
+  RunController* controller_;
+  std::unique_ptr<AutosaveStore> autosave_;
+  QTimer autosaveTimer_;
+  bool autosaveDirty_ = false;
+
+  QSplitter* central_ = nullptr;
+  TimeHistoryPlot* timePlot_ = nullptr;
+  WheelHistoryPlot* wheelPlot_ = nullptr;
+  WheelPanelsLink* wheelLink_ = nullptr;
+  QAction* wheelPanelsAct_ = nullptr;
+  RootLocusPlot* locusPlot_ = nullptr;
+  ParameterEditor* editor_ = nullptr;
+  WhatIfPanel* whatIf_ = nullptr;
+  RunPanel* runPanel_ = nullptr;
+  RunListWidget* runList_ = nullptr;
+  RecordingsPanel* recordings_ = nullptr;
+  QDockWidget* recordingsDock_ = nullptr;
+  QList<QDockWidget*> docks_;
+  QMenu* viewMenu_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QLabel* modeLabel_ = nullptr;
+  QByteArray defaultState_;
+
+  QAction* newAct_ = nullptr;
+  QAction* openAct_ = nullptr;
+  QAction* saveAct_ = nullptr;
+  QAction* saveAsAct_ = nullptr;
+  QAction* revertAct_ = nullptr;
+  QAction* quitAct_ = nullptr;
+  QAction* undoAct_ = nullptr;
+  QAction* redoAct_ = nullptr;
+  QAction* runAct_ = nullptr;
+  QAction* cancelAct_ = nullptr;
+  QAction* fullScreenAct_ = nullptr;
+  QAction* table2Act_ = nullptr;
+  QAction* table6Act_ = nullptr;
+  QActionGroup* unitsGroup_ = nullptr;
+};
+
+}  // namespace rrw::ui

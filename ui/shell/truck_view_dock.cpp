@@ -1,0 +1,56 @@
+#include "shell/truck_view_dock.hpp"
+
+#include "shell/main_window.hpp"
+#include "model/parameter_document.hpp"
+#include "model/run_store.hpp"
+#include "view3d/truck_view.hpp"
+#include "view3d/nonlinear_indicators.hpp"
+
+namespace rrw::ui {
+namespace {
+
+double runSpeed(const RunStore& store, int id) {
+  const RunRecord* r = store.find(id);
+  return r ? r->request.speed : 0.0;
+}
+
+// Nonlinear runs colour the wheels in flange contact and draw the wheels' lateral forces, from the
+// run's own parameter set and model; linear runs show none (nonlinear_indicators.hpp says why).
+WheelIndicatorSource indicatorsFor(const RunStore& store, int id) {
+  const RunRecord* r = store.find(id);
+  if (!r || r->request.model != ModelKind::Nonlinear) return {};
+  return nonlinearIndicatorSource(r->request.parameters.values, r->request.speed,
+                                  r->request.nonlinearOptions, r->request.geometry);
+}
+
+}  // namespace
+
+TruckView* attachTruckView(MainWindow& window) {
+  auto* view = new TruckView;
+  view->setParameters(window.document().values());
+  window.addViewDock(view, QObject::tr("3D view"), Qt::RightDockWidgetArea);
+
+  QObject::connect(&window.document(), &ParameterDocument::changed, view,
+                   [view, &window] { view->setParameters(window.document().values()); });
+
+  // Showing a run: the run store's chunks, shared with the view (never joined or copied), then
+  // each new chunk as it is stored, so following a long streaming run costs nothing per sample.
+  QObject::connect(&window, &MainWindow::currentRunChanged, view, [view, &window](int id) {
+    // The model is built once per run shown, here; each frame only evaluates it.
+    view->setWheelIndicatorSource(indicatorsFor(window.runStore(), id));
+    view->setRun(window.runStore().chunks(id), runSpeed(window.runStore(), id));
+  });
+  QObject::connect(&window.runStore(), &RunStore::samplesAppended, view,
+                   [view, &window](int id, const TimeHistory&) {
+                     if (id != window.currentRun()) return;
+                     const RunRecord* r = window.runStore().find(id);
+                     if (r) view->appendLive(r->chunks.lastChunk(), r->request.speed);
+                   });
+
+  // The time cursor, both ways: each side emits only on a real change, so no echo loop.
+  QObject::connect(view, &TruckView::timeChanged, &window, &MainWindow::setTimeCursor);
+  QObject::connect(&window, &MainWindow::timeCursorMoved, view, &TruckView::setTime);
+  return view;
+}
+
+}  // namespace rrw::ui
