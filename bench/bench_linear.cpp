@@ -22,8 +22,7 @@ void BM_RootLocus1000Speeds(benchmark::State& state) {
 BENCHMARK(BM_RootLocus1000Speeds)->Unit(benchmark::kMillisecond);
 
 void BM_CriticalSpeedSearch(benchmark::State& state) {
-  for (auto _ : state)
-    benchmark::DoNotOptimize(rrw::linearCriticalSpeed(params(), 0.3048, 30.48));
+  for (auto _ : state) benchmark::DoNotOptimize(rrw::linearCriticalSpeed(params(), 0.3048, 30.48));
 }
 BENCHMARK(BM_CriticalSpeedSearch)->Unit(benchmark::kMillisecond);
 

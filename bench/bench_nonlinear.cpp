@@ -39,9 +39,9 @@ NonlinearRunSettings thesisRun(double duration) {
 std::vector<double> lateral(const NonlinearRunSettings& s) {
   std::vector<double> x;
   runNonlinear(*thesisSetup().model, s, SampleSink([&](const Sample& q) {
-                 x.push_back(q.q[kX]);
-                 return true;
-               }));
+    x.push_back(q.q[kX]);
+    return true;
+  }));
   return x;
 }
 
@@ -75,8 +75,8 @@ GeometryChoice configuration(std::int64_t k) {
   return {};
 }
 void BM_DerivativeEvaluationBySources(benchmark::State& state) {
-  const NonlinearSetup s = makeNonlinearSetup(thesisParameterSet().values, {},
-                                              configuration(state.range(0)));
+  const NonlinearSetup s =
+      makeNonlinearSetup(thesisParameterSet().values, {}, configuration(state.range(0)));
   State q;
   q << 0.002, 0.01, 0.003, -0.02, 0.001, 0.05;
   for (auto _ : state) {
@@ -96,14 +96,15 @@ void runTenSeconds(benchmark::State& state, IntegratorKind kind) {
   s.integrator = kind;
   long long evals = 0;
   for (auto _ : state) {
-    const auto r = runNonlinear(*thesisSetup().model, s, SampleSink([](const Sample&) { return true; }));
+    const auto r =
+        runNonlinear(*thesisSetup().model, s, SampleSink([](const Sample&) { return true; }));
     evals = r.evaluations;
     benchmark::DoNotOptimize(r);
   }
   state.counters["evaluations"] = static_cast<double>(evals);
   // Simulated seconds per CPU second.
-  state.counters["x_real_time"] =
-      benchmark::Counter(10.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = benchmark::Counter(10.0 * static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
 }
 void BM_TenSecondsDefaultAccuracy(benchmark::State& state) {
   runTenSeconds(state, IntegratorKind::DormandPrince);
@@ -169,7 +170,8 @@ void BM_TenSecondsAtRk4Accuracy(benchmark::State& state) {
   s.rtol = rk4MatchedRtol();
   long long evals = 0;
   for (auto _ : state) {
-    const auto r = runNonlinear(*thesisSetup().model, s, SampleSink([](const Sample&) { return true; }));
+    const auto r =
+        runNonlinear(*thesisSetup().model, s, SampleSink([](const Sample&) { return true; }));
     evals = r.evaluations;
     benchmark::DoNotOptimize(r);
   }
@@ -177,8 +179,8 @@ void BM_TenSecondsAtRk4Accuracy(benchmark::State& state) {
   state.counters["error"] = errorMeter()(s);
   state.counters["error_rk4_1e-4"] = rk4Error();
   state.counters["evaluations"] = static_cast<double>(evals);
-  state.counters["x_real_time"] =
-      benchmark::Counter(10.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = benchmark::Counter(10.0 * static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_TenSecondsAtRk4Accuracy)->Unit(benchmark::kMillisecond);
 

@@ -15,7 +15,7 @@ struct CommonOptions {
   std::string preset = "vt-1989";
   std::string params_file;
   std::vector<std::string> assignments;  // --set key=value, in the file's or preset's units
-  std::string units = "imperial";        // of speeds given and results printed
+  std::string units = "imperial";  // of speeds given and results printed
   bool json = false;
   std::string csv;  // file to write, "-" for stdout
 

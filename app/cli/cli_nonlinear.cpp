@@ -34,7 +34,8 @@ HuntingSettings NonlinearCliOptions::huntingSettings(double duration) const {
   if (!std::isfinite(duration) || duration <= 0)
     throw InputError("--duration: must be a finite number of seconds > 0");
   if (!std::isfinite(step) || step <= 0) throw InputError("--step: must be a finite time > 0");
-  if (!(tolerance >= 1e-13 && tolerance < 1)) throw InputError("--tolerance: must lie in [1e-13, 1)");
+  if (!(tolerance >= 1e-13 && tolerance < 1))
+    throw InputError("--tolerance: must lie in [1e-13, 1)");
   s.duration = duration;
   s.integrator = integratorKind();
   s.rk4_step = step;
@@ -56,8 +57,10 @@ nlohmann::ordered_json NonlinearCliOptions::describe(const NonlinearSetup& s) co
   j["bearing_friction"] = !no_bearing_friction;
   j["listing_mode"] = listing_mode;
   j["integrator"] = integratorKind() == IntegratorKind::Rk4 ? "rk4" : "adaptive";
-  if (integratorKind() == IntegratorKind::Rk4) j["step_s"] = step;
-  else j["tolerance"] = tolerance;
+  if (integratorKind() == IntegratorKind::Rk4)
+    j["step_s"] = step;
+  else
+    j["tolerance"] = tolerance;
   return j;
 }
 
@@ -67,8 +70,9 @@ void addNonlinearOptions(CLI::App& cmd, NonlinearCliOptions& o, const std::strin
                "Reproduce NLINMOD as printed: forces frozen over each RK4 step, BEAR's signs, "
                "CREEP's saturation branch (implies --integrator rk4)")
       ->group(g);
-  cmd.add_option("--integrator", o.integrator, "rk4 (fixed step, as NLINMOD) or adaptive "
-                                               "(Dormand-Prince 5(4))")
+  cmd.add_option("--integrator", o.integrator,
+                 "rk4 (fixed step, as NLINMOD) or adaptive "
+                 "(Dormand-Prince 5(4))")
       ->check(CLI::IsMember({"rk4", "adaptive"}))
       ->capture_default_str()
       ->group(g);

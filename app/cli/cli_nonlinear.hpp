@@ -15,7 +15,7 @@ namespace rrw::cli {
 struct NonlinearCliOptions {
   bool listing_mode = false;
   std::string integrator = "adaptive";
-  double step = 1e-4;       // RK4 step, s
+  double step = 1e-4;  // RK4 step, s
   double tolerance = 1e-7;  // adaptive rtol
   // Set by addNonlinearOptions: whether --tolerance was on the command line (a hunting-speed
   // table otherwise takes kHuntingScanRtol).
@@ -42,8 +42,7 @@ struct NonlinearCliOptions {
 void addNonlinearOptions(CLI::App& cmd, NonlinearCliOptions& o, const std::string& step_flag);
 
 // The model on the resolved parameters; throws InputError.
-NonlinearSetup makeSetup(const NonlinearCliOptions& o, const CommonOptions& c,
-                         const Parameters& p);
+NonlinearSetup makeSetup(const NonlinearCliOptions& o, const CommonOptions& c, const Parameters& p);
 
 void registerHuntingCommands(CLI::App& app, int& exitCode);
 void registerValidateCommand(CLI::App& app, int& exitCode);

@@ -20,7 +20,9 @@ void run(const ConvertOptions& o) {
   const Recording r = readRecordingInput(o.input);
   std::vector<std::string> comments = r.comments;
   // File names only: the output does not depend on where the files were when it was made.
-  const auto name = [](const std::string& f) { return std::filesystem::path(f).filename().string(); };
+  const auto name = [](const std::string& f) {
+    return std::filesystem::path(f).filename().string();
+  };
   comments.push_back("converted by rollerrig-cli convert from " + name(o.input.file) +
                      (o.input.profile.empty() ? "" : " with profile " + name(o.input.profile)));
   comments.push_back("x, yaw, warp from the sensors by core/include/rrw/recording_kinematics.hpp");
@@ -35,7 +37,8 @@ void run(const ConvertOptions& o) {
 
 void registerConvertCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ConvertOptions>();
-  auto* cmd = app.add_subcommand("convert", "Convert a recording to the processed t, x, yaw, warp CSV");
+  auto* cmd =
+      app.add_subcommand("convert", "Convert a recording to the processed t, x, yaw, warp CSV");
   addRecordingInputOptions(*cmd, o->input);
   cmd->add_option("--units", o->units, "Length unit of the output's x (ft or m)")
       ->check(CLI::IsMember({"imperial", "si"}))

@@ -16,14 +16,16 @@ struct CriticalOptions {
 
 void run(const CriticalOptions& o) {
   const ParameterSet set = o.common.resolveParameters();
-  const double from = o.from > 0 || o.from < 0 ? o.common.speedToSi(o.from, "--from")
-                                               : 1.0 * kMetresPerFoot;
-  const double to = o.to > 0 || o.to < 0 ? o.common.speedToSi(o.to, "--to") : 100.0 * kMetresPerFoot;
+  const double from =
+      o.from > 0 || o.from < 0 ? o.common.speedToSi(o.from, "--from") : 1.0 * kMetresPerFoot;
+  const double to =
+      o.to > 0 || o.to < 0 ? o.common.speedToSi(o.to, "--to") : 100.0 * kMetresPerFoot;
   const CriticalSpeed c = linearCriticalSpeed(set.values, from, to);
   if (o.common.json) {
     nlohmann::ordered_json j;
     j["model"] = o.model;
-    j["critical_speed_ft_s"] = c.speed ? nlohmann::ordered_json(*c.speed / kMetresPerFoot) : nullptr;
+    j["critical_speed_ft_s"] =
+        c.speed ? nlohmann::ordered_json(*c.speed / kMetresPerFoot) : nullptr;
     j["critical_speed_m_s"] = c.speed ? nlohmann::ordered_json(*c.speed) : nullptr;
     j["frequency_rad_s"] = c.frequency ? nlohmann::ordered_json(*c.frequency) : nullptr;
     j["unstable_at_start"] = c.unstable_at_start;
@@ -49,8 +51,9 @@ void run(const CriticalOptions& o) {
 
 void registerCriticalCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<CriticalOptions>();
-  auto* cmd = app.add_subcommand("critical", "Critical speed: where the least-damped mode's real "
-                                             "part crosses zero");
+  auto* cmd = app.add_subcommand("critical",
+                                 "Critical speed: where the least-damped mode's real "
+                                 "part crosses zero");
   addCommonOptions(*cmd, o->common);
   cmd->add_option("--model", o->model, "Model")
       ->check(CLI::IsMember({"linear"}))

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "cli_common.hpp"
-#include "rrw/time_history_csv.hpp"
 #include "rrw/modal_analysis.hpp"
+#include "rrw/time_history_csv.hpp"
 
 namespace rrw::cli {
 namespace {
@@ -71,8 +71,10 @@ struct LocusOptions {
 void runEig(const EigOptions& o) {
   const ParameterSet set = o.common.resolveParameters();
   const ModalAnalysis m = analyseModes(set.values, o.common.speedToSi(o.speed, "--speed"));
-  if (o.common.json) printJson(modesJson(m, o.common));
-  else printModesText(m, o.common, set.name);
+  if (o.common.json)
+    printJson(modesJson(m, o.common));
+  else
+    printModesText(m, o.common, set.name);
 }
 
 void runLocus(const LocusOptions& o) {
@@ -97,8 +99,8 @@ void runLocus(const LocusOptions& o) {
   }
   const auto spd = std::string(unitLabel(Dimension::Speed, o.common.unitSystem()));
   std::printf("Root locus, %s: hunting mode over %d speeds\n", set.name.c_str(), o.steps);
-  std::printf("  %12s %12s %12s %9s %11s\n", ("V [" + spd + "]").c_str(), "Re [1/s]",
-              "Im [rad/s]", "zeta", "wn [rad/s]");
+  std::printf("  %12s %12s %12s %9s %11s\n", ("V [" + spd + "]").c_str(), "Re [1/s]", "Im [rad/s]",
+              "zeta", "wn [rad/s]");
   for (const auto& m : locus) {
     if (m.hunting_mode < 0) {
       std::printf("  %12.5g  (no oscillatory mode)\n", o.common.speedFromSi(m.speed));
@@ -114,14 +116,16 @@ void runLocus(const LocusOptions& o) {
 
 void registerEigCommands(CLI::App& app, int& exitCode) {
   auto eo = std::make_shared<EigOptions>();
-  auto* eig = app.add_subcommand("eig", "Eigenvalues, damping ratios, frequencies and mode shapes "
-                                        "of the linear model at one speed");
+  auto* eig = app.add_subcommand("eig",
+                                 "Eigenvalues, damping ratios, frequencies and mode shapes "
+                                 "of the linear model at one speed");
   addCommonOptions(*eig, eo->common);
   eig->add_option("--speed", eo->speed, "Forward (roller surface) speed, in --units")->required();
   eig->callback([eo, &exitCode] { guarded(exitCode, [&] { runEig(*eo); }); });
 
   auto lo = std::make_shared<LocusOptions>();
-  auto* locus = app.add_subcommand("locus", "Root locus: the linear model's modes over a speed range");
+  auto* locus =
+      app.add_subcommand("locus", "Root locus: the linear model's modes over a speed range");
   addCommonOptions(*locus, lo->common);
   locus->add_option("--from", lo->from, "Lowest speed, in --units")->required();
   locus->add_option("--to", lo->to, "Highest speed, in --units")->required();

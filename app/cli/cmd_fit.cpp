@@ -70,8 +70,8 @@ void run(FitOptions& o) {
 
   if (!o.csv.empty()) {
     std::ostringstream csv;
-    csv << "t [s]," << channelName(channel) << " [" << unit << "],fit [" << unit
-        << "],residual [" << unit << "]\n";
+    csv << "t [s]," << channelName(channel) << " [" << unit << "],fit [" << unit << "],residual ["
+        << unit << "]\n";
     csv.precision(10);
     for (std::size_t i = 0; i < r.size(); ++i) {
       if (r.t[i] < o.from || r.t[i] > o.to) continue;
@@ -92,7 +92,9 @@ void run(FitOptions& o) {
                {"samples", f.samples},
                {"skipped_lines", r.skipped.count},
                {"time_origin_s", t1},
-               {"window_from", o.fromGiven ? "given" : release ? "detected release" : "first sample"},
+               {"window_from", o.fromGiven ? "given"
+                               : release   ? "detected release"
+                                           : "first sample"},
                {"zeta", f.value.zeta},
                {"wn_rad_s", f.value.wn},
                {"damped_frequency_rad_s", f.damped_frequency},
@@ -136,11 +138,13 @@ void registerFitCommand(CLI::App& app, int& exitCode) {
   auto* cmd = app.add_subcommand(
       "fit", "Fit A exp(-zeta wn t) sin(wn sqrt(1-zeta^2) t + phi) + c to a recording's column");
   addRecordingInputOptions(*cmd, o->input);
-  cmd->add_option("--column", o->column, "Which coordinate to fit (default x, or the LAT/YAW/WARP "
-                                         "file's own)")
+  cmd->add_option("--column", o->column,
+                  "Which coordinate to fit (default x, or the LAT/YAW/WARP "
+                  "file's own)")
       ->check(CLI::IsMember({"x", "yaw", "warp"}));
-  cmd->add_option("--from", o->from,
-                  "Window start, s (default: the release, if one is detected, else the first sample)")
+  cmd->add_option(
+         "--from", o->from,
+         "Window start, s (default: the release, if one is detected, else the first sample)")
       ->each([o](const std::string&) { o->fromGiven = true; });
   cmd->add_option("--to", o->to, "Window end, s (default: the last sample)");
   cmd->add_option("--units", o->units, "Units of printed lengths")

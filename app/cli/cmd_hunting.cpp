@@ -94,8 +94,10 @@ void runHunting(const SweepOptions& o) {
     std::printf("\n");
   }
   auto show = [&](const char* what, const std::optional<double>& v) {
-    if (v) std::printf("  %s: %.6g %s\n", what, o.common.speedFromSi(*v), spd.c_str());
-    else std::printf("  %s: none in the range\n", what);
+    if (v)
+      std::printf("  %s: %.6g %s\n", what, o.common.speedFromSi(*v), spd.c_str());
+    else
+      std::printf("  %s: none in the range\n", what);
   };
   show("onset of sustained oscillation", h.onset_speed);
   show("flange-contact hunting (hunting speed as the thesis recorded it)", h.flange_contact_speed);
@@ -109,9 +111,11 @@ void runHunting(const SweepOptions& o) {
     if (!at && run.cls == HuntingClass::FlangeContactHunting) at = &run;
   }
   if (below && at)
-    std::printf("  frequency: %.4g rad/s flange-free at %.4g %s, %.4g rad/s with flange contact at "
-                "%.4g %s\n", below->frequency, o.common.speedFromSi(below->speed), spd.c_str(),
-                at->frequency, o.common.speedFromSi(at->speed), spd.c_str());
+    std::printf(
+        "  frequency: %.4g rad/s flange-free at %.4g %s, %.4g rad/s with flange contact at "
+        "%.4g %s\n",
+        below->frequency, o.common.speedFromSi(below->speed), spd.c_str(), at->frequency,
+        o.common.speedFromSi(at->speed), spd.c_str());
   std::printf("  (%.3g s wall time)\n", wall);
 }
 
@@ -173,16 +177,18 @@ void addSweepOptions(CLI::App& cmd, SweepOptions& o) {
 void registerHuntingCommands(CLI::App& app, int& exitCode) {
   auto h = std::make_shared<SweepOptions>();
   auto* hunting = app.add_subcommand(
-      "hunting", "Nonlinear hunting-speed search: classify the response from x0 = -0.011 ft at "
-                 "each speed; report the onset of sustained oscillation and the first flange "
-                 "contact");
+      "hunting",
+      "Nonlinear hunting-speed search: classify the response from x0 = -0.011 ft at "
+      "each speed; report the onset of sustained oscillation and the first flange "
+      "contact");
   addSweepOptions(*hunting, *h);
   hunting->callback([h, &exitCode] { guarded(exitCode, [&] { runHunting(*h); }); });
 
   auto b = std::make_shared<SweepOptions>();
   auto* bif = app.add_subcommand(
-      "bifurcation", "Limit-cycle amplitude against speed, sweeping up from near-centred and down "
-                     "from a hunting state (hysteresis)");
+      "bifurcation",
+      "Limit-cycle amplitude against speed, sweeping up from near-centred and down "
+      "from a hunting state (hysteresis)");
   addSweepOptions(*bif, *b);
   bif->callback([b, &exitCode] { guarded(exitCode, [&] { runBifurcation(*b); }); });
 }

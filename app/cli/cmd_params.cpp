@@ -38,8 +38,9 @@ void run(const ParamsOptions& o) {
     // The parameter reference of the user guide, generated from the one table core keeps.
     const ParameterSet set = o.common.resolveParameters();
     const UnitSystem units = o.common.unitSystem();
-    std::printf("| key | symbol | unit | %s value | meaning | source |\n|---|---|---|---|---|---|\n",
-                set.name.c_str());
+    std::printf(
+        "| key | symbol | unit | %s value | meaning | source |\n|---|---|---|---|---|---|\n",
+        set.name.c_str());
     for (const auto& info : parameterTable())
       std::printf("| `%s` | %s | %s | %.8g | %s | %s |\n", std::string(info.key).c_str(),
                   std::string(info.symbol).c_str(),
@@ -50,8 +51,10 @@ void run(const ParamsOptions& o) {
   }
   if (!o.validate_file.empty()) {
     loadParameterFile(o.validate_file);  // throws with the reason
-    if (o.common.json) printJson({{"file", o.validate_file}, {"valid", true}});
-    else std::printf("%s: valid\n", o.validate_file.c_str());
+    if (o.common.json)
+      printJson({{"file", o.validate_file}, {"valid", true}});
+    else
+      std::printf("%s: valid\n", o.validate_file.c_str());
     return;
   }
   const ParameterSet set = o.common.resolveParameters();
@@ -75,11 +78,10 @@ void run(const ParamsOptions& o) {
       group = info.group;
       first = false;
     }
-    std::printf("  %-27s %-9s %14.8g %-13s %s\n", std::string(info.key).c_str(),
-                std::string(info.symbol).c_str(),
-                fromSi(set.values.*info.member, info.dimension, units),
-                std::string(unitLabel(info.dimension, units)).c_str(),
-                std::string(info.meaning).c_str());
+    std::printf(
+        "  %-27s %-9s %14.8g %-13s %s\n", std::string(info.key).c_str(),
+        std::string(info.symbol).c_str(), fromSi(set.values.*info.member, info.dimension, units),
+        std::string(unitLabel(info.dimension, units)).c_str(), std::string(info.meaning).c_str());
   }
 }
 
@@ -92,7 +94,8 @@ void registerParamsCommand(CLI::App& app, int& exitCode) {
   addCommonOptions(*cmd, o->common);
   cmd->add_flag("--list-presets", o->list_presets, "List the built-in parameter sets");
   cmd->add_flag("--markdown", o->markdown, "Print the parameter reference as a Markdown table");
-  cmd->add_option("--validate", o->validate_file, "Check a parameter file and report the first problem");
+  cmd->add_option("--validate", o->validate_file,
+                  "Check a parameter file and report the first problem");
   cmd->add_option("--save", o->save_file, "Save the resolved set to a parameter file (in --units)");
   cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
 }

@@ -7,9 +7,9 @@
 
 #include "cli_common.hpp"
 #include "cli_nonlinear.hpp"
-#include "rrw/time_history_csv.hpp"
 #include "rrw/linear_response.hpp"
 #include "rrw/nonlinear_csv.hpp"
+#include "rrw/time_history_csv.hpp"
 
 namespace rrw::cli {
 namespace {
@@ -54,15 +54,16 @@ void runLinearModel(const SimulateOptions& o, const ParameterSet& set) {
   for (const Sample& x : h) peak = std::max(peak, std::abs(x.q[kX]));
   const Sample& last = h.back();
   if (o.common.json) {
-    printJson({{"model", o.model},
-               {"method", o.method},
-               {"speed_m_s", s.speed},
-               {"speed_ft_s", s.speed / kMetresPerFoot},
-               {"samples", h.size()},
-               {"duration_s", last.t},
-               {"units", unitSystemName(o.common.unitSystem())},
-               {"peak_abs_x", peak * len},
-               {"final", {{"x", last.q[kX] * len}, {"yaw", last.q[kYaw]}, {"warp", last.q[kWarp]}}}});
+    printJson(
+        {{"model", o.model},
+         {"method", o.method},
+         {"speed_m_s", s.speed},
+         {"speed_ft_s", s.speed / kMetresPerFoot},
+         {"samples", h.size()},
+         {"duration_s", last.t},
+         {"units", unitSystemName(o.common.unitSystem())},
+         {"peak_abs_x", peak * len},
+         {"final", {{"x", last.q[kX] * len}, {"yaw", last.q[kYaw]}, {"warp", last.q[kWarp]}}}});
     return;
   }
   const auto L = std::string(unitLabel(Dimension::Length, o.common.unitSystem()));
@@ -132,7 +133,8 @@ void runNonlinearModel(const SimulateOptions& o, const ParameterSet& set) {
   std::printf("  geometry: %s\n", setup.geometry->describe().c_str());
   std::printf("  status: %s at t = %.6g s%s%s\n", std::string(runStatusName(r.status)).c_str(),
               r.end_time, r.message.empty() ? "" : ": ", r.message.c_str());
-  if (r.first_flange_contact) std::printf("  first flange contact at t = %.6g s\n", *r.first_flange_contact);
+  if (r.first_flange_contact)
+    std::printf("  first flange contact at t = %.6g s\n", *r.first_flange_contact);
   std::printf("  peak |x| = %.6g %s; final x = %.6g %s, yaw = %.6g rad, warp = %.6g rad\n",
               peak * len, L.c_str(), r.final_state[kX] * len, L.c_str(), r.final_state[kYaw],
               r.final_state[kWarp]);
@@ -143,8 +145,10 @@ void runNonlinearModel(const SimulateOptions& o, const ParameterSet& set) {
 
 void run(const SimulateOptions& o) {
   const ParameterSet set = o.common.resolveParameters();
-  if (o.model == "nonlinear") runNonlinearModel(o, set);
-  else runLinearModel(o, set);
+  if (o.model == "nonlinear")
+    runNonlinearModel(o, set);
+  else
+    runLinearModel(o, set);
 }
 
 }  // namespace

@@ -36,7 +36,8 @@ Parameters setup(const Parameters& base, double yaw_lbft, double warp_lbft) {
 }
 
 const Mode& huntingMode(const ModalAnalysis& m) {
-  if (m.hunting_mode < 0) throw InputError("no oscillatory mode at " + std::to_string(m.speed) + " m/s");
+  if (m.hunting_mode < 0)
+    throw InputError("no oscillatory mode at " + std::to_string(m.speed) + " m/s");
   return m.modes[static_cast<std::size_t>(m.hunting_mode)];
 }
 
@@ -79,14 +80,15 @@ void run(const ValidateOptions& o) {
     const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
     const ModalAnalysis modes = analyseModes(p, row.speed_ft_s * ft);
     const Mode& m = huntingMode(modes);
-    t2.push_back({{"speed_ft_s", row.speed_ft_s},
-                  {"warp_stiffness_lbft", row.warp_stiffness_lbft},
-                  {"yaw_stiffness_lbft", row.yaw_stiffness_lbft},
-                  {"experiment_zeta", row.damping_ratio},
-                  {"linear_zeta", m.damping_ratio},
-                  {"experiment_wn_rad_s", row.natural_frequency_rad_s},
-                  {"linear_wn_rad_s", m.natural_frequency},
-                  {"wn_relative_difference", m.natural_frequency / row.natural_frequency_rad_s - 1}});
+    t2.push_back(
+        {{"speed_ft_s", row.speed_ft_s},
+         {"warp_stiffness_lbft", row.warp_stiffness_lbft},
+         {"yaw_stiffness_lbft", row.yaw_stiffness_lbft},
+         {"experiment_zeta", row.damping_ratio},
+         {"linear_zeta", m.damping_ratio},
+         {"experiment_wn_rad_s", row.natural_frequency_rad_s},
+         {"linear_wn_rad_s", m.natural_frequency},
+         {"wn_relative_difference", m.natural_frequency / row.natural_frequency_rad_s - 1}});
   }
 
   // Table 8 (and Table 4): hunting speeds per stiffness setup.
@@ -159,24 +161,26 @@ void run(const ValidateOptions& o) {
     j["table6"] = t6;
     j["table8"] = t8;
     j["table2_experiment"] = t2;
-    j["summary"] = {{"table6_rows_within_tolerance", t6pass},
-                    {"table6_rows", t6.size()},
-                    {"table8_linmod_within_tolerance", t8pass},
-                    {"table8_nlinmod_within_tolerance",
-                     o.skip_nonlinear ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(t8nlPass)},
-                    {"table8_rows", t8.size()},
-                    {"tolerances", {{"zeta", kZetaTolerance},
-                                    {"wn_relative", kFrequencyTolerance},
-                                    {"linmod_ft_s", kLinmodSpeedTolerance},
-                                    {"nlinmod_ft_s",
-                                     nlinmodSpeedTolerance(o.nonlinear.listing_mode)}}},
-                    {"nonlinear_geometry", o.skip_nonlinear ? nlohmann::ordered_json(nullptr)
-                                                            : nlohmann::ordered_json(geometry)},
-                    {"nonlinear_comparable_with_nlinmod", o.nonlinear.geometry_kind == "table"},
-                    {"note", "NLINMOD's hunting speeds need the Appendix C contact table "
-                             "(--geometry table, the default); nothing is tuned to them. The "
-                             "hunting speed is the first speed whose flange contact lasts into "
-                             "the run's last window (sustained, as the thesis recorded it)"}};
+    j["summary"] = {
+        {"table6_rows_within_tolerance", t6pass},
+        {"table6_rows", t6.size()},
+        {"table8_linmod_within_tolerance", t8pass},
+        {"table8_nlinmod_within_tolerance",
+         o.skip_nonlinear ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(t8nlPass)},
+        {"table8_rows", t8.size()},
+        {"tolerances",
+         {{"zeta", kZetaTolerance},
+          {"wn_relative", kFrequencyTolerance},
+          {"linmod_ft_s", kLinmodSpeedTolerance},
+          {"nlinmod_ft_s", nlinmodSpeedTolerance(o.nonlinear.listing_mode)}}},
+        {"nonlinear_geometry",
+         o.skip_nonlinear ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(geometry)},
+        {"nonlinear_comparable_with_nlinmod", o.nonlinear.geometry_kind == "table"},
+        {"note",
+         "NLINMOD's hunting speeds need the Appendix C contact table "
+         "(--geometry table, the default); nothing is tuned to them. The "
+         "hunting speed is the first speed whose flange contact lasts into "
+         "the run's last window (sustained, as the thesis recorded it)"}};
     printJson(j);
     return;
   }
@@ -196,40 +200,47 @@ void run(const ValidateOptions& o) {
                 r["within_tolerance"].get<bool>() ? "ok" : "OUTSIDE");
   std::printf("  %d of %zu rows within tolerance\n\n", t6pass, t6.size());
 
-  std::printf("Table 8 hunting speeds (ft/s): LINMOD beside the linear critical speed "
-              "(tolerance %.0f ft/s);\n  NLINMOD beside the nonlinear model's first sustained "
-              "flange-contact hunting (tolerance %.0f ft/s)\n",
-              kLinmodSpeedTolerance, nlinmodSpeedTolerance(o.nonlinear.listing_mode));
+  std::printf(
+      "Table 8 hunting speeds (ft/s): LINMOD beside the linear critical speed "
+      "(tolerance %.0f ft/s);\n  NLINMOD beside the nonlinear model's first sustained "
+      "flange-contact hunting (tolerance %.0f ft/s)\n",
+      kLinmodSpeedTolerance, nlinmodSpeedTolerance(o.nonlinear.listing_mode));
   if (!o.skip_nonlinear) std::printf("  nonlinear geometry: %s\n", geometry.c_str());
   std::printf("  %6s %6s | %6s %7s %6s | %7s %7s %6s | %s\n", "K_th", "K_w", "LINMOD", "here",
               "diff", "NLINMOD", "here", "diff", "within (LINMOD, NLINMOD)");
   // "-" for a missing number, else the number with `decimals` places (signed if `sign`).
   auto num = [](const nlohmann::ordered_json& v, int decimals, bool sign, char* buf) {
-    if (v.is_null()) std::snprintf(buf, 32, "%s", "-");
-    else if (sign) std::snprintf(buf, 32, "%+.*f", decimals, v.get<double>());
-    else std::snprintf(buf, 32, "%.*f", decimals, v.get<double>());
+    if (v.is_null())
+      std::snprintf(buf, 32, "%s", "-");
+    else if (sign)
+      std::snprintf(buf, 32, "%+.*f", decimals, v.get<double>());
+    else
+      std::snprintf(buf, 32, "%.*f", decimals, v.get<double>());
     return buf;
   };
   for (const auto& r : t8) {
     char a[32], b[32], c[32], d[32];
     const auto nlOk = r.value("nlinmod_within_tolerance", nlohmann::ordered_json());
-    std::printf("  %6.1f %6.1f | %6.0f %7s %6s | %7.0f %7s %6s | %s%s\n",
-                r["yaw_stiffness_lbft"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
-                r["thesis_linmod_ft_s"].get<double>(), num(r["linear_ft_s"], 2, false, a),
-                num(r["linmod_difference_ft_s"], 2, true, b), r["thesis_nlinmod_ft_s"].get<double>(),
-                num(r.value("nonlinear_flange_contact_ft_s", nlohmann::ordered_json()), 0, false, c),
-                num(r.value("nlinmod_difference_ft_s", nlohmann::ordered_json()), 0, true, d),
-                r["linmod_within_tolerance"].get<bool>() ? "ok" : "OUTSIDE",
-                nlOk.is_null() ? "" : (nlOk.get<bool>() ? " ok" : " OUTSIDE"));
+    std::printf(
+        "  %6.1f %6.1f | %6.0f %7s %6s | %7.0f %7s %6s | %s%s\n",
+        r["yaw_stiffness_lbft"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
+        r["thesis_linmod_ft_s"].get<double>(), num(r["linear_ft_s"], 2, false, a),
+        num(r["linmod_difference_ft_s"], 2, true, b), r["thesis_nlinmod_ft_s"].get<double>(),
+        num(r.value("nonlinear_flange_contact_ft_s", nlohmann::ordered_json()), 0, false, c),
+        num(r.value("nlinmod_difference_ft_s", nlohmann::ordered_json()), 0, true, d),
+        r["linmod_within_tolerance"].get<bool>() ? "ok" : "OUTSIDE",
+        nlOk.is_null() ? "" : (nlOk.get<bool>() ? " ok" : " OUTSIDE"));
   }
   std::printf("  %d of %zu LINMOD rows within tolerance.\n", t8pass, t8.size());
   if (!o.skip_nonlinear)
     std::printf("  %d of %zu NLINMOD rows within tolerance.\n", t8nlPass, t8.size());
   if (o.nonlinear.geometry_kind != "table")
-    std::printf("  The NLINMOD column needs the Appendix C contact table (--geometry table): on the\n"
-                "  conical geometry the nonlinear numbers are not comparable with it.\n");
-  std::printf("  Nothing is tuned to NLINMOD's column. The corrected model sits 1-3 ft/s below it:\n"
-              "  see docs/nonlinear-model.md for why.\n\n");
+    std::printf(
+        "  The NLINMOD column needs the Appendix C contact table (--geometry table): on the\n"
+        "  conical geometry the nonlinear numbers are not comparable with it.\n");
+  std::printf(
+      "  Nothing is tuned to NLINMOD's column. The corrected model sits 1-3 ft/s below it:\n"
+      "  see docs/nonlinear-model.md for why.\n\n");
 
   std::printf("Experiments beside the models\n");
   std::printf("  Table 2 (initial-condition response) beside the linear model:\n");
@@ -240,22 +251,25 @@ void run(const ValidateOptions& o) {
                 r["speed_ft_s"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
                 r["yaw_stiffness_lbft"].get<double>(), r["experiment_zeta"].get<double>(),
                 r["linear_zeta"].get<double>(), r["experiment_wn_rad_s"].get<double>(),
-                r["linear_wn_rad_s"].get<double>(), 100 * r["wn_relative_difference"].get<double>());
-  std::printf("  Table 4 (measured hunting speed) beside the models, and how far above it they sit\n"
-              "  (the thesis says 5-15%%: true of the three K_theta = 350 setups, not of the others):\n");
+                r["linear_wn_rad_s"].get<double>(),
+                100 * r["wn_relative_difference"].get<double>());
+  std::printf(
+      "  Table 4 (measured hunting speed) beside the models, and how far above it they sit\n"
+      "  (the thesis says 5-15%%: true of the three K_theta = 350 setups, not of the others):\n");
   std::printf("  %6s %6s | %5s | %6s %6s | %7s %6s | %7s %6s\n", "K_th", "K_w", "exp", "LINMOD",
               "above", "NLINMOD", "above", "linear", "above");
   for (const auto& r : t8) {
     char a[32], b[32];
-    std::printf("  %6.1f %6.1f | %5.0f | %6.0f %+5.0f%% | %7.0f %+5.0f%% | %7s %6s\n",
-                r["yaw_stiffness_lbft"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
-                r["experiment_ft_s"].get<double>(), r["thesis_linmod_ft_s"].get<double>(),
-                100 * r["linmod_above_experiment"].get<double>(),
-                r["thesis_nlinmod_ft_s"].get<double>(),
-                100 * r["nlinmod_above_experiment"].get<double>(), num(r["linear_ft_s"], 2, false, a),
-                r["linear_above_experiment"].is_null()
-                    ? "-"
-                    : (std::snprintf(b, 32, "%+.0f%%", 100 * r["linear_above_experiment"].get<double>()), b));
+    std::printf(
+        "  %6.1f %6.1f | %5.0f | %6.0f %+5.0f%% | %7.0f %+5.0f%% | %7s %6s\n",
+        r["yaw_stiffness_lbft"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
+        r["experiment_ft_s"].get<double>(), r["thesis_linmod_ft_s"].get<double>(),
+        100 * r["linmod_above_experiment"].get<double>(), r["thesis_nlinmod_ft_s"].get<double>(),
+        100 * r["nlinmod_above_experiment"].get<double>(), num(r["linear_ft_s"], 2, false, a),
+        r["linear_above_experiment"].is_null()
+            ? "-"
+            : (std::snprintf(b, 32, "%+.0f%%", 100 * r["linear_above_experiment"].get<double>()),
+               b));
   }
 }
 
@@ -263,9 +277,10 @@ void run(const ValidateOptions& o) {
 
 void registerValidateCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ValidateOptions>();
-  auto* cmd = app.add_subcommand(
-      "validate", "The thesis's Tables 6 and 8 beside this program's numbers, and the "
-                  "experiments (Tables 2 and 4) beside the models");
+  auto* cmd =
+      app.add_subcommand("validate",
+                         "The thesis's Tables 6 and 8 beside this program's numbers, and the "
+                         "experiments (Tables 2 and 4) beside the models");
   addCommonOptions(*cmd, o->common);
   cmd->add_flag("--skip-nonlinear", o->skip_nonlinear,
                 "Leave out the nonlinear hunting-speed searches (seven setups, 10-55 ft/s)");

@@ -20,8 +20,7 @@ void addRecordingInputOptions(CLI::App& cmd, RecordingInput& in) {
       ->group(g)
       ->check(CLI::IsMember({"auto", "comma", "tab", "semicolon", "whitespace"}))
       ->capture_default_str();
-  cmd.add_option("--sample-rate", in.sample_rate,
-                 "Hz, for a processed file without a time column")
+  cmd.add_option("--sample-rate", in.sample_rate, "Hz, for a processed file without a time column")
       ->group(g)
       ->check(CLI::PositiveNumber);
   cmd.add_option("--length-unit", in.length_unit,
@@ -47,9 +46,7 @@ Recording readRecordingInput(const RecordingInput& in) {
   o.angle_unit = in.angle_unit;
   std::string format = in.format;
   if (format == "auto")
-    format = !in.profile.empty()                ? "raw"
-             : thesisOutputChannel(in.file)     ? "thesis"
-                                                : "processed";
+    format = !in.profile.empty() ? "raw" : thesisOutputChannel(in.file) ? "thesis" : "processed";
   std::optional<Recording> r;
   if (format == "raw") {
     if (in.profile.empty()) throw InputError("a raw recording needs --profile");

@@ -11,10 +11,10 @@ namespace rrw::cli {
 
 struct RecordingInput {
   std::string file;
-  std::string profile;           // import profile: the file is a raw recording
-  std::string format = "auto";   // auto | raw | processed | thesis
+  std::string profile;  // import profile: the file is a raw recording
+  std::string format = "auto";  // auto | raw | processed | thesis
   std::string delimiter = "auto";
-  double sample_rate = 0;        // Hz, processed files without a time column
+  double sample_rate = 0;  // Hz, processed files without a time column
   std::string length_unit = "ft";
   std::string angle_unit = "rad";
   bool skip_bad_lines = false;

@@ -44,7 +44,8 @@ struct GuiOptions {
                               "Open the live rig full screen with its guided demo running."};
 
   void addTo(QCommandLineParser& parser) const {
-    parser.setApplicationDescription("Lateral dynamics of a 1/5-scale freight truck on a roller rig");
+    parser.setApplicationDescription(
+        "Lateral dynamics of a 1/5-scale freight truck on a roller rig");
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addOptions({preset, params, screenshot, run, speed, duration, cursor, live, liveDemo});
@@ -53,7 +54,8 @@ struct GuiOptions {
   }
   QString paramsPath(const QCommandLineParser& parser) const {
     if (parser.isSet(params)) return parser.value(params);
-    return parser.positionalArguments().isEmpty() ? QString() : parser.positionalArguments().first();
+    return parser.positionalArguments().isEmpty() ? QString()
+                                                  : parser.positionalArguments().first();
   }
 };
 
@@ -125,9 +127,9 @@ int main(int argc, char** argv) {
 
   std::optional<rrw::ui::StartupRun> startupRun;
   if (parser.isSet(opts.run)) {
-    const auto parsed = rrw::ui::parseStartupRun(parser.value(opts.run), parser.value(opts.speed),
-                                                 parser.value(opts.duration),
-                                                 parser.value(opts.cursor));
+    const auto parsed =
+        rrw::ui::parseStartupRun(parser.value(opts.run), parser.value(opts.speed),
+                                 parser.value(opts.duration), parser.value(opts.cursor));
     if (!parsed.run) {
       std::fprintf(stderr, "rollerrig: %s\n", qPrintable(parsed.error));
       return 2;

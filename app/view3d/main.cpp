@@ -60,8 +60,8 @@ void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
     view.play();
     auto conn = std::make_shared<QMetaObject::Connection>();
     if (phases[phase].uncapped)
-      *conn = QObject::connect(gl, &rrw::ui::OsgWidget::frameSwapped, gl,
-                               [gl] { gl->requestFrame(); });
+      *conn =
+          QObject::connect(gl, &rrw::ui::OsgWidget::frameSwapped, gl, [gl] { gl->requestFrame(); });
     recorder->start();
     QTimer::singleShot(static_cast<int>(seconds * 1000), gl, [=, &view] {
       const rrw::ui::FrameFigures figures = recorder->stop();
@@ -98,12 +98,15 @@ int main(int argc, char** argv) {
   QCommandLineOption liveOpt("live", "Feed the run in as if it were being computed.");
   QCommandLineOption sizeOpt("size", "Size of the 3D area, WxH pixels.", "WxH", "1280x800");
   QCommandLineOption backendOpt(
-      "backend", "GL surface: threaded (a native window drawn by a render thread, the default), window "
+      "backend",
+      "GL surface: threaded (a native window drawn by a render thread, the default), window "
       "(QOpenGLWindow, drawn on the GUI thread) or widget (QOpenGLWidget).",
       "NAME");
   QCommandLineOption sceneOpt(
-      "scene", "What to draw, for pricing a frame: full, no-hud (the truck without the "
-      "overlay) or empty (only the clear).", "WHAT", "full");
+      "scene",
+      "What to draw, for pricing a frame: full, no-hud (the truck without the "
+      "overlay) or empty (only the clear).",
+      "WHAT", "full");
   QCommandLineOption swapOpt("swap-interval", "Buffer swap interval (0: do not wait for vsync).",
                              "N");
   QCommandLineOption samplesOpt("samples", "Multisampling samples per pixel (0: none).", "N");

@@ -28,8 +28,8 @@ double bearingEnergy(const BearingSlider& b, double warp, const SliderState& s) 
   if (!(b.stiffness > 0)) return 0.0;
   const double x = std::abs(warp - s.anchor), limit = b.breakaway / b.stiffness;
   // Energy of the clamped spring: quadratic inside break-away, then M_break per radian.
-  const double e = x <= limit ? 0.5 * b.stiffness * x * x
-                              : b.breakaway * x - 0.5 * b.breakaway * limit;
+  const double e =
+      x <= limit ? 0.5 * b.stiffness * x * x : b.breakaway * x - 0.5 * b.breakaway * limit;
   return 4.0 * e;
 }
 

@@ -22,8 +22,8 @@ void ChunkedHistory::append(std::span<const Sample> samples) {
 }
 
 const Sample& ChunkedHistory::operator[](std::size_t i) const {
-  const auto k = static_cast<std::size_t>(std::upper_bound(ends_.begin(), ends_.end(), i) -
-                                          ends_.begin());
+  const auto k =
+      static_cast<std::size_t>(std::upper_bound(ends_.begin(), ends_.end(), i) - ends_.begin());
   const std::size_t first = k == 0 ? 0 : ends_[k - 1];
   return (*chunks_[k])[i - first];
 }

@@ -68,8 +68,8 @@ HertzCoefficients hertzCoefficients(double theta) {
   return {kM[j - 1] + t * (kM[j] - kM[j - 1]), kN[j - 1] + t * (kN[j] - kN[j - 1])};
 }
 
-ContactEllipse hertzEllipse(const PrincipalCurvatures& k, double normal_load,
-                            double youngs_modulus, double poisson_ratio) {
+ContactEllipse hertzEllipse(const PrincipalCurvatures& k, double normal_load, double youngs_modulus,
+                            double poisson_ratio) {
   requireFinitePositive(normal_load, "normal load");
   requireFinitePositive(youngs_modulus, "Young's modulus");
   if (!(poisson_ratio >= 0 && poisson_ratio <= 0.5))
@@ -95,9 +95,9 @@ namespace {
 // whose column FAST1 filled from the asymptotic expansions below (they give 11.079, 12.010,
 // 13.108 | 11.079, 13.383, 16.883 | 13.722, 16.340, 20.192 | 0.785, 0.552, 0.208 there), so that
 // the table joins the expansions at a/b = 11.
-constexpr std::array<double, 20> kAOverB = {0.1, 0.2, 0.3, 0.4, 0.5,      0.6,  0.7,
-                                            0.8, 0.9, 1.0, 1.111111, 1.25,     1.428571,
-                                            1.666667, 2.0, 2.5, 3.333333, 5.0,  10.0, 11.0};
+constexpr std::array<double, 20> kAOverB = {0.1, 0.2, 0.3,      0.4,      0.5,  0.6,      0.7,
+                                            0.8, 0.9, 1.0,      1.111111, 1.25, 1.428571, 1.666667,
+                                            2.0, 2.5, 3.333333, 5.0,      10.0, 11.0};
 
 // Per column: C11, C22, C23, C33, each at nu = 0, 0.25, 0.5 (CONST's D1..D4 in DATA order).
 using Column = std::array<double, 12>;
@@ -145,8 +145,8 @@ KalkerCoefficients slenderEllipse(double a_over_b, double nu) {
   const double d22 = 2.0 * nu + lam * (1.0 - nu);
   c.c22 = 2.0 * pi * (1.0 + k * (1.0 - nu) / d22) / (g * d22);
   c.c23 = 2.0 * pi / (3.0 * g * std::sqrt(g) * ((1.0 - nu) * lam - 2.0 + 4.0 * nu));
-  c.c33 = pi / 4.0 * (lam * (1.0 - 2.0 * nu) - 2.0 + 6.0 * nu) /
-          (lam * (1.0 - nu) - 2.0 + 4.0 * nu);
+  c.c33 =
+      pi / 4.0 * (lam * (1.0 - 2.0 * nu) - 2.0 + 6.0 * nu) / (lam * (1.0 - nu) - 2.0 + 4.0 * nu);
   return c;
 }
 

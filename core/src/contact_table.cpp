@@ -73,8 +73,9 @@ void checkGrid(const std::vector<ContactTableRow>& rows, const std::string& sour
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const double step = rows[i].xw - rows[i - 1].xw;
     if (!(step > 0))
-      fail(source, rows[i].line, "XW is not strictly increasing (" + std::to_string(rows[i].xw) +
-                                     " after " + std::to_string(rows[i - 1].xw) + ")");
+      fail(source, rows[i].line,
+           "XW is not strictly increasing (" + std::to_string(rows[i].xw) + " after " +
+               std::to_string(rows[i - 1].xw) + ")");
     if (std::abs(step - first_step) > 0.01 * first_step)
       fail(source, rows[i].line,
            "XW step " + std::to_string(step) + " differs from the table's step " +

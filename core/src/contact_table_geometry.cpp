@@ -75,8 +75,8 @@ TableGeometry::TableGeometry(const ContactTable& table, const Parameters& p,
   x_last_ = rows_.back().xw;
   step_ = table.step();
   if (!(x_first_ < 0 && x_last_ > 0))
-    fail(source_, "XW must span the centred position 0 (it runs from " +
-                      std::to_string(x_first_) + " to " + std::to_string(x_last_) + " in)");
+    fail(source_, "XW must span the centred position 0 (it runs from " + std::to_string(x_first_) +
+                      " to " + std::to_string(x_last_) + " in)");
   if (!(options_.scale > 0) || !std::isfinite(options_.scale)) fail(source_, "scale must be > 0");
   if (!(options_.flange_contact_angle > 0)) fail(source_, "flange contact angle must be > 0");
 
@@ -98,9 +98,9 @@ TableGeometry::TableGeometry(const ContactTable& table, const Parameters& p,
       for (const auto& r : rows_) v.push_back(r.*member);
       return MonotoneCubic(x_first_, step_, std::move(v));
     };
-    for (auto m : {&ContactTableRow::rr, &ContactTableRow::yr, &ContactTableRow::rl,
-                   &ContactTableRow::yl, &ContactTableRow::mr, &ContactTableRow::ml,
-                   &ContactTableRow::wr})
+    for (auto m :
+         {&ContactTableRow::rr, &ContactTableRow::yr, &ContactTableRow::rl, &ContactTableRow::yl,
+          &ContactTableRow::mr, &ContactTableRow::ml, &ContactTableRow::wr})
       columns_.push_back(column(m));
     packed_ = MonotoneCubicColumns(columns_);
     rr0_ = columns_[0](0.0);
@@ -111,14 +111,13 @@ TableGeometry::TableGeometry(const ContactTable& table, const Parameters& p,
   // Every node must give positive model radii (the interpolants stay between node values).
   for (const auto& r : rows_) {
     const double x = r.xw;
-    const GeometrySample s = options_.mode == ContactTableMode::Corrected
-                                 ? corrected(x)
-                                 : GeometrySample{GeometryStatus::Ok,
-                                                  {{listingWheelRadius(r.rl),
-                                                    listingRollerRadius(r.yl), r.ml},
-                                                   {listingWheelRadius(r.rr),
-                                                    listingRollerRadius(r.yr), r.mr},
-                                                   r.wr}};
+    const GeometrySample s =
+        options_.mode == ContactTableMode::Corrected
+            ? corrected(x)
+            : GeometrySample{GeometryStatus::Ok,
+                             {{listingWheelRadius(r.rl), listingRollerRadius(r.yl), r.ml},
+                              {listingWheelRadius(r.rr), listingRollerRadius(r.yr), r.mr},
+                              r.wr}};
     const auto& c = s.contact;
     if (!(c.left.wheel_radius > 0 && c.right.wheel_radius > 0 && c.left.roller_radius > 0 &&
           c.right.roller_radius > 0))
@@ -134,8 +133,8 @@ TableGeometry::TableGeometry(const ContactTable& table, const Parameters& p,
                            : std::min(-x_first_, rows_[rows_.size() - 2].xw);
   const double inches_per_metre = fullSizeInches(1.0);
   double y = reach / inches_per_metre;
-  for (int i = 0; i < 64 && (at(y).status != GeometryStatus::Ok ||
-                             at(-y).status != GeometryStatus::Ok); ++i)
+  for (int i = 0;
+       i < 64 && (at(y).status != GeometryStatus::Ok || at(-y).status != GeometryStatus::Ok); ++i)
     y = std::nextafter(y, 0.0) * (1 - 1e-15);
   max_lateral_ = y;
 }
@@ -219,8 +218,8 @@ std::string TableGeometry::describe() const {
   } else {
     o << "thesis-listing mode (NLINMOD LOOKUP/INTERP as printed)";
   }
-  o << "; flange contact above " << options_.flange_contact_angle << " rad; |y| <= "
-    << max_lateral_ << " m";
+  o << "; flange contact above " << options_.flange_contact_angle << " rad; |y| <= " << max_lateral_
+    << " m";
   return o.str();
 }
 

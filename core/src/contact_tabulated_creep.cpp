@@ -61,8 +61,8 @@ CreepCoefficients TabulatedHertzKalkerCreep::atWithCosine(const WheelContact& co
   const double t = s - static_cast<double>(i);
   const auto& a = nodes_[i];
   const auto& b = nodes_[i + 1];
-  CreepCoefficients f{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
-                      a[2] + t * (b[2] - a[2]), a[3] + t * (b[3] - a[3])};
+  CreepCoefficients f{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]),
+                      a[3] + t * (b[3] - a[3])};
   if (normal_load != load_) {
     // a, b ~ N^(1/3): f11, f33 ~ N^(2/3), f12 ~ N, f22 ~ N^(4/3).
     const double q = std::cbrt(normal_load / load_), q2 = q * q;

@@ -131,13 +131,13 @@ double median(std::vector<double> v, const StopCheck& stop) {
 // Crossings of `level` with hysteresis `band`, and the peak |y - level| of each whole lobe
 // (one that starts and ends at a crossing).
 struct Swings {
-  std::vector<double> crossings;              // tau
+  std::vector<double> crossings;  // tau
   std::vector<std::pair<double, double>> peaks;  // (tau, |y - level|)
 };
 
 Swings findSwings(const Window& w, double level, double band, const StopCheck& stop) {
   Swings s;
-  int side = 0;               // sign of the current excursion beyond the band
+  int side = 0;  // sign of the current excursion beyond the band
   std::size_t lastOnSide = 0;  // last sample strictly on `side` of the level
   double peak = 0, peakTau = 0;
   bool lobeWhole = false;
@@ -222,7 +222,8 @@ Vec5 initialGuess(const Window& w, const StopCheck& stop) {
   // a weak oscillation, average over more samples (noise falls as 1/sqrt(width)) while the
   // width stays far below the record, and so, for a signal worth fitting, below a period.
   Swings s;
-  for (std::size_t width = 1; width <= std::max<std::size_t>(1, w.y.size() / 16); width = 2 * width + 1) {
+  for (std::size_t width = 1; width <= std::max<std::size_t>(1, w.y.size() / 16);
+       width = 2 * width + 1) {
     Window sw{w.tau, smoothed(w.y, width, stop), w.t0};
     s = findSwings(sw, level, 3.0 * noise / std::sqrt(static_cast<double>(width)), stop);
     if (s.crossings.size() >= 3) break;
@@ -282,7 +283,8 @@ LmResult levenbergMarquardt(Vec5 p, const Window& w, int maxIterations, const St
     const Vec5 gs = inv.cwiseProduct(n.Jtr);
     const Vec5 z = (Ms + lambda * Mat5::Identity()).ldlt().solve(-gs);
     const Vec5 delta = inv.cwiseProduct(z);
-    // Reduction the linearised model promises: SSR(p + delta) ~ SSR + 2 delta.Jtr + delta.JtJ.delta.
+    // Reduction the linearised model promises: SSR(p + delta) ~ SSR + 2 delta.Jtr +
+    // delta.JtJ.delta.
     const double predicted = -(2.0 * delta.dot(n.Jtr) + delta.dot(n.JtJ * delta));
     if (!delta.allFinite() || !(predicted > 1e-14 * n.ssr) || n.ssr == 0) {
       out.status = FitStatus::Converged;  // nothing left to gain to round-off
@@ -371,8 +373,9 @@ DecayFit fitDecayingSinusoid(std::span<const double> t, std::span<const double> 
   LmResult lm = levenbergMarquardt(guess, w, options.max_iterations, stop);
   Vec5 p = lm.p;
   if (!p.allFinite() || !std::isfinite(ssrOnly(p, w, stop)))
-    throw InputError("decay fit: no finite decaying sinusoid fits the window (the iteration "
-                     "diverged from the initial guess)");
+    throw InputError(
+        "decay fit: no finite decaying sinusoid fits the window (the iteration "
+        "diverged from the initial guess)");
   // sin(-wd tau) = -sin(wd tau): the same curve with wd > 0 has B negated. The covariance
   // below is then taken at the flipped point itself.
   if (p[kWd] < 0) {

@@ -21,7 +21,9 @@ std::string_view huntingClassName(HuntingClass c) {
   return "unknown";
 }
 
-bool isSustained(HuntingClass c) { return c != HuntingClass::Decaying && c != HuntingClass::Failed; }
+bool isSustained(HuntingClass c) {
+  return c != HuntingClass::Decaying && c != HuntingClass::Failed;
+}
 
 bool hasFlangeContact(HuntingClass c) {
   return c == HuntingClass::FlangeContactHunting || c == HuntingClass::Derailment;
@@ -120,31 +122,31 @@ HuntingRun classify(const NonlinearModel& m, double speed, const HuntingSettings
     return true;
   };
   bool abandoned = false;
-  const auto r = runNonlinear(m, s, SampleSink([&](const Sample& q) {
-                                if (abandon()) {
-                                  abandoned = true;
-                                  return false;
-                                }
-                                t.push_back(q.t);
-                                x.push_back(q.q[kX]);
-                                lo = std::min(lo, q.q[kX]);
-                                hi = std::max(hi, q.q[kX]);
-                                if (q.t - winStart >= hs.window) {
-                                  windows.push_back(0.5 * (hi - lo));
-                                  if (hs.stop_early && q.t >= 2 * hs.window &&
-                                      windows.back() < decayed) {
-                                    diedOut = true;
-                                    return false;
-                                  }
-                                  if (hs.stop_early && steady()) {
-                                    settled = true;
-                                    return false;
-                                  }
-                                  winStart = q.t;
-                                  lo = hi = q.q[kX];
-                                }
-                                return true;
-                              }));
+  const auto r =
+      runNonlinear(m, s, SampleSink([&](const Sample& q) {
+                     if (abandon()) {
+                       abandoned = true;
+                       return false;
+                     }
+                     t.push_back(q.t);
+                     x.push_back(q.q[kX]);
+                     lo = std::min(lo, q.q[kX]);
+                     hi = std::max(hi, q.q[kX]);
+                     if (q.t - winStart >= hs.window) {
+                       windows.push_back(0.5 * (hi - lo));
+                       if (hs.stop_early && q.t >= 2 * hs.window && windows.back() < decayed) {
+                         diedOut = true;
+                         return false;
+                       }
+                       if (hs.stop_early && steady()) {
+                         settled = true;
+                         return false;
+                       }
+                       winStart = q.t;
+                       lo = hi = q.q[kX];
+                     }
+                     return true;
+                   }));
   out.evaluations = r.evaluations;
   if (abandoned) {
     out.status = RunStatus::Cancelled;
@@ -175,9 +177,7 @@ HuntingRun classify(const NonlinearModel& m, double speed, const HuntingSettings
     case RunStatus::Completed:
     case RunStatus::Cancelled:
     case RunStatus::FlangeContact: break;
-    default:
-      out.cls = HuntingClass::Failed;
-      return out;
+    default: out.cls = HuntingClass::Failed; return out;
   }
   // Amplitude ratio per window: the geometric mean over the last three windows when there are
   // that many (steadier against stick-slip ripple), else the last against the one before.
@@ -267,8 +267,8 @@ HuntingSearch huntingSpeedSearch(const NonlinearModel& m, double from, double to
   return std::move(huntingSpeedSearches({&m}, from, to, step, s).front());
 }
 
-BifurcationDiagram bifurcationDiagram(const NonlinearModel& m, double from, double to,
-                                      double step, const HuntingSettings& s, double centred_x) {
+BifurcationDiagram bifurcationDiagram(const NonlinearModel& m, double from, double to, double step,
+                                      const HuntingSettings& s, double centred_x) {
   const std::vector<double> v = speedGrid(from, to, step);
   BifurcationDiagram out;
   auto sweep = [&](bool up) {

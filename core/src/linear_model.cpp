@@ -34,21 +34,21 @@ StructuralMatrices linearMatrices(const Parameters& p, double V) {
   // Inertia terms of 3.4.8-3.4.10. A third of the restraining bar moves with the truck (it is
   // pinned to the stand at its far end). 3.4.10 prints "2 I_T" for the warp-yaw coupling: an OCR
   // error for 2 I_w, as LINMOD's M(3,1) = M(2,2) shows.
-  const double mLat = 2 * p.wheelset_mass + p.bolster_mass + p.restraining_bar_mass / 3.0 +
-                      2 * p.sideframe_mass;
+  const double mLat =
+      2 * p.wheelset_mass + p.bolster_mass + p.restraining_bar_mass / 3.0 + 2 * p.sideframe_mass;
   const double jYaw = 2 * p.wheelset_yaw_inertia + 2 * p.sideframe_yaw_inertia +
                       2 * p.wheelset_mass * l1 * l1 + 2 * p.sideframe_mass * d * d +
                       p.bolster_yaw_inertia;
-  const double jWarp = 2 * p.wheelset_yaw_inertia + 2 * p.sideframe_mass * d * d +
-                       p.bolster_yaw_inertia;
+  const double jWarp =
+      2 * p.wheelset_yaw_inertia + 2 * p.sideframe_mass * d * d + p.bolster_yaw_inertia;
   m.mass << mLat, 0, 0,  //
-      0, jYaw, jWarp,    //
+      0, jYaw, jWarp,  //
       0, jWarp, jWarp;
 
   // Creep damping (the 1/V terms).
   const double cSpinLong = (4 * f22 + 4 * a * a * f33) / V;
   const double cCross = 4 * f12 / V;
-  m.damping << 4 * f11 / V, cCross, cCross,                                             //
+  m.damping << 4 * f11 / V, cCross, cCross,  //
       -cCross, p.yaw_damping + 4 * l1 * l1 * f11 / V + cSpinLong, p.yaw_damping + cSpinLong,  //
       -cCross, p.yaw_damping + cSpinLong, p.warp_damping + p.yaw_damping + cSpinLong;
 
@@ -56,12 +56,12 @@ StructuralMatrices linearMatrices(const Parameters& p, double V) {
   // couplings and the suspension springs, term by term as printed in 3.4.8-3.4.10.
   const double kLat = 4 * N * lam / a - 4 * lam * f12 / (Rr * a);
   const double kGrav = 4 * f12 - 4 * a * lam * N - 4 * N * a * a / (Ro + Rr);
-  const double kYawX = 4 * lam * a * f33 / Ro - 4 * lam * lam * Rc * f33 / Rr -
-                       4 * lam * f22 / (Rr * a);
+  const double kYawX =
+      4 * lam * a * f33 / Ro - 4 * lam * lam * Rc * f33 / Rr - 4 * lam * f22 / (Rr * a);
   const double kYawYaw = p.yaw_stiffness - 4 * lam * l1 * l1 * f12 / (Rr * a) + kGrav +
                          4 * l1 * l1 * N * lam / a - 4 * lam * l1 * l1 * f12 / (Ro * a);
-  m.stiffness << kLat, -4 * f11, -4 * f11,               //
-      kYawX, kYawYaw, p.yaw_stiffness + kGrav,           //
+  m.stiffness << kLat, -4 * f11, -4 * f11,  //
+      kYawX, kYawYaw, p.yaw_stiffness + kGrav,  //
       kYawX, p.yaw_stiffness + kGrav, p.warp_stiffness + p.yaw_stiffness + kGrav;
   return m;
 }

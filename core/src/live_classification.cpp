@@ -53,9 +53,9 @@ LiveClassification classifyLiveWindow(std::span<const double> t, std::span<const
     const double half = (ext.back().t - ext.front().t) / static_cast<double>(ext.size() - 1);
     if (half > 0) c.frequency = std::numbers::pi / half;
   }
-  const bool flanged = std::any_of(flange.begin() + static_cast<std::ptrdiff_t>(last),
-                                   flange.begin() + static_cast<std::ptrdiff_t>(n),
-                                   [](bool f) { return f; });
+  const bool flanged =
+      std::any_of(flange.begin() + static_cast<std::ptrdiff_t>(last),
+                  flange.begin() + static_cast<std::ptrdiff_t>(n), [](bool f) { return f; });
   if (flanged) {
     c.cls = LiveClass::FlangeContact;
     return c;

@@ -38,8 +38,7 @@ LiveSimulation::LiveSimulation(std::string setup_name, const Parameters& p, Live
 
 void LiveSimulation::rebuild(const Parameters& p) {
   // Check and build first, then swap: a setup that fails leaves the running one in place.
-  if (const auto issues = validate(p); !issues.empty())
-    throw InputError(issues.front().message);
+  if (const auto issues = validate(p); !issues.empty()) throw InputError(issues.front().message);
   NonlinearSetup next = makeNonlinearSetup(p, s_.options, s_.geometry);
   double freq = 0;
   critical_ = criticalSpeedOf(p, &freq);
@@ -49,8 +48,7 @@ void LiveSimulation::rebuild(const Parameters& p) {
 }
 
 std::optional<double> LiveSimulation::criticalSpeedOf(const Parameters& p, double* frequency) {
-  const CriticalSpeed c =
-      linearCriticalSpeed(p, 1.0 * kMetresPerFoot, 100.0 * kMetresPerFoot, 100);
+  const CriticalSpeed c = linearCriticalSpeed(p, 1.0 * kMetresPerFoot, 100.0 * kMetresPerFoot, 100);
   if (frequency && c.frequency) *frequency = *c.frequency;
   return c.speed;
 }
@@ -159,10 +157,10 @@ void LiveSimulation::step() {
       q_ = r.final_state.allFinite() ? r.final_state : q_;
       derailed_ = true;
       flange = true;
-      message_ = r.status == RunStatus::FlangeClimbDerailment
-                     ? "derailed at " + speedText(speed_) + ": a wheelset climbed off the rollers"
-                     : "the model stopped (" + std::string(runStatusName(r.status)) + "): " +
-                           r.message;
+      message_ =
+          r.status == RunStatus::FlangeClimbDerailment
+              ? "derailed at " + speedText(speed_) + ": a wheelset climbed off the rollers"
+              : "the model stopped (" + std::string(runStatusName(r.status)) + "): " + r.message;
     }
   } else {
     flange = true;

@@ -44,7 +44,8 @@ ModalAnalysis analyseModes(const Parameters& p, double speed, ShapeOutput shapes
     out.modes.push_back(m);
   }
   std::sort(out.modes.begin(), out.modes.end(), [](const Mode& l, const Mode& r) {
-    if (l.natural_frequency != r.natural_frequency) return l.natural_frequency < r.natural_frequency;
+    if (l.natural_frequency != r.natural_frequency)
+      return l.natural_frequency < r.natural_frequency;
     return l.eigenvalue.imag() > r.eigenvalue.imag();
   });
 
@@ -78,7 +79,8 @@ CriticalSpeed linearCriticalSpeed(const Parameters& p, double from, double to, i
                                   double tolerance) {
   requirePositiveSpeed(from);
   requirePositiveSpeed(to);
-  if (!(to > from)) throw InputError("critical speed: the range's upper speed must exceed the lower");
+  if (!(to > from))
+    throw InputError("critical speed: the range's upper speed must exceed the lower");
   if (scan_steps < 1) throw InputError("critical speed: scan steps must be at least 1");
   if (!(tolerance > 0)) throw InputError("critical speed: tolerance must be positive");
 
@@ -97,8 +99,10 @@ CriticalSpeed linearCriticalSpeed(const Parameters& p, double from, double to, i
   for (int i = 1; i <= scan_steps && !bracketed; ++i) {
     hi = from + (to - from) * i / scan_steps;
     gHi = abscissa(hi);
-    if (gHi >= 0) bracketed = true;
-    else lo = hi, gLo = gHi;
+    if (gHi >= 0)
+      bracketed = true;
+    else
+      lo = hi, gLo = gHi;
   }
   if (!bracketed) return out;
 
@@ -106,8 +110,10 @@ CriticalSpeed linearCriticalSpeed(const Parameters& p, double from, double to, i
   // can change), so a bracketing method is the one that cannot fail.
   while (hi - lo > tolerance) {
     const double mid = 0.5 * (lo + hi);
-    if (abscissa(mid) >= 0) hi = mid;
-    else lo = mid;
+    if (abscissa(mid) >= 0)
+      hi = mid;
+    else
+      lo = mid;
   }
   const double vc = 0.5 * (lo + hi);
   const ModalAnalysis at = analyseModes(p, vc);

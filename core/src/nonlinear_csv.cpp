@@ -25,10 +25,9 @@ void writeNonlinearHistoryCsv(std::ostream& out, const std::vector<NonlinearSamp
       for (const WheelDiagnostics& w : s.diagnostics.wheels)
         out << ',' << w.contact.contact_angle << ',' << w.contact.wheel_radius * len << ','
             << w.contact.roller_radius * len << ',' << w.creepage.longitudinal << ','
-            << w.creepage.lateral << ',' << w.creepage.spin / len << ','
-            << w.forces.lateral * force << ',' << w.forces.longitudinal * force << ','
-            << w.forces.spin_moment * moment << ',' << w.saturation_ratio << ','
-            << (w.flange_contact ? 1 : 0);
+            << w.creepage.lateral << ',' << w.creepage.spin / len << ',' << w.forces.lateral * force
+            << ',' << w.forces.longitudinal * force << ',' << w.forces.spin_moment * moment << ','
+            << w.saturation_ratio << ',' << (w.flange_contact ? 1 : 0);
       out << ',' << s.diagnostics.bearing_moment * moment;
     }
     out << '\n';
@@ -41,8 +40,8 @@ void writeBifurcationCsv(std::ostream& out, const BifurcationDiagram& d, UnitSys
   out << "sweep,speed,amplitude,frequency,class\n" << std::setprecision(10);
   for (const auto* sweep : {&d.up, &d.down})
     for (const BifurcationPoint& p : *sweep)
-      out << (sweep == &d.up ? "up" : "down") << ',' << p.speed * spd << ','
-          << p.amplitude * len << ',' << p.frequency << ',' << huntingClassName(p.cls) << '\n';
+      out << (sweep == &d.up ? "up" : "down") << ',' << p.speed * spd << ',' << p.amplitude * len
+          << ',' << p.frequency << ',' << huntingClassName(p.cls) << '\n';
 }
 
 }  // namespace rrw

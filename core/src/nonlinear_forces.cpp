@@ -61,7 +61,7 @@ std::array<Creepage, 4> creepages(const Parameters& p, double V, const State& q,
   for (int i = 0; i < 4; ++i) {
     const WheelContact& w = c.wheels[static_cast<std::size_t>(i)];
     const double side = (i % 2 == 0) ? 1.0 : -1.0;  // left wheels 1, 3: +; right 2, 4: -
-    const double arm = (i < 2) ? l1 : -l1;            // front wheelset: +l1; rear: -l1
+    const double arm = (i < 2) ? l1 : -l1;  // front wheelset: +l1; rear: -l1
     Creepage& k = out[static_cast<std::size_t>(i)];
     // 3.3.1-3.3.4
     k.longitudinal = -w.roller_radius * invRr + w.wheel_radius * invRo + side * a * psiRate;
@@ -108,8 +108,8 @@ double gravitationalMoment(const Parameters& p, const State& q, double b, double
   return a * sinPsi * b + p.load_per_wheel * a * a * sinPsi * e;
 }
 
-Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q,
-                                         const TruckContact& c, const ContactTrig& trig,
+Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q, const TruckContact& c,
+                                         const ContactTrig& trig,
                                          const std::array<ContactForces, 4>& F) {
   const double a = p.half_gauge, l1 = p.half_wheelbase, N = p.load_per_wheel;
   const auto& cs = trig.cos_ground;

@@ -14,8 +14,9 @@ NonlinearModel::NonlinearModel(const Parameters& p, const WheelRailGeometry& geo
   mass_ = linearMatrices(p, 1.0).mass;
   const Eigen::LLT<Eigen::Matrix3d> llt(mass_);
   if (llt.info() != Eigen::Success)
-    throw InputError("nonlinear model: the mass matrix is not positive definite (check masses "
-                     "and inertias)");
+    throw InputError(
+        "nonlinear model: the mass matrix is not positive definite (check masses "
+        "and inertias)");
   mass_inverse_ = llt.solve(Eigen::Matrix3d::Identity());
   const double Kt = p.yaw_stiffness, Kw = p.warp_stiffness;
   const double Dt = p.yaw_damping, Dw = p.warp_damping;

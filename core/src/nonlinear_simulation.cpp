@@ -132,7 +132,8 @@ class Driver {
     r_.final_slider = rhs_.slider;
     if (!emit(0.0, q_)) return finish(RunStatus::Cancelled, 0.0, q_);
     if (rangeMargin(m_, q_) < 0)
-      return finish(RunStatus::FlangeClimbDerailment, 0.0, q_, "starts outside the geometry's range");
+      return finish(RunStatus::FlangeClimbDerailment, 0.0, q_,
+                    "starts outside the geometry's range");
     flange_ = flangeAt(m_, q_);
     if (flange_) note_flange(0.0);
     const bool listing = m_.options().listing_mode;
@@ -202,8 +203,8 @@ class Driver {
       }
 
       // The last evaluation's flags describe the step's full end, not a truncated one.
-      const bool outside = truncated ? rangeMargin(m_, q1) < 0
-                                     : rhs_.out_of_range || rangeMargin(m_, q1) < 0;
+      const bool outside =
+          truncated ? rangeMargin(m_, q1) < 0 : rhs_.out_of_range || rangeMargin(m_, q1) < 0;
       if (outside) {
         const double te = bisect(t_, t1, [&](double t) { return rangeMargin(m_, I.at(t)) < 0; });
         if (!emitUpTo(I, te)) return finish(RunStatus::Cancelled, te, I.at(te));
@@ -277,10 +278,8 @@ class Driver {
       const double vb = I.at(tb)[kWarpDot];
       if (va != 0 && (vb == 0 || (vb > 0) != (va > 0))) {
         const bool up = va > 0;
-        const double tr =
-            bisect(ta, tb, [&](double t) { return (I.at(t)[kWarpDot] > 0) != up; });
-        if (tr > t0 + 1e-10 &&
-            std::abs(I.at(tr)[kWarp] - rhs_.slider.anchor) > limit * (1 + 1e-12))
+        const double tr = bisect(ta, tb, [&](double t) { return (I.at(t)[kWarpDot] > 0) != up; });
+        if (tr > t0 + 1e-10 && std::abs(I.at(tr)[kWarp] - rhs_.slider.anchor) > limit * (1 + 1e-12))
           return tr;
       }
       ta = tb;

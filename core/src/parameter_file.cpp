@@ -27,8 +27,7 @@ const Json& member(const Json& obj, const char* key, std::string_view origin) {
   return *it;
 }
 
-std::string stringMember(const Json& obj, const char* key, std::string_view origin,
-                         bool required) {
+std::string stringMember(const Json& obj, const char* key, std::string_view origin, bool required) {
   auto it = obj.find(key);
   if (it == obj.end()) {
     if (required) fail(origin, std::string("missing key '") + key + "'");
@@ -53,8 +52,8 @@ ParameterSet parseParameterJson(std::string_view text, std::string_view origin,
   }
   if (!doc.is_object()) fail(origin, "the document must be a JSON object");
 
-  static const std::set<std::string> kTopKeys{"format", "format_version", "name", "notes",
-                                              "units", "values"};
+  static const std::set<std::string> kTopKeys{"format", "format_version", "name",
+                                              "notes",  "units",          "values"};
   for (const auto& [key, _] : doc.items())
     if (!kTopKeys.count(key)) fail(origin, "unknown key '" + key + "'");
 
@@ -128,8 +127,8 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
   std::string tmpl = (dir / ("." + path.filename().string() + ".XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0)
-    throw InputError(path.string() + ": cannot create a temporary file in " + dir.string() +
-                     " (" + std::strerror(errno) + ")");
+    throw InputError(path.string() + ": cannot create a temporary file in " + dir.string() + " (" +
+                     std::strerror(errno) + ")");
   const char* data = contents.data();
   std::size_t left = contents.size();
   bool ok = true;

@@ -37,8 +37,13 @@ const std::array<ParameterInfo, 29> kTable{{
     {"rail_crown_radius", "R_c", G::Geometry, D::Length, kPositive,
      "Crown radius of the roller's rail-head profile (linear model's crowned cylinder).",
      "Table 5; LINMOD DATA RSUBC", &Parameters::rail_crown_radius},
-    {"conicity", "lambda", G::Geometry, D::Dimensionless, {0.0, true, 1.0, false},
-     "Effective wheel conicity of the linear model's coned wheel.", "LINMOD DATA LAMDA",
+    {"conicity",
+     "lambda",
+     G::Geometry,
+     D::Dimensionless,
+     {0.0, true, 1.0, false},
+     "Effective wheel conicity of the linear model's coned wheel.",
+     "LINMOD DATA LAMDA",
      &Parameters::conicity},
     {"load_per_wheel", "N", G::MassInertia, D::Force, kPositive,
      "Vertical load carried by one wheel.", "Table 5; LINMOD DATA NLOAD",
@@ -65,37 +70,52 @@ const std::array<ParameterInfo, 29> kTable{{
      "Warp stiffness of the torsion bars (113.8 lbf ft/rad per bar).", "Thesis 4.4-4.5",
      &Parameters::warp_stiffness},
     {"yaw_stiffness", "K_theta", G::Suspension, D::RotationalStiffness, kNonNegative,
-     "Yaw stiffness of the cantilevered rod between restraining bar and bolster.",
-     "Thesis 4.4-4.5", &Parameters::yaw_stiffness},
+     "Yaw stiffness of the cantilevered rod between restraining bar and bolster.", "Thesis 4.4-4.5",
+     &Parameters::yaw_stiffness},
     {"warp_damping", "D_w", G::Suspension, D::RotationalDamping, kNonNegative,
-     "Viscous warp damping (the thesis used none; recommendation 1 suggests it).",
-     "Table 5", &Parameters::warp_damping},
+     "Viscous warp damping (the thesis used none; recommendation 1 suggests it).", "Table 5",
+     &Parameters::warp_damping},
     {"yaw_damping", "D_theta", G::Suspension, D::RotationalDamping, kNonNegative,
      "Viscous yaw damping (the thesis used none).", "Table 5", &Parameters::yaw_damping},
     {"f11", "f11", G::ContactCreep, D::Force, kPositive,
      "Lateral creep coefficient per wheel, 100% Kalker value.", "Table 5; LINMOD DATA FSUB11",
      &Parameters::f11},
     {"f12", "f12", G::ContactCreep, D::ForceLength, kNonNegative,
-     "Spin/lateral creep coefficient per wheel, 100% Kalker value.",
-     "Table 5; LINMOD DATA FSUB12", &Parameters::f12},
+     "Spin/lateral creep coefficient per wheel, 100% Kalker value.", "Table 5; LINMOD DATA FSUB12",
+     &Parameters::f12},
     {"f22", "f22", G::ContactCreep, D::ForceLength2, kNonNegative,
      "Spin creep coefficient per wheel, 100% Kalker value.", "Table 5; LINMOD DATA FSUB22",
      &Parameters::f22},
     {"f33", "f33", G::ContactCreep, D::Force, kPositive,
-     "Longitudinal creep coefficient per wheel, 100% Kalker value.",
-     "Table 5; LINMOD DATA FSUB33", &Parameters::f33},
-    {"creep_factor", "k_creep", G::ContactCreep, D::Dimensionless, {0.0, false, 1.5, true},
+     "Longitudinal creep coefficient per wheel, 100% Kalker value.", "Table 5; LINMOD DATA FSUB33",
+     &Parameters::f33},
+    {"creep_factor",
+     "k_creep",
+     G::ContactCreep,
+     D::Dimensionless,
+     {0.0, false, 1.5, true},
      "Fraction of the 100% Kalker coefficients applied (the thesis matched 0.70).",
-     "Thesis 5.2", &Parameters::creep_factor},
-    {"friction_coefficient", "mu", G::ContactCreep, D::Dimensionless, {0.0, false, 1.0, true},
+     "Thesis 5.2",
+     &Parameters::creep_factor},
+    {"friction_coefficient",
+     "mu",
+     G::ContactCreep,
+     D::Dimensionless,
+     {0.0, false, 1.0, true},
      "Wheel/roller coefficient of friction (creep force saturation).",
-     "Table 5; NLINMOD CREEP MU", &Parameters::friction_coefficient},
+     "Table 5; NLINMOD CREEP MU",
+     &Parameters::friction_coefficient},
     {"youngs_modulus", "E", G::ContactCreep, D::Pressure, kPositive,
      "Young's modulus of wheel and roller steel (Hertz contact).",
      "NLINMOD CREEP E1 = E2 (30.0E6 psi)", &Parameters::youngs_modulus},
-    {"poisson_ratio", "nu", G::ContactCreep, D::Dimensionless, {0.0, true, 0.5, false},
+    {"poisson_ratio",
+     "nu",
+     G::ContactCreep,
+     D::Dimensionless,
+     {0.0, true, 0.5, false},
      "Poisson's ratio of wheel and roller steel (Hertz contact, Kalker coefficients).",
-     "NLINMOD CREEP XNU1 = XNU2", &Parameters::poisson_ratio},
+     "NLINMOD CREEP XNU1 = XNU2",
+     &Parameters::poisson_ratio},
     {"bearing_breakaway_moment", "M_break", G::BearingFriction, D::Moment, kNonNegative,
      "Coulomb break-away moment per spherical bearing (half the measured 0.36 lbf ft).",
      "Thesis 4.4; Table 5; NLINMOD BEAR MBREAK", &Parameters::bearing_breakaway_moment},
@@ -144,8 +164,8 @@ std::optional<std::string> checkValue(const ParameterInfo& info, double v) {
     why = r.min_inclusive ? "must not be negative" : "must be greater than " + formatNumber(r.min);
     if (!r.min_inclusive && r.min == 0.0) why = "must be positive";
   } else {
-    why = std::string("must lie in ") + (r.min_inclusive ? "[" : "(") + formatNumber(r.min) +
-          ", " + formatNumber(r.max) + (r.max_inclusive ? "]" : ")");
+    why = std::string("must lie in ") + (r.min_inclusive ? "[" : "(") + formatNumber(r.min) + ", " +
+          formatNumber(r.max) + (r.max_inclusive ? "]" : ")");
   }
   return key + ": " + why + " (got " + formatNumber(v) + " in SI)";
 }
@@ -153,7 +173,8 @@ std::optional<std::string> checkValue(const ParameterInfo& info, double v) {
 std::vector<ParameterIssue> validate(const Parameters& p) {
   std::vector<ParameterIssue> issues;
   for (const auto& info : kTable)
-    if (auto why = checkValue(info, p.*info.member)) issues.push_back({std::string(info.key), *why});
+    if (auto why = checkValue(info, p.*info.member))
+      issues.push_back({std::string(info.key), *why});
   return issues;
 }
 

@@ -18,11 +18,9 @@ constexpr std::string_view kThesisNotes =
 
 // The seven stiffness setups of Tables 4 and 8 (K_theta, K_w in lbf ft/rad).
 constexpr std::array<PresetInfo, 8> kPresets{{
-    {"vt-1989", "Thesis truck, K_theta 350.0, K_w 455.2 lbf ft/rad (Figures 15, 21)", 350.0,
-     455.2},
+    {"vt-1989", "Thesis truck, K_theta 350.0, K_w 455.2 lbf ft/rad (Figures 15, 21)", 350.0, 455.2},
     {"vt-1989-yaw0-warp227.6", "Table 4/8 setup: no yaw bar, one warp bar per side", 0.0, 227.6},
-    {"vt-1989-yaw0-warp455.2", "Table 4/8 setup: no yaw bar, two warp bars per side", 0.0,
-     455.2},
+    {"vt-1989-yaw0-warp455.2", "Table 4/8 setup: no yaw bar, two warp bars per side", 0.0, 455.2},
     {"vt-1989-yaw263.8-warp227.6", "Table 4/8 setup: yaw pins at 3.45 in, one warp bar", 263.8,
      227.6},
     {"vt-1989-yaw263.8-warp455.2", "Table 4/8 setup: yaw pins at 3.45 in, two warp bars", 263.8,

@@ -19,8 +19,8 @@ double median(std::vector<double> v) {
 
 // Linear interpolation of (t, y) at times t0 + i dt, i < n, walking forward (t increasing);
 // outside [t.front, t.back] the value is NaN, so callers can tell the signal is absent there.
-std::vector<double> resampleUniform(std::span<const double> t, std::span<const double> y,
-                                    double t0, double dt, std::size_t n) {
+std::vector<double> resampleUniform(std::span<const double> t, std::span<const double> y, double t0,
+                                    double dt, std::size_t n) {
   std::vector<double> out(n, std::numeric_limits<double>::quiet_NaN());
   std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -96,9 +96,8 @@ std::optional<double> detectReleaseTime(std::span<const double> t, std::span<con
 std::optional<ShiftEstimate> crossCorrelationShift(std::span<const double> t_rec,
                                                    std::span<const double> y_rec,
                                                    std::span<const double> t_sim,
-                                                   std::span<const double> y_sim,
-                                                   double min_shift, double max_shift,
-                                                   std::size_t max_grid) {
+                                                   std::span<const double> y_sim, double min_shift,
+                                                   double max_shift, std::size_t max_grid) {
   if (t_rec.size() < 4 || t_sim.size() < 4 || y_rec.size() != t_rec.size() ||
       y_sim.size() != t_sim.size() || !(max_shift >= min_shift))
     return std::nullopt;
@@ -132,8 +131,8 @@ std::optional<ShiftEstimate> crossCorrelationShift(std::span<const double> t_rec
   auto pearson = [&](long long lag, bool& ok) {
     // Recording grid point i meets simulation grid point i + lag.
     const long long i0 = std::max<long long>(0, -lag);
-    const long long i1 = std::min<long long>(static_cast<long long>(nr),
-                                             static_cast<long long>(ns) - lag);
+    const long long i1 =
+        std::min<long long>(static_cast<long long>(nr), static_cast<long long>(ns) - lag);
     ok = false;
     if (i1 - i0 < std::max<long long>(minOverlap, 4)) return 0.0;
     double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;

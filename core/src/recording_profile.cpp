@@ -61,8 +61,8 @@ ColumnRef column(const Json& obj, std::string_view origin, const std::string& wh
     if (c.name.empty()) fail(origin, where + "column: the name is empty");
   } else if (v.is_number_integer()) {
     const auto i = v.get<long long>();
-    if (i < 1 || i > 100000) fail(origin, where + "column: a position counts from 1 (got " +
-                                              std::to_string(i) + ")");
+    if (i < 1 || i > 100000)
+      fail(origin, where + "column: a position counts from 1 (got " + std::to_string(i) + ")");
     c.index = static_cast<int>(i);
   } else {
     fail(origin, where + "column: a header name (string) or a 1-based position (integer)");
@@ -197,8 +197,7 @@ std::string toImportProfileJson(const ImportProfile& p) {
   for (Sensor s : kSensors) {
     const SensorCalibration& c = p.sensor(s);
     sensors[std::string(sensorKey(s))] = {
-        {"column", columnJson(c.column)}, {"gain", c.gain}, {"offset", c.offset},
-        {"sign", c.sign}};
+        {"column", columnJson(c.column)}, {"gain", c.gain}, {"offset", c.offset}, {"sign", c.sign}};
   }
   doc["sensors"] = std::move(sensors);
   return doc.dump(2) + "\n";

@@ -46,9 +46,9 @@ int resolveColumn(const ColumnRef& ref, const TextLayout& layout, const std::str
   if (found < 0) {
     std::string names;
     for (const auto& n : layout.column_names) names += (names.empty() ? "'" : ", '") + n + "'";
-    throw RecordingError(file, layout.header_line, 0, "",
-                         "no column '" + ref.name + "' for " + what + " (the header has " +
-                             names + ")");
+    throw RecordingError(
+        file, layout.header_line, 0, "",
+        "no column '" + ref.name + "' for " + what + " (the header has " + names + ")");
   }
   return found;
 }

@@ -25,9 +25,8 @@ OpenFile openRecordingFile(const std::filesystem::path& path);
 // Reserves `columns` vectors for about the estimated rows, so a large file grows them once; the
 // cap keeps a wrong estimate (long first lines, short later ones) from over-reserving much.
 inline void reserveColumns(Recording& r, const TextLayout& layout, bool channels[3]) {
-  const auto rows = static_cast<std::size_t>(
-      std::min<std::uint64_t>(layout.estimated_rows + layout.estimated_rows / 16 + 16,
-                              std::uint64_t{1} << 28));
+  const auto rows = static_cast<std::size_t>(std::min<std::uint64_t>(
+      layout.estimated_rows + layout.estimated_rows / 16 + 16, std::uint64_t{1} << 28));
   r.t.reserve(rows);
   for (int c = 0; c < 3; ++c)
     if (channels[c]) r.channels[static_cast<std::size_t>(c)].reserve(rows);

@@ -70,8 +70,7 @@ double roleFactor(int role, const std::string& unit, const std::string& what) {
 Plan planProcessed(const TextLayout& layout, const RecordingReadOptions& o,
                    const std::string& file) {
   Plan plan;
-  const std::array<std::string, 4> defaults{o.time_unit, o.length_unit, o.angle_unit,
-                                            o.angle_unit};
+  const std::array<std::string, 4> defaults{o.time_unit, o.length_unit, o.angle_unit, o.angle_unit};
   const auto isSet = [](const ColumnRef& c) { return c.index > 0 || !c.name.empty(); };
   const bool chosen = std::any_of(o.processed_columns.begin(), o.processed_columns.end(), isSet);
   if (chosen || layout.has_header) {
@@ -138,7 +137,8 @@ std::optional<Recording> readWithPlan(std::istream& in, std::string_view origin,
     detail::reserveColumns(r, layout, keep);
   };
   const double dt = o.sample_rate > 0 ? 1.0 / o.sample_rate : 0.0;
-  const auto onRow = [&](const RowPosition& at, std::span<const double> cells) -> std::optional<RowProblem> {
+  const auto onRow = [&](const RowPosition& at,
+                         std::span<const double> cells) -> std::optional<RowProblem> {
     const double t = plan.column[0] >= 0
                          ? cells[static_cast<std::size_t>(plan.column[0])] * plan.factor[0]
                          : static_cast<double>(at.data_row) * dt;
@@ -151,7 +151,8 @@ std::optional<Recording> readWithPlan(std::istream& in, std::string_view origin,
                                 plan.factor[c + 1]);
     return std::nullopt;
   };
-  TextReadResult res = readDelimitedText(in, origin, size_hint, o.text, onLayout, onRow, o.progress);
+  TextReadResult res =
+      readDelimitedText(in, origin, size_hint, o.text, onLayout, onRow, o.progress);
   if (res.cancelled) return std::nullopt;
   detail::takeTextLayout(r, std::move(res));
   return r;
@@ -207,22 +208,20 @@ std::optional<Recording> readThesisOutput(std::istream& in, std::string_view ori
   RecordingReadOptions o = options;
   o.sample_rate = 0;  // these files always carry T
   const auto role = static_cast<std::size_t>(channel) + 1;
-  return readWithPlan(in, origin, o, size_hint, RecordingKind::ThesisOutput,
-                      [&](const TextLayout& layout) {
-                        if (layout.columns != 2)
-                          throw RecordingError(
-                              file, layout.has_header ? layout.header_line : 0, 0, "",
-                              "a LAT/YAW/WARP file has 2 columns (time, value); this one has " +
-                                  std::to_string(layout.columns));
-                        Plan plan;
-                        plan.column[0] = 0;
-                        plan.column[role] = 1;
-                        plan.factor[0] = timeUnitToSeconds(o.time_unit, "time unit");
-                        plan.factor[role] =
-                            channel == Channel::X ? lengthUnitToMetres(o.length_unit, "length unit")
+  return readWithPlan(
+      in, origin, o, size_hint, RecordingKind::ThesisOutput, [&](const TextLayout& layout) {
+        if (layout.columns != 2)
+          throw RecordingError(file, layout.has_header ? layout.header_line : 0, 0, "",
+                               "a LAT/YAW/WARP file has 2 columns (time, value); this one has " +
+                                   std::to_string(layout.columns));
+        Plan plan;
+        plan.column[0] = 0;
+        plan.column[role] = 1;
+        plan.factor[0] = timeUnitToSeconds(o.time_unit, "time unit");
+        plan.factor[role] = channel == Channel::X ? lengthUnitToMetres(o.length_unit, "length unit")
                                                   : angleUnitToRadians(o.angle_unit, "angle unit");
-                        return plan;
-                      });
+        return plan;
+      });
 }
 
 std::optional<Recording> readThesisOutput(const std::filesystem::path& path,
@@ -253,9 +252,9 @@ std::optional<Recording> readThesisOutputSet(const std::filesystem::path& lat,
     const auto d = std::mismatch(part->t.begin(), part->t.end(), merged->t.begin());
     if (d.first != part->t.end())
       throw InputError(path.string() + ": data row " +
-                       std::to_string(d.first - part->t.begin() + 1) + " has t = " +
-                       detail::formatNumber(*d.first) + " where " + lat.string() + " has " +
-                       detail::formatNumber(*d.second) + ": not the files of one run");
+                       std::to_string(d.first - part->t.begin() + 1) +
+                       " has t = " + detail::formatNumber(*d.first) + " where " + lat.string() +
+                       " has " + detail::formatNumber(*d.second) + ": not the files of one run");
     merged->channel(c) = std::move(part->channel(c));
     merged->skipped.count += part->skipped.count;
   }
@@ -302,7 +301,8 @@ std::optional<Recording> readRawRecording(std::istream& in, std::string_view ori
     detail::reserveColumns(r, layout, keep);
   };
   const double dt = profile.has_time_column ? 0.0 : 1.0 / profile.sample_rate;
-  const auto onRow = [&](const RowPosition& at, std::span<const double> cells) -> std::optional<RowProblem> {
+  const auto onRow = [&](const RowPosition& at,
+                         std::span<const double> cells) -> std::optional<RowProblem> {
     const double t = timeColumn >= 0 ? cells[static_cast<std::size_t>(timeColumn)] * toSeconds
                                      : static_cast<double>(at.data_row) * dt;
     if (timeColumn >= 0)
@@ -320,7 +320,8 @@ std::optional<Recording> readRawRecording(std::istream& in, std::string_view ori
     r.channel(Channel::Warp).push_back(truck.warp);
     return std::nullopt;
   };
-  TextReadResult res = readDelimitedText(in, origin, size_hint, o.text, onLayout, onRow, o.progress);
+  TextReadResult res =
+      readDelimitedText(in, origin, size_hint, o.text, onLayout, onRow, o.progress);
   if (res.cancelled) return std::nullopt;
   detail::takeTextLayout(r, std::move(res));
   return r;

@@ -16,9 +16,12 @@ std::optional<double> recordingSpeedFromComments(const std::vector<std::string>&
     std::string unit = m[2].str();
     for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     double factor = 1;  // m/s
-    if (unit == "ft/s" || unit == "fps") factor = 0.3048;
-    else if (unit == "km/h") factor = 1 / 3.6;
-    else if (unit == "mph") factor = 0.44704;
+    if (unit == "ft/s" || unit == "fps")
+      factor = 0.3048;
+    else if (unit == "km/h")
+      factor = 1 / 3.6;
+    else if (unit == "mph")
+      factor = 0.44704;
     const double si = v * factor;
     if (std::isfinite(si) && si > 0) return si;
   }

@@ -17,8 +17,8 @@ ImportProfile syntheticRigProfile(const Parameters& p) {
   // positive, GCC bug 105329) on assigning a literal over a default member string here.
   ImportProfile r;
   r.name = std::string("synthetic rig");
-  r.notes = std::string(
-      "Calibration of the synthetic example recordings (made-up, not the 1989 rig's).");
+  r.notes =
+      std::string("Calibration of the synthetic example recordings (made-up, not the 1989 rig's).");
   r.delimiter = Delimiter::Comma;
   r.length_unit = std::string("in");
   r.lateral_sensor_spacing = 10.0;
@@ -79,7 +79,8 @@ std::string synthesizeRawRecording(const Parameters& p, const SyntheticRecording
   // Truck motion at the sample times: held, then released (t - release on the model's clock).
   const double dt = 1.0 / spec.sample_rate;
   const auto n = static_cast<std::size_t>(std::floor(spec.duration * spec.sample_rate + 1e-9)) + 1;
-  const auto held = static_cast<std::size_t>(std::ceil(spec.release_time * spec.sample_rate - 1e-9));
+  const auto held =
+      static_cast<std::size_t>(std::ceil(spec.release_time * spec.sample_rate - 1e-9));
   LinearRunSettings run;
   run.speed = spec.speed;
   run.step = dt;
@@ -131,21 +132,23 @@ std::string synthesizeRawRecording(const Parameters& p, const SyntheticRecording
   comment("SYNTHETIC recording: made by rollerrig-cli synth-recording from the linear model,");
   comment("not measured on the rig. Four transducers (thesis 2.3), converter readings in volts.");
   comment(format("parameter set: %s (K_theta %.1f, K_w %.1f lbf ft/rad)",
-          spec.parameter_set_name.empty() ? "(unnamed)" : spec.parameter_set_name.c_str(),
-          p.yaw_stiffness / (kNewtonsPerPound * kMetresPerFoot),
-          p.warp_stiffness / (kNewtonsPerPound * kMetresPerFoot)));
-  comment(format("speed %.2f ft/s (%.3f m/s); released at t = %.3f s from x = %.4f ft, yaw %.4g rad, "
-          "warp %.4g rad",
-          spec.speed / kMetresPerFoot, spec.speed, static_cast<double>(held) * dt,
-          spec.initial[kX] / kMetresPerFoot, spec.initial[kYaw], spec.initial[kWarp]));
-  comment(format("%.6g Hz, %zu samples; sensor noise %.4g %s rms per transducer, seed %llu; %d-bit "
-          "converter over %.4g..%.4g V",
-          spec.sample_rate, n, spec.sensor_noise / metresPerUnit, rig.length_unit.c_str(),
-          static_cast<unsigned long long>(spec.seed), spec.adc_bits, spec.adc_min, spec.adc_max));
+                 spec.parameter_set_name.empty() ? "(unnamed)" : spec.parameter_set_name.c_str(),
+                 p.yaw_stiffness / (kNewtonsPerPound * kMetresPerFoot),
+                 p.warp_stiffness / (kNewtonsPerPound * kMetresPerFoot)));
+  comment(
+      format("speed %.2f ft/s (%.3f m/s); released at t = %.3f s from x = %.4f ft, yaw %.4g rad, "
+             "warp %.4g rad",
+             spec.speed / kMetresPerFoot, spec.speed, static_cast<double>(held) * dt,
+             spec.initial[kX] / kMetresPerFoot, spec.initial[kYaw], spec.initial[kWarp]));
+  comment(format(
+      "%.6g Hz, %zu samples; sensor noise %.4g %s rms per transducer, seed %llu; %d-bit "
+      "converter over %.4g..%.4g V",
+      spec.sample_rate, n, spec.sensor_noise / metresPerUnit, rig.length_unit.c_str(),
+      static_cast<unsigned long long>(spec.seed), spec.adc_bits, spec.adc_min, spec.adc_max));
   if (modes.hunting_mode >= 0) {
     const Mode& h = modes.modes[static_cast<std::size_t>(modes.hunting_mode)];
     comment(format("linear model's hunting mode at this speed: zeta %.4f, wn %.4f rad/s",
-            h.damping_ratio, h.natural_frequency));
+                   h.damping_ratio, h.natural_frequency));
   }
   if (clipped > 0) comment(format("%zu readings clipped at the converter's range", clipped));
   std::string header = rig.time_column.name;

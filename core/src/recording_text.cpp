@@ -80,9 +80,9 @@ class LineSource {
     const std::size_t old = buf_.size();
     const std::uint64_t left = hint_ > consumed_ + old ? hint_ - consumed_ - old : 0;
     // One byte beyond the hint sees the end of the input in the same read.
-    const std::size_t want = hint_ > 0 ? static_cast<std::size_t>(std::clamp<std::uint64_t>(
-                                             left + 1, 4096, kChunk))
-                                       : kChunk;
+    const std::size_t want =
+        hint_ > 0 ? static_cast<std::size_t>(std::clamp<std::uint64_t>(left + 1, 4096, kChunk))
+                  : kChunk;
     buf_.resize(old + want);
     in_.read(buf_.data() + old, static_cast<std::streamsize>(want));
     const auto got = static_cast<std::size_t>(in_.gcount());
@@ -116,8 +116,10 @@ class LineSource {
 std::optional<RowProblem> splitCells(std::string_view line, Delimiter d,
                                      std::vector<std::string_view>& cells) {
   cells.clear();
-  const char sep = d == Delimiter::Comma ? ',' : d == Delimiter::Tab ? '\t'
-                   : d == Delimiter::Semicolon ? ';' : ' ';
+  const char sep = d == Delimiter::Comma       ? ','
+                   : d == Delimiter::Tab       ? '\t'
+                   : d == Delimiter::Semicolon ? ';'
+                                               : ' ';
   const bool ws = d == Delimiter::Whitespace;
   auto blank = [&](char c) { return isBlank(c) && !(c == '\t' && sep == '\t'); };
   const std::size_t n = line.size();
@@ -200,8 +202,8 @@ std::string unescapeQuotes(std::string_view cell) {
 // Chooses the delimiter that turns the most sampled lines into rows of numbers of one length;
 // ties go to the order tab, comma, semicolon, whitespace (the most specific first).
 Delimiter detectDelimiter(const std::vector<SampleLine>& sample, HeaderMode mode) {
-  constexpr std::array<Delimiter, 4> kOrder{Delimiter::Tab, Delimiter::Comma,
-                                            Delimiter::Semicolon, Delimiter::Whitespace};
+  constexpr std::array<Delimiter, 4> kOrder{Delimiter::Tab, Delimiter::Comma, Delimiter::Semicolon,
+                                            Delimiter::Whitespace};
   Delimiter best = Delimiter::Whitespace;
   long bestScore = -1;
   std::vector<std::string_view> cells;
@@ -287,8 +289,7 @@ std::optional<std::string> parseNumberCell(std::string_view cell, double& out) {
   std::string_view s = cell;
   if (s.front() == '+') {
     s.remove_prefix(1);
-    if (s.empty() || s.front() == '-' || s.front() == '+')
-      return quoted(cell) + " is not a number";
+    if (s.empty() || s.front() == '-' || s.front() == '+') return quoted(cell) + " is not a number";
   }
   // Fortran writes double precision exponents with D (1.5D-03); std::from_chars wants E.
   char buf[64];
@@ -299,7 +300,8 @@ std::optional<std::string> parseNumberCell(std::string_view cell, double& out) {
     s = std::string_view(buf, s.size());
   }
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  if (ec == std::errc::result_out_of_range) return quoted(cell) + " is out of the range of a double";
+  if (ec == std::errc::result_out_of_range)
+    return quoted(cell) + " is out of the range of a double";
   if (ec != std::errc() || ptr != s.data() + s.size()) {
     if (cell.find_first_not_of('*') == std::string_view::npos)
       return quoted(cell) + " is a Fortran field overflow, not a number";
@@ -309,10 +311,9 @@ std::optional<std::string> parseNumberCell(std::string_view cell, double& out) {
   return std::nullopt;
 }
 
-TextReadResult readDelimitedText(std::istream& in, std::string_view origin,
-                                 std::uint64_t size_hint, const TextReadOptions& options,
-                                 const LayoutSink& on_layout, const RowSink& on_row,
-                                 const ReadProgressCallback& progress) {
+TextReadResult readDelimitedText(std::istream& in, std::string_view origin, std::uint64_t size_hint,
+                                 const TextReadOptions& options, const LayoutSink& on_layout,
+                                 const RowSink& on_row, const ReadProgressCallback& progress) {
   const std::string file(origin);
   LineSource source(in, origin, size_hint);
   TextReadResult result;
@@ -340,9 +341,8 @@ TextReadResult readDelimitedText(std::istream& in, std::string_view origin,
                                                   : "holds no data rows (only comments or "
                                                     "blank lines)");
 
-  layout.delimiter = options.delimiter == Delimiter::Auto
-                         ? detectDelimiter(sample, options.header)
-                         : options.delimiter;
+  layout.delimiter = options.delimiter == Delimiter::Auto ? detectDelimiter(sample, options.header)
+                                                          : options.delimiter;
   std::vector<std::string_view> cells;
   // The first line fixes the layout (names or width), so it must split even under Skip.
   if (auto p = splitCells(sample.front().text, layout.delimiter, cells))
@@ -387,9 +387,9 @@ TextReadResult readDelimitedText(std::istream& in, std::string_view origin,
     if (static_cast<int>(cells.size()) != layout.columns) {
       const int count = static_cast<int>(cells.size());
       return reject(number, isLast,
-                    {std::min(count, layout.columns) + 1,
-                     "row has " + std::to_string(count) + " cells, expected " +
-                         std::to_string(layout.columns)});
+                    {std::min(count, layout.columns) + 1, "row has " + std::to_string(count) +
+                                                              " cells, expected " +
+                                                              std::to_string(layout.columns)});
     }
     values.clear();
     for (std::size_t i = 0; i < cells.size(); ++i) {

@@ -10,26 +10,18 @@ double toSiFactor(Dimension d, UnitSystem system) {
     case Dimension::Dimensionless:
     case Dimension::Angle:
     case Dimension::AngularRate:
-    case Dimension::Time:
-      return 1.0;
+    case Dimension::Time: return 1.0;
     case Dimension::Length:
-    case Dimension::Speed:
-      return ft;
-    case Dimension::Force:
-      return lbf;
-    case Dimension::Mass:
-      return kKilogramsPerSlug;
-    case Dimension::Inertia:
-      return kKilogramsPerSlug * ft * ft;
+    case Dimension::Speed: return ft;
+    case Dimension::Force: return lbf;
+    case Dimension::Mass: return kKilogramsPerSlug;
+    case Dimension::Inertia: return kKilogramsPerSlug * ft * ft;
     case Dimension::Moment:
     case Dimension::RotationalStiffness:
     case Dimension::RotationalDamping:
-    case Dimension::ForceLength:
-      return lbf * ft;
-    case Dimension::ForceLength2:
-      return lbf * ft * ft;
-    case Dimension::Pressure:
-      return kPascalsPerPsi;
+    case Dimension::ForceLength: return lbf * ft;
+    case Dimension::ForceLength2: return lbf * ft * ft;
+    case Dimension::Pressure: return kPascalsPerPsi;
   }
   return 1.0;
 }
@@ -61,8 +53,14 @@ std::string_view unitSystemName(UnitSystem system) {
 }
 
 bool parseUnitSystem(std::string_view text, UnitSystem& out) {
-  if (text == "imperial") { out = UnitSystem::Imperial; return true; }
-  if (text == "si") { out = UnitSystem::SI; return true; }
+  if (text == "imperial") {
+    out = UnitSystem::Imperial;
+    return true;
+  }
+  if (text == "si") {
+    out = UnitSystem::SI;
+    return true;
+  }
   return false;
 }
 

@@ -3,6 +3,7 @@
 
 #include "cli_runner.hpp"
 
+#include <sys/wait.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +12,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 using rrw::test::cli;
@@ -40,8 +40,8 @@ TEST(Cli, SiSpeedGivesTheSameModes) {
 TEST(Cli, CriticalSpeedOfTheThesisTruck) {
   const auto j = json(cli("critical --model linear --json"));
   EXPECT_NEAR(j["critical_speed_ft_s"].get<double>(), 41.0, 1.0);
-  EXPECT_NEAR(j["critical_speed_m_s"].get<double>(), j["critical_speed_ft_s"].get<double>() * 0.3048,
-              1e-9);
+  EXPECT_NEAR(j["critical_speed_m_s"].get<double>(),
+              j["critical_speed_ft_s"].get<double>() * 0.3048, 1e-9);
   EXPECT_GT(j["frequency_rad_s"].get<double>(), 20.0);
   const auto none = json(cli("critical --from 1 --to 10 --json"));
   EXPECT_TRUE(none["critical_speed_ft_s"].is_null());
@@ -56,7 +56,8 @@ TEST(Cli, SetOverridesAParameter) {
 TEST(Cli, SimulateWritesTheCsvContract) {
   const fs::path dir = scratch();
   const auto csv = (dir / "run.csv").string();
-  const Result r = cli("simulate --model linear --speed 19.85 --duration 1 --step 0.01 --csv " + csv);
+  const Result r =
+      cli("simulate --model linear --speed 19.85 --duration 1 --step 0.01 --csv " + csv);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(csv);
   std::string header, first;
@@ -166,8 +167,9 @@ TEST(Cli, SimulateNonlinearWritesDiagnosticColumns) {
 
 TEST(Cli, SimulateNonlinearRk4ListingModeAndStatus) {
   // On the cone (no flange: its clearance is the end of the range) hunting at 45 ft/s derails.
-  const auto j = json(cli("simulate --model nonlinear --speed 45 --duration 2 --listing-mode "
-                          "--geometry conical --creep constant --step 2e-4 --json"));
+  const auto j =
+      json(cli("simulate --model nonlinear --speed 45 --duration 2 --listing-mode "
+               "--geometry conical --creep constant --step 2e-4 --json"));
   EXPECT_EQ(j["model_options"]["integrator"], "rk4");
   EXPECT_EQ(j["model_options"]["listing_mode"], true);
   EXPECT_EQ(j["status"], "flange-climb-derailment");
@@ -178,12 +180,13 @@ TEST(Cli, CreepHertzKalkerExactIsTheTabulatedDefaultsReference) {
   // --creep hertz-kalker (the default, tabulated) and hertz-kalker-exact (per evaluation): the
   // same run to the tabulation's accuracy, and each says which it is.
   const auto t = json(cli("simulate --model nonlinear --speed 25 --duration 0.3 --json"));
-  const auto e = json(cli("simulate --model nonlinear --speed 25 --duration 0.3 --creep "
-                          "hertz-kalker-exact --json"));
+  const auto e =
+      json(cli("simulate --model nonlinear --speed 25 --duration 0.3 --creep "
+               "hertz-kalker-exact --json"));
   EXPECT_NE(t["model_options"]["creep_coefficients"].get<std::string>().find("tabulated"),
             std::string::npos);
   EXPECT_NE(e["model_options"]["creep_coefficients"].get<std::string>().find("per wheel and "
-                                                                            "evaluation"),
+                                                                             "evaluation"),
             std::string::npos);
   EXPECT_EQ(t["status"], "completed");
   EXPECT_EQ(e["status"], "completed");

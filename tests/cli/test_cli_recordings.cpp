@@ -2,14 +2,14 @@
 // bundled example recordings, the files it writes, its messages and exit codes.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "cli_runner.hpp"
 #include "rrw/decay_fit.hpp"
@@ -38,8 +38,8 @@ rrw::Mode hunting(double ftps) {
 }  // namespace
 
 TEST(CliRecordings, FitOfTheProcessedExampleFollowsTheJsonContract) {
-  const auto j = json(cli("fit " + example("synthetic-vt1989-19.85fps-processed.csv") +
-                          " --from 0.5 --json"));
+  const auto j =
+      json(cli("fit " + example("synthetic-vt1989-19.85fps-processed.csv") + " --from 0.5 --json"));
   for (const char* key : {"zeta", "wn_rad_s", "amplitude", "phase_rad", "offset", "rms_residual"})
     EXPECT_TRUE(j[key].is_number()) << key;
   for (const char* key : {"zeta", "wn_rad_s", "amplitude", "phase_rad", "offset"})
@@ -82,11 +82,11 @@ TEST(CliRecordings, WithoutFromTheFitStartsAtTheDetectedRelease) {
 }
 
 TEST(CliRecordings, RawWithProfileAndProcessedGiveTheSameFit) {
-  const auto raw = json(cli("fit " + example("synthetic-vt1989-19.85fps.csv") + " --profile " +
-                            example("synthetic-vt1989-19.85fps.profile.json") +
-                            " --from 0.5 --json"));
-  const auto pro = json(cli("fit " + example("synthetic-vt1989-19.85fps-processed.csv") +
-                            " --from 0.5 --json"));
+  const auto raw =
+      json(cli("fit " + example("synthetic-vt1989-19.85fps.csv") + " --profile " +
+               example("synthetic-vt1989-19.85fps.profile.json") + " --from 0.5 --json"));
+  const auto pro =
+      json(cli("fit " + example("synthetic-vt1989-19.85fps-processed.csv") + " --from 0.5 --json"));
   EXPECT_EQ(raw["kind"], "raw");
   EXPECT_EQ(pro["kind"], "processed");
   for (const char* key : {"zeta", "wn_rad_s", "amplitude", "phase_rad"})
@@ -104,8 +104,7 @@ TEST(CliRecordings, EveryExampleFitsToItsSpeedsHuntingMode) {
     char name[64];
     std::snprintf(name, sizeof name, "synthetic-vt1989-%.2ffps", ftps);
     const auto j = json(cli("fit " + example(std::string(name) + ".csv") + " --profile " +
-                            example(std::string(name) + ".profile.json") +
-                            " --from 0.5 --json"));
+                            example(std::string(name) + ".profile.json") + " --from 0.5 --json"));
     const rrw::Mode h = hunting(ftps);
     EXPECT_NEAR(j["zeta"].get<double>(), h.damping_ratio, 2e-3) << ftps;
     EXPECT_NEAR(j["wn_rad_s"].get<double>(), h.natural_frequency, 0.015) << ftps;
@@ -114,8 +113,8 @@ TEST(CliRecordings, EveryExampleFitsToItsSpeedsHuntingMode) {
 
 TEST(CliRecordings, BundledExamplesAreWhatTheGeneratorMakes) {
   const fs::path dir = scratch();
-  const Result r = runCommand("bash " + example("regenerate.sh") + " " + RRW_CLI_PATH + " " +
-                       dir.string());
+  const Result r =
+      runCommand("bash " + example("regenerate.sh") + " " + RRW_CLI_PATH + " " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
@@ -147,7 +146,8 @@ TEST(CliRecordings, ConvertWritesTheProcessedFormatAtomically) {
   ASSERT_EQ(back->size(), raw->size());
   for (std::size_t i = 0; i < raw->size(); i += 97)
     for (rrw::Channel c : rrw::kChannels)
-      EXPECT_NEAR(back->channel(c)[i], raw->channel(c)[i], 1e-9 * std::abs(raw->channel(c)[i]) + 1e-15);
+      EXPECT_NEAR(back->channel(c)[i], raw->channel(c)[i],
+                  1e-9 * std::abs(raw->channel(c)[i]) + 1e-15);
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 1) << "a temporary file was left behind";
@@ -173,7 +173,8 @@ TEST(CliRecordings, BadLinesFailWithTheirPlaceOrAreSkippedAndReported) {
     out << "t,x,yaw,warp\n";
     for (int i = 0; i < 400; ++i) {
       const double t = i * 0.005;
-      if (i == 7) out << "0.035,oops,0,0\n";
+      if (i == 7)
+        out << "0.035,oops,0,0\n";
       else
         out << t << ',' << 0.01 * std::exp(-0.8 * t) * std::sin(11 * t) << ",0,0\n";
     }
@@ -188,8 +189,8 @@ TEST(CliRecordings, BadLinesFailWithTheirPlaceOrAreSkippedAndReported) {
   EXPECT_NE(skipped.err.find("line 9, column 2: 'oops' is not a number"), std::string::npos)
       << skipped.err;
   EXPECT_EQ(nlohmann::json::parse(skipped.out)["skipped_lines"], 1);
-  EXPECT_NEAR(nlohmann::json::parse(skipped.out)["wn_rad_s"].get<double>(),
-              std::hypot(0.8, 11.0), 1e-4);
+  EXPECT_NEAR(nlohmann::json::parse(skipped.out)["wn_rad_s"].get<double>(), std::hypot(0.8, 11.0),
+              1e-4);
   fs::remove_all(dir);
 }
 
@@ -229,8 +230,8 @@ TEST(CliRecordings, UsageErrors) {
   const Result noProfile = cli("fit " + example("synthetic-vt1989-19.85fps.csv") + " --format raw");
   EXPECT_EQ(noProfile.exit_code, 2);
   EXPECT_NE(noProfile.err.find("--profile"), std::string::npos);
-  const Result window = cli("fit " + example("synthetic-vt1989-19.85fps-processed.csv") +
-                            " --from 4.99 --to 5");
+  const Result window =
+      cli("fit " + example("synthetic-vt1989-19.85fps-processed.csv") + " --from 4.99 --to 5");
   EXPECT_EQ(window.exit_code, 2);
   EXPECT_NE(window.err.find("at least 10"), std::string::npos) << window.err;
   EXPECT_EQ(cli("synth-recording --speed 19.85 --csv -").exit_code, 2);

@@ -75,9 +75,10 @@ TEST(ContactMechanics, Table5CreepCoefficientsAtTheCentredPosition) {
   ASSERT_NEAR(centred.contact_angle, 0.04995, 1e-12);
   const HertzKalkerCreep creep(p);
   const Imperial f = imperial(creep.at(centred, p.load_per_wheel));
-  std::printf("Table 5 (100%%): f11 %.1f lbf (8656.3), f12 %.4f lbf ft (4.1406), "
-              "f22 %.7f lbf ft^2 (0.0033763), f33 %.1f lbf (9547.5)\n",
-              f.f11, f.f12, f.f22, f.f33);
+  std::printf(
+      "Table 5 (100%%): f11 %.1f lbf (8656.3), f12 %.4f lbf ft (4.1406), "
+      "f22 %.7f lbf ft^2 (0.0033763), f33 %.1f lbf (9547.5)\n",
+      f.f11, f.f12, f.f22, f.f33);
   EXPECT_NEAR(f.f11 / 8656.3, 1.0, 0.01);
   EXPECT_NEAR(f.f12 / 4.1406, 1.0, 0.01);
   EXPECT_NEAR(f.f22 / 0.0033763, 1.0, 0.01);

@@ -2,6 +2,7 @@
 // geometry in the corrected and the thesis-listing modes.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,7 +11,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include <unistd.h>
 
 #include "rrw/contact_table_geometry.hpp"
 #include "rrw/presets.hpp"
@@ -75,8 +75,8 @@ TEST(ContactTable, BundledTableHas241RowsAsPrinted) {
 
 TEST(ContactTable, ResourceDirectoryFollowsTheEnvironment) {
   // Per process: other builds on this machine may run the same test at the same time.
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("rrw_resource_test_" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("rrw_resource_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir / "contact");
   std::ofstream(dir / "contact" / "mine.txt") << kGoodRows;
   ASSERT_EQ(setenv("RRW_RESOURCE_DIR", dir.c_str(), 1), 0);
@@ -108,8 +108,7 @@ TEST(ContactTable, MalformedTablesNameFileAndLine) {
        "step"},
       {"NaN", row1 + "2 0.00 nan 7.1 16.48 7.1 0.05 0.05 0\n" + row3, "line 2", "finite"},
       {"too few rows", "# header\n" + row1 + row2, "line 3", "at least 3"},
-      {"ragged row", row1 + "2 0.00 16.48 7.1 16.48 7.1 0.05 0.05\n" + row3, "line 2",
-       "9 columns"},
+      {"ragged row", row1 + "2 0.00 16.48 7.1 16.48 7.1 0.05 0.05\n" + row3, "line 2", "9 columns"},
       {"non-numeric cell", row1 + row2 + "3 0.01 16.47 7.1 16,49 7.1 0.05 0.05 0\n", "line 3",
        "RL: '16,49' is not a number"},
       {"empty file", "", "line 1", "empty"},
@@ -229,10 +228,10 @@ TEST(TableGeometry, OutsideTheTableIsOutOfRangeNeverARead) {
     EXPECT_GT(m, 0);
     EXPECT_EQ(g.at(m).status, GeometryStatus::Ok) << g.describe();
     EXPECT_EQ(g.at(-m).status, GeometryStatus::Ok) << g.describe();
-    for (double y : {std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity(),
-                     std::numeric_limits<double>::quiet_NaN(), 2 * m, -2 * m, 1e300, -1e300,
-                     modelY(1.2) * (1 + 1e-9), modelY(-1.2) * (1 + 1e-9)})
+    for (double y :
+         {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::quiet_NaN(), 2 * m, -2 * m, 1e300, -1e300,
+          modelY(1.2) * (1 + 1e-9), modelY(-1.2) * (1 + 1e-9)})
       EXPECT_EQ(g.at(y).status, GeometryStatus::OutOfRange) << y << " " << g.describe();
   }
   // The corrected mode reaches the last row; the listing, reading two rows ahead, stops at the
@@ -258,8 +257,8 @@ TEST(TableGeometry, ListingModeReproducesThePrintedInterp) {
   EXPECT_NEAR(s.contact.left.contact_angle, 0.04991125, 1e-12);
   // YL 7.12193, 7.12194, 7.12195 (linear: B2 = 0): F = 7.12193 - 0.00001 * 0.5 = 7.121925;
   // RR(1) = F (6.475/7.125) 1.00363/12 ft (the listing's constants are single precision).
-  EXPECT_NEAR(s.contact.left.roller_radius / ((7.121925 * 6.475 / 7.125 * 1.00363 / 12) * kFt),
-              1.0, 1e-7);
+  EXPECT_NEAR(s.contact.left.roller_radius / ((7.121925 * 6.475 / 7.125 * 1.00363 / 12) * kFt), 1.0,
+              1e-7);
 
   // XW = -0.255 in: LOW = -0.255*100 + 121 = 95.5 -> 95, rows 95-97 (-0.26, -0.25, -0.24).
   // WR -0.000450, -0.000433, -0.000415: B1 = -0.0017, B2 = ((-0.0018) - (-0.0017))/(-0.02)... in
@@ -275,8 +274,8 @@ TEST(TableGeometry, ListingModeReproducesThePrintedInterp) {
   // A node hit exactly takes the row itself (R = 16.48351/60 + 0.3033/12 = 0.30000017 ft).
   s = g.at(0.0);
   EXPECT_NEAR(s.contact.left.wheel_radius, (16.48351 / 60 + 0.3033 / 12) * kFt, 1e-15);
-  EXPECT_NEAR(s.contact.right.roller_radius / ((7.12197 * 6.475 / 7.125 * 1.00363 / 12) * kFt),
-              1.0, 1e-7);
+  EXPECT_NEAR(s.contact.right.roller_radius / ((7.12197 * 6.475 / 7.125 * 1.00363 / 12) * kFt), 1.0,
+              1e-7);
 }
 
 TEST(TableGeometry, ListingInterpJumpsAtNodesWhereTheCorrectedOneIsContinuous) {
@@ -351,8 +350,8 @@ TEST(MonotoneCubicColumns, AreTheSeparateInterpolantsEvaluatedTogether) {
     packed(x, v);
     for (std::size_t j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(v[j], cols[j](x)) << x << " " << j;
   }
-  EXPECT_THROW(MonotoneCubicColumns({MonotoneCubic(0.0, 1.0, {1, 2, 3}),
-                                     MonotoneCubic(0.0, 0.5, {1, 2, 3})}),
+  EXPECT_THROW(MonotoneCubicColumns(
+                   {MonotoneCubic(0.0, 1.0, {1, 2, 3}), MonotoneCubic(0.0, 0.5, {1, 2, 3})}),
                std::invalid_argument);
   // The contact table through it: the centred wheel's angle as the thesis table has it.
   const TableGeometry g(bundledContactTable(), thesisParameterSet().values);

@@ -10,10 +10,10 @@
 #include <stdexcept>
 
 #include "rrw/contact_table_geometry.hpp"
+#include "rrw/contact_tabulated_creep.hpp"
 #include "rrw/hunting_analysis.hpp"
 #include "rrw/nonlinear_setup.hpp"
 #include "rrw/presets.hpp"
-#include "rrw/contact_tabulated_creep.hpp"
 #include "rrw/units.hpp"
 
 using namespace rrw;
@@ -54,10 +54,10 @@ TEST(TabulatedCreep, MatchesTheExactSourceAcrossTheContactTable) {
       if (w.contact_angle < g.flangeContactAngle()) worst_tread = std::max(worst_tread, e);
     }
   }
-  std::printf("  tabulated vs exact, %d off-grid positions x 2 wheels: max relative error %.2e "
-              "(tread %.2e); %zu cells over %.3f..%.3f 1/m\n",
-              n, worst, worst_tread, tab->cells(), tab->rollingCurvatureMin(),
-              tab->rollingCurvatureMax());
+  std::printf(
+      "  tabulated vs exact, %d off-grid positions x 2 wheels: max relative error %.2e "
+      "(tread %.2e); %zu cells over %.3f..%.3f 1/m\n",
+      n, worst, worst_tread, tab->cells(), tab->rollingCurvatureMin(), tab->rollingCurvatureMax());
   EXPECT_LT(worst, kTolerance);
   EXPECT_GT(worst, 0.0);  // it is an interpolation: not the exact source in disguise
   // Every curvature of the range, midway between nodes and at random offsets (where linear

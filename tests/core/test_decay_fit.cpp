@@ -73,8 +73,7 @@ TEST(DecayFit, WindowSetsTheTimeOrigin) {
   const double wd = p.wn * std::sqrt(1 - p.zeta * p.zeta);
   EXPECT_NEAR(f.time_origin, 12.0, 1e-12);
   EXPECT_NEAR(f.value.amplitude, std::exp(-p.zeta * p.wn * 2.0), 1e-9);
-  EXPECT_NEAR(std::remainder(f.value.phase - (wd * 2.0 + p.phase), 2 * std::numbers::pi), 0,
-              1e-8);
+  EXPECT_NEAR(std::remainder(f.value.phase - (wd * 2.0 + p.phase), 2 * std::numbers::pi), 0, 1e-8);
   EXPECT_NEAR(f.value.zeta, p.zeta, 1e-10);
 }
 
@@ -102,8 +101,7 @@ TEST(DecayFit, StandardErrorsCoverTheTruthAtTheStatedRate) {
     ASSERT_NE(f.status, FitStatus::IterationLimit) << seed;
     const std::array<double, 5> err{f.value.zeta - kTable2.zeta, f.value.wn - kTable2.wn,
                                     f.value.amplitude - kTable2.amplitude,
-                                    f.value.phase - kTable2.phase,
-                                    f.value.offset - kTable2.offset};
+                                    f.value.phase - kTable2.phase, f.value.offset - kTable2.offset};
     const std::array<double, 5> se{f.standard_error.zeta, f.standard_error.wn,
                                    f.standard_error.amplitude, f.standard_error.phase,
                                    f.standard_error.offset};

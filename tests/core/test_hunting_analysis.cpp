@@ -14,15 +14,14 @@ const double kFt = kMetresPerFoot;
 // These tests pin the linear model's cone with constant coefficients, where the nonlinear model
 // must reduce to the linear one; the default (GeometryChoice{}) is NLINMOD's contact table.
 const GeometryChoice kCone{.kind = GeometryKind::Conical, .creep = CreepKind::Constant};
-}
+}  // namespace
 
 TEST(HuntingAnalysis, WithoutFrictionTheOnsetIsTheLinearCriticalSpeed) {
   // Bearing friction and saturation off on the cone: the nonlinear model is the linear one up to
   // the range's end, so sustained oscillation must start at the first speed above the linear
   // critical speed (41.17 ft/s), and the decaying runs below it must fit the linear modes.
   const Parameters p = thesisParameterSet().values;
-  const auto setup =
-      makeNonlinearSetup(p, {.saturation = false, .bearing_friction = false}, kCone);
+  const auto setup = makeNonlinearSetup(p, {.saturation = false, .bearing_friction = false}, kCone);
   HuntingSettings s;
   s.initial = State::Zero();
   s.initial[kX] = -0.001 * kFt;  // far from the range's end
@@ -77,8 +76,8 @@ TEST(HuntingAnalysis, SeveralModelsInOnePoolGiveEachModelsOwnSearch) {
                                  huntingSpeedSearch(*b.model, 16 * kFt, 56 * kFt, 4 * kFt, s)};
   s.threads = 2;
   s.stop_at_flange_contact_speed = true;
-  const auto pooled = huntingSpeedSearches({a.model.get(), b.model.get()}, 16 * kFt, 56 * kFt,
-                                           4 * kFt, s);
+  const auto pooled =
+      huntingSpeedSearches({a.model.get(), b.model.get()}, 16 * kFt, 56 * kFt, 4 * kFt, s);
   ASSERT_EQ(pooled.size(), 2u);
   for (std::size_t k = 0; k < 2; ++k) {
     ASSERT_TRUE(alone[k].flange_contact_speed.has_value()) << k;

@@ -120,7 +120,8 @@ TEST(LinearModel, LockedWarpLimitIsTheSameByDamperOrBySpring) {
 
 TEST(LinearModel, ImperialAndSiInputsGiveTheSameEigenvalues) {
   const ParameterSet set = thesisParameterSet();
-  const Parameters fromImperial = parseParameterJson(toParameterJson(set, UnitSystem::Imperial), "i").values;
+  const Parameters fromImperial =
+      parseParameterJson(toParameterJson(set, UnitSystem::Imperial), "i").values;
   const Parameters fromSi = parseParameterJson(toParameterJson(set, UnitSystem::SI), "s").values;
   const ModalAnalysis a = analyseModes(fromImperial, 19.85 * kFt);
   const ModalAnalysis b = analyseModes(fromSi, 19.85 * kFt);
@@ -132,8 +133,8 @@ TEST(LinearModel, ImperialAndSiInputsGiveTheSameEigenvalues) {
 TEST(LinearModel, ModeShapesAreNormalised) {
   const ModalAnalysis m = analyseModes(thesis(), 19.85 * kFt);
   for (const Mode& mode : m.modes) {
-    const double big = std::max({std::abs(mode.shape.x), std::abs(mode.shape.yaw),
-                                 std::abs(mode.shape.warp)});
+    const double big =
+        std::max({std::abs(mode.shape.x), std::abs(mode.shape.yaw), std::abs(mode.shape.warp)});
     EXPECT_NEAR(big, 1.0, 1e-12);
   }
 }

@@ -166,8 +166,8 @@ TEST(LiveSimulation, SurvivesASetupChangeMidRun) {
   sim.advance(2.0);
   const State mid = sim.state();
   const double t = sim.time();
-  sim.enqueue(Intent{2, ChangeSetup{"vt-1989-yaw350-warp227.6",
-                                    presetValues("vt-1989-yaw350-warp227.6")}});
+  sim.enqueue(
+      Intent{2, ChangeSetup{"vt-1989-yaw350-warp227.6", presetValues("vt-1989-yaw350-warp227.6")}});
   sim.advance(0);
   // Bolting bars on changes the parameters, not where the truck is.
   EXPECT_EQ(sim.state(), mid);

@@ -14,9 +14,10 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratchDir() {
-  fs::path dir = fs::temp_directory_path() /
-                 ("rrw-param-tests-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                  "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir =
+      fs::temp_directory_path() /
+      ("rrw-param-tests-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+       "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -58,7 +59,8 @@ TEST(ParameterFile, ImperialAndSiFilesDescribeTheSameTruck) {
   const auto doc = thesisDoc();
   EXPECT_DOUBLE_EQ(doc["values"]["half_gauge"].get<double>(), 0.5);  // written in thesis units
   EXPECT_DOUBLE_EQ(doc["values"]["f11"].get<double>(), 8656.3);
-  const auto si = nlohmann::ordered_json::parse(toParameterJson(thesisParameterSet(), UnitSystem::SI));
+  const auto si =
+      nlohmann::ordered_json::parse(toParameterJson(thesisParameterSet(), UnitSystem::SI));
   EXPECT_NEAR(si["values"]["half_gauge"].get<double>(), 0.1524, 1e-15);
   expectClose(parseParameterJson(doc.dump(), "a").values, parseParameterJson(si.dump(), "b").values,
               1e-12);
@@ -88,13 +90,17 @@ TEST(ParameterFile, RejectsWrongStructureNamingTheKey) {
     edit(d);
     return errorOf(d.dump());
   };
-  EXPECT_NE(with([](auto& d) { d["values"]["spring"] = 1.0; }).find("unknown parameter key 'spring'"),
-            std::string::npos);
+  EXPECT_NE(
+      with([](auto& d) { d["values"]["spring"] = 1.0; }).find("unknown parameter key 'spring'"),
+      std::string::npos);
   EXPECT_NE(with([](auto& d) { d["values"].erase("conicity"); }).find("missing key 'conicity'"),
             std::string::npos);
-  EXPECT_NE(with([](auto& d) { d["values"]["f11"] = "8656.3"; }).find("values.f11: expected a number"),
-            std::string::npos);
-  EXPECT_NE(with([](auto& d) { d["values"]["bolster_mass"] = -0.1; }).find("bolster_mass: must be positive"),
+  EXPECT_NE(
+      with([](auto& d) { d["values"]["f11"] = "8656.3"; }).find("values.f11: expected a number"),
+      std::string::npos);
+  EXPECT_NE(with([](auto& d) {
+              d["values"]["bolster_mass"] = -0.1;
+            }).find("bolster_mass: must be positive"),
             std::string::npos);
   EXPECT_NE(with([](auto& d) { d["values"]["creep_factor"] = 2.0; }).find("creep_factor"),
             std::string::npos);

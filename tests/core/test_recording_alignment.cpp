@@ -127,8 +127,8 @@ TEST(CrossCorrelationShift, SyntheticRecordingAgainstTheLinearModel) {
   s.step = 1e-3;
   s.initial = thesisInitialState();
   const TimeHistory sim = linearResponse(thesisParameterSet().values, s);
-  const auto e = crossCorrelationShift(rec.t, rec.channel(Channel::X), times(sim),
-                                       column(sim, kX), -2.0, 2.0);
+  const auto e =
+      crossCorrelationShift(rec.t, rec.channel(Channel::X), times(sim), column(sim, kX), -2.0, 2.0);
   ASSERT_TRUE(e);
   EXPECT_NEAR(e->shift, -0.73, 0.005);
   EXPECT_GT(e->correlation, 0.95);

@@ -96,9 +96,9 @@ TEST(SensorKinematics, AgreesWithThe3DViewsBodyPoses) {
   // Sideframe 0 is its +y side, the "left" (+x_T) side here.
   const Parameters p = thesisParameterSet().values;
   const SensorLayout g{0.254, 2 * p.half_sideframe_separation};
-  for (const TruckDisplacement& t : {TruckDisplacement{1e-6, 0, 0}, TruckDisplacement{0, 2e-6, 0},
-                                     TruckDisplacement{0, 0, -3e-6},
-                                     TruckDisplacement{1e-6, -2e-6, 3e-6}}) {
+  for (const TruckDisplacement& t :
+       {TruckDisplacement{1e-6, 0, 0}, TruckDisplacement{0, 2e-6, 0},
+        TruckDisplacement{0, 0, -3e-6}, TruckDisplacement{1e-6, -2e-6, 3e-6}}) {
     State q = State::Zero();
     q[kX] = t.x;
     q[kYaw] = t.yaw;
@@ -145,8 +145,9 @@ TEST(ImportProfile, BadProfilesSayWhatIsWrong) {
             "p.json: sensors.lateral_front: gain: must not be 0");
   EXPECT_EQ(profileError(edit("\"sign\": 1.0", "\"sign\": 2")),
             "p.json: sensors.lateral_front: sign: must be 1 or -1");
-  EXPECT_EQ(profileError(edit("\"lateral_sensor_spacing\": 10.0", "\"lateral_sensor_spacing\": -1")),
-            "p.json: lateral_sensor_spacing: must be > 0");
+  EXPECT_EQ(
+      profileError(edit("\"lateral_sensor_spacing\": 10.0", "\"lateral_sensor_spacing\": -1")),
+      "p.json: lateral_sensor_spacing: must be > 0");
   EXPECT_EQ(profileError(edit("\"length_unit\": \"in\"", "\"length_unit\": \"yd\"")),
             "p.json: length_unit: unknown length unit 'yd' (known: m, mm, cm, ft, in)");
   EXPECT_EQ(profileError(edit("\"unit\": \"s\"", "\"unit\": \"s\", \"sample_rate_hz\": 100")),
@@ -202,7 +203,8 @@ TEST(RawRecording, ColumnsByPositionAndCaseInsensitiveNames) {
   EXPECT_DOUBLE_EQ(a->channel(Channel::X)[1], 1e-3);
   EXPECT_DOUBLE_EQ(a->channel(Channel::Yaw)[1], 2e-3 / 0.254);
   ImportProfile p = syntheticRigProfile(thesisParameterSet().values);
-  std::istringstream in("TIME_S,LAT_FRONT_V,Lat_Rear_V,long_left_v,long_right_v\n0,5,4.87,5.12,4.95\n");
+  std::istringstream in(
+      "TIME_S,LAT_FRONT_V,Lat_Rear_V,long_left_v,long_right_v\n0,5,4.87,5.12,4.95\n");
   const auto b = readRawRecording(in, "raw.csv", p, {});
   ASSERT_TRUE(b);  // readings at the offsets: the centred truck
   EXPECT_NEAR(b->channel(Channel::X)[0], 0, 1e-15);
@@ -223,9 +225,9 @@ TEST(RawRecording, ProfileAndFileThatDoNotMatch) {
             "columns");
   EXPECT_EQ(rawError("0 1 2 3 4\n0 1 2 3 4\n", indexProfile()),
             "raw.csv:2: column 1: time 0 repeats the previous row's time: time must increase");
-  EXPECT_EQ(rawError("time_s;lat_front_V;lat_rear_V;long_left_V;long_right_V\n0;5;4.87;5.12;4.95\n",
-                     p),
-            "");  // auto-detected semicolons with the names matched exactly
+  EXPECT_EQ(
+      rawError("time_s;lat_front_V;lat_rear_V;long_left_V;long_right_V\n0;5;4.87;5.12;4.95\n", p),
+      "");  // auto-detected semicolons with the names matched exactly
 }
 
 TEST(RawRecording, SyntheticRecordingFitsToTheModelsHuntingMode) {

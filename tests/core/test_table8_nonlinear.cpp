@@ -125,7 +125,8 @@ TEST(Table8Nonlinear, FrequencyRisesAtTheOnsetOfFlangeContact) {
   const HuntingRun& last = h.runs.back();
   ASSERT_EQ(last.cls, HuntingClass::FlangeContactHunting);
   const ModalAnalysis m = analyseModes(p, last.speed);
-  EXPECT_GT(last.frequency, 1.05 * m.modes[static_cast<std::size_t>(m.hunting_mode)].natural_frequency);
+  EXPECT_GT(last.frequency,
+            1.05 * m.modes[static_cast<std::size_t>(m.hunting_mode)].natural_frequency);
 }
 
 TEST(Table8Nonlinear, StoppingAtTheHuntingSpeedFindsTheSameSpeeds) {

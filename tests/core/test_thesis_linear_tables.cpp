@@ -34,15 +34,17 @@ TEST_P(Table6, HuntingModeMatchesLinmod) {
       << h.natural_frequency << " rad/s";
 }
 
-INSTANTIATE_TEST_SUITE_P(AllRows, Table6, ::testing::ValuesIn(thesis::table6Linmod().begin(),
-                                                             thesis::table6Linmod().end()));
+INSTANTIATE_TEST_SUITE_P(AllRows, Table6,
+                         ::testing::ValuesIn(thesis::table6Linmod().begin(),
+                                             thesis::table6Linmod().end()));
 
 class Table8Linmod : public ::testing::TestWithParam<thesis::HuntingRow> {};
 
 TEST_P(Table8Linmod, CriticalSpeedWithinOneFootPerSecond) {
   const auto row = GetParam();
-  const CriticalSpeed c = linearCriticalSpeed(setup(row.yaw_stiffness_lbft, row.warp_stiffness_lbft),
-                                              1.0 * kMetresPerFoot, 100.0 * kMetresPerFoot);
+  const CriticalSpeed c =
+      linearCriticalSpeed(setup(row.yaw_stiffness_lbft, row.warp_stiffness_lbft),
+                          1.0 * kMetresPerFoot, 100.0 * kMetresPerFoot);
   ASSERT_TRUE(c.speed.has_value());
   EXPECT_NEAR(*c.speed / kMetresPerFoot, row.linmod_ft_s, 1.0);
 }

@@ -37,9 +37,9 @@ TEST(Presets, SevenStiffnessSetupsOfTables4And8) {
   for (const auto& info : presets()) {
     auto set = findPreset(info.name);
     ASSERT_TRUE(set.has_value()) << info.name;
-    EXPECT_NEAR(fromSi(set->values.yaw_stiffness, Dimension::RotationalStiffness,
-                       UnitSystem::Imperial),
-                info.yaw_stiffness_lbft, 1e-9);
+    EXPECT_NEAR(
+        fromSi(set->values.yaw_stiffness, Dimension::RotationalStiffness, UnitSystem::Imperial),
+        info.yaw_stiffness_lbft, 1e-9);
     if (info.name != kDefaultPreset) ++setups;
   }
   EXPECT_EQ(setups, 7);
@@ -48,13 +48,32 @@ TEST(Presets, SevenStiffnessSetupsOfTables4And8) {
 }
 
 TEST(Parameters, EveryKeyIsInTheTableOnce) {
-  const char* keys[] = {"half_gauge", "half_sideframe_separation", "half_wheelbase",
-                        "wheel_radius", "roller_radius", "rail_crown_radius", "conicity",
-                        "load_per_wheel", "wheelset_mass", "bolster_mass", "sideframe_mass",
-                        "restraining_bar_mass", "wheelset_yaw_inertia", "sideframe_yaw_inertia",
-                        "bolster_yaw_inertia", "warp_stiffness", "yaw_stiffness", "warp_damping",
-                        "yaw_damping", "f11", "f12", "f22", "f33", "creep_factor",
-                        "friction_coefficient", "bearing_breakaway_moment",
+  const char* keys[] = {"half_gauge",
+                        "half_sideframe_separation",
+                        "half_wheelbase",
+                        "wheel_radius",
+                        "roller_radius",
+                        "rail_crown_radius",
+                        "conicity",
+                        "load_per_wheel",
+                        "wheelset_mass",
+                        "bolster_mass",
+                        "sideframe_mass",
+                        "restraining_bar_mass",
+                        "wheelset_yaw_inertia",
+                        "sideframe_yaw_inertia",
+                        "bolster_yaw_inertia",
+                        "warp_stiffness",
+                        "yaw_stiffness",
+                        "warp_damping",
+                        "yaw_damping",
+                        "f11",
+                        "f12",
+                        "f22",
+                        "f33",
+                        "creep_factor",
+                        "friction_coefficient",
+                        "bearing_breakaway_moment",
                         "bearing_stiffness_factor"};
   for (const char* k : keys) EXPECT_NE(findParameter(k), nullptr) << k;
   for (std::size_t i = 0; i < parameterTable().size(); ++i)
@@ -84,18 +103,14 @@ TEST_P(RejectsImpossibleValues, NamesKeyAndReason) {
 
 INSTANTIATE_TEST_SUITE_P(
     Catalogue, RejectsImpossibleValues,
-    ::testing::Values(BadValue{"wheelset_mass", -1.0, "positive"},
-                      BadValue{"bolster_mass", 0.0, "positive"},
-                      BadValue{"wheelset_yaw_inertia", 0.0, "positive"},
-                      BadValue{"wheel_radius", 0.0, "positive"},
-                      BadValue{"creep_factor", 0.0, "(0, 1.5]"},
-                      BadValue{"creep_factor", 1.51, "(0, 1.5]"},
-                      BadValue{"friction_coefficient", 1.2, "(0, 1]"},
-                      BadValue{"yaw_stiffness", -5.0, "negative"},
-                      BadValue{"poisson_ratio", 0.5, "[0, 0.5)"},
-                      BadValue{"f11", std::numeric_limits<double>::quiet_NaN(), "finite"},
-                      BadValue{"load_per_wheel", std::numeric_limits<double>::infinity(),
-                               "finite"}));
+    ::testing::Values(
+        BadValue{"wheelset_mass", -1.0, "positive"}, BadValue{"bolster_mass", 0.0, "positive"},
+        BadValue{"wheelset_yaw_inertia", 0.0, "positive"},
+        BadValue{"wheel_radius", 0.0, "positive"}, BadValue{"creep_factor", 0.0, "(0, 1.5]"},
+        BadValue{"creep_factor", 1.51, "(0, 1.5]"}, BadValue{"friction_coefficient", 1.2, "(0, 1]"},
+        BadValue{"yaw_stiffness", -5.0, "negative"}, BadValue{"poisson_ratio", 0.5, "[0, 0.5)"},
+        BadValue{"f11", std::numeric_limits<double>::quiet_NaN(), "finite"},
+        BadValue{"load_per_wheel", std::numeric_limits<double>::infinity(), "finite"}));
 
 TEST(Parameters, BoundaryValuesAreAccepted) {
   Parameters p = thesisParameterSet().values;
@@ -121,7 +136,8 @@ TEST(Parameters, AssignmentConvertsUnitsAndRejectsBadInput) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("no_such_key=1").find("unknown parameter key 'no_such_key'"), std::string::npos);
+  EXPECT_NE(message("no_such_key=1").find("unknown parameter key 'no_such_key'"),
+            std::string::npos);
   EXPECT_NE(message("conicity=abc").find("'abc' is not a number"), std::string::npos);
   EXPECT_NE(message("conicity=0.05x").find("not a number"), std::string::npos);
   EXPECT_NE(message("wheelset_mass=-2").find("wheelset_mass"), std::string::npos);

@@ -4,21 +4,21 @@
 
 #include <QColor>
 #include <QDir>
+#include <QFileInfo>
 #include <QImage>
 #include <QRect>
 #include <QSignalSpy>
-#include <QFileInfo>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <memory>
 
-#include "shell/main_window.hpp"
 #include "model/run_request.hpp"
 #include "model/run_store.hpp"
 #include "rrw/presets.hpp"
 #include "rrw/state.hpp"
 #include "rrw/units.hpp"
+#include "shell/main_window.hpp"
 
 namespace rrw::test {
 

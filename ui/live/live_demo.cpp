@@ -33,7 +33,8 @@ LiveDemo::LiveDemo(LiveRigPanel& panel) : QObject(&panel), panel_(panel) {
     return [settle](LiveDemo& d, const LiveStatus& s) { d.kickOnce(s, settle); };
   };
   steps_.push_back({tr("The roller rig"), {kThesisTruck, 20 * ft, true, true}, kickOnceAfter(2)});
-  steps_.push_back({tr("Find the hunting speed"), {kThesisTruck, kSearchFrom, true, true},
+  steps_.push_back({tr("Find the hunting speed"),
+                    {kThesisTruck, kSearchFrom, true, true},
                     [](LiveDemo& d, const LiveStatus& s) {
                       if (d.found_ || d.reachedAt_ < 0) return;
                       if (!d.kicked_) {
@@ -59,12 +60,14 @@ LiveDemo::LiveDemo(LiveRigPanel& panel) : QObject(&panel), panel_(panel) {
                       d.kicked_ = false;
                     }});
   steps_.push_back({tr("Stable past the hunting speed \u2014 until kicked"),
-                    {kThesisTruck, 40 * ft, true, true}, kickOnceAfter(5)});
-  steps_.push_back({tr("Warp stiffness: three warp bars"), {kThreeBars, 37 * ft, true, true},
-                    kickOnceAfter(1)});
-  steps_.push_back({tr("Warp stiffness: one warp bar"), {kOneBar, 37 * ft, false, true},
-                    kickOnceAfter(1)});
-  steps_.push_back({tr("Compare with the rig (Table 4)"), {kThesisTruck, 20 * ft, true, false}, {}});
+                    {kThesisTruck, 40 * ft, true, true},
+                    kickOnceAfter(5)});
+  steps_.push_back(
+      {tr("Warp stiffness: three warp bars"), {kThreeBars, 37 * ft, true, true}, kickOnceAfter(1)});
+  steps_.push_back(
+      {tr("Warp stiffness: one warp bar"), {kOneBar, 37 * ft, false, true}, kickOnceAfter(1)});
+  steps_.push_back(
+      {tr("Compare with the rig (Table 4)"), {kThesisTruck, 20 * ft, true, false}, {}});
   connect(&panel_, &LiveRigPanel::statusUpdated, this, &LiveDemo::onStatus);
   // The linear critical speeds of Table 4's setups, for the last step's table.
   for (const auto& row : thesis::table8Hunting()) {
@@ -96,12 +99,13 @@ QString LiveDemo::text(int step) const {
                 "<b>stable</b>.</p>")
           .arg(v(20 * ft), panel_.smallLengthString(3e-3));
     case 1: {
-      QString t = tr("<p>The thesis found the hunting speed by raising the speed slowly and "
-                     "nudging the truck (4.3). The demo does the same: from %1 up in steps of "
-                     "%2, it centres the truck and pushes it at each speed.</p>"
-                     "<p>First the swaying no longer dies out (<b>small-amplitude hunting</b>, "
-                     "orange); then the wheels hit their <b>flanges</b> (red, the dashed lines).</p>")
-                      .arg(v(kSearchFrom), v(kSearchStep));
+      QString t =
+          tr("<p>The thesis found the hunting speed by raising the speed slowly and "
+             "nudging the truck (4.3). The demo does the same: from %1 up in steps of "
+             "%2, it centres the truck and pushes it at each speed.</p>"
+             "<p>First the swaying no longer dies out (<b>small-amplitude hunting</b>, "
+             "orange); then the wheels hit their <b>flanges</b> (red, the dashed lines).</p>")
+              .arg(v(kSearchFrom), v(kSearchStep));
       if (found_)
         t += tr("<p><b>Flange contact at %1: the hunting speed of this truck in the model.</b> "
                 "The rig measured 36 ft/s (Table 4).</p>")
@@ -122,10 +126,11 @@ QString LiveDemo::text(int step) const {
                 "critical speed of this setup is shown top right.</p>")
           .arg(v(37 * ft));
     case 4:
-      return tr("<p>Two bars unbolted while it runs: one warp bar (K<sub>w</sub> = 227.6). Same "
-                "speed, same push: now the truck <b>hunts into flange contact</b>. A softer warp "
-                "suspension lowers the hunting speed &mdash; the thesis's Table 4: 33 ft/s with "
-                "one bar, 41 ft/s with three.</p>");
+      return tr(
+          "<p>Two bars unbolted while it runs: one warp bar (K<sub>w</sub> = 227.6). Same "
+          "speed, same push: now the truck <b>hunts into flange contact</b>. A softer warp "
+          "suspension lowers the hunting speed &mdash; the thesis's Table 4: 33 ft/s with "
+          "one bar, 41 ft/s with three.</p>");
     case 5: return comparisonTable();
     default: return {};
   }
@@ -137,9 +142,10 @@ QString LiveDemo::comparisonTable() const {
   for (std::size_t i = 0; i < table.size(); ++i) {
     const auto& r = table[i];
     const bool thesisTruck = r.yaw_stiffness_lbft == 350.0 && r.warp_stiffness_lbft == 455.2;
-    rows += QStringLiteral("<tr><td nowrap>%1/%2</td><td align=center><b>%3</b></td>"
-                           "<td align=center>%4</td><td align=center>%5</td>"
-                           "<td align=center>%6</td></tr>")
+    rows += QStringLiteral(
+                "<tr><td nowrap>%1/%2</td><td align=center><b>%3</b></td>"
+                "<td align=center>%4</td><td align=center>%5</td>"
+                "<td align=center>%6</td></tr>")
                 .arg(r.yaw_stiffness_lbft)
                 .arg(r.warp_stiffness_lbft)
                 .arg(r.experiment_ft_s)

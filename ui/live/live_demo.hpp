@@ -68,9 +68,9 @@ class LiveDemo : public QObject {
   LiveRigPanel& panel_;
   std::vector<Step> steps_;
   int step_ = -1;
-  double reachedAt_ = -1;   // simulated time when the speed target was reached
+  double reachedAt_ = -1;  // simulated time when the speed target was reached
   bool kicked_ = false;
-  double nextKickAt_ = 0;   // step 2's schedule
+  double nextKickAt_ = 0;  // step 2's schedule
   std::optional<double> found_;
   std::uint64_t entrySeq_ = 0;  // the step's last intent: its ticks wait until it is applied
   std::vector<std::optional<double>> critical_;  // linear critical speed per Table 4 row, m/s

@@ -25,10 +25,10 @@ namespace rrw::ui {
 namespace {
 
 constexpr double kInch = 0.0254;
-constexpr int kStatusPoints = 26;   // the status read from the back of a lecture hall
+constexpr int kStatusPoints = 26;  // the status read from the back of a lecture hall
 constexpr int kSpeedPoints = 40;
 constexpr int kControlPoints = 14;
-constexpr int kDrainMs = 33;        // coalesced redraws: at most ~30 per second
+constexpr int kDrainMs = 33;  // coalesced redraws: at most ~30 per second
 
 QFont sized(QFont f, int points, bool bold = false) {
   f.setPointSize(points);
@@ -151,7 +151,8 @@ void LiveRigPanel::build() {
   auto* setupLayout = new QVBoxLayout(setupBox);
   setupCombo_ = new QComboBox;
   for (const PresetInfo& p : presets())
-    setupCombo_->addItem(presetLabel(p), QString::fromUtf8(p.name.data(), static_cast<int>(p.name.size())));
+    setupCombo_->addItem(presetLabel(p),
+                         QString::fromUtf8(p.name.data(), static_cast<int>(p.name.size())));
   setupCombo_->setToolTip(tr("K\u03b8, Kw in lbf ft/rad (thesis Tables 4 and 8)"));
   connect(setupCombo_, &QComboBox::activated, this,
           [this](int i) { setSetup(setupCombo_->itemData(i).toString()); });
@@ -168,7 +169,8 @@ void LiveRigPanel::build() {
   auto updateKickUnits = [this] {
     const bool imp = options_.units == UnitSystem::Imperial;
     const bool disp = kickKindCombo_->currentIndex() == 0;
-    kickSizeBox_->setSuffix(disp ? (imp ? tr(" in") : tr(" mm")) : (imp ? tr(" in/s") : tr(" mm/s")));
+    kickSizeBox_->setSuffix(disp ? (imp ? tr(" in") : tr(" mm"))
+                                 : (imp ? tr(" in/s") : tr(" mm/s")));
     kickSizeBox_->setRange(0.0, disp ? (imp ? 0.2 : 5.0) : (imp ? 10.0 : 250.0));
     kickSizeBox_->setSingleStep(disp ? (imp ? 0.01 : 0.25) : (imp ? 0.5 : 10.0));
   };
@@ -194,7 +196,8 @@ void LiveRigPanel::build() {
   auto* paceBox = new QGroupBox(tr("Slow motion"));
   auto* paceLayout = new QVBoxLayout(paceBox);
   slowMotionCombo_ = new QComboBox;
-  for (double f : {1.0, 0.5, 0.25, 0.1, 0.05}) slowMotionCombo_->addItem(QStringLiteral("%1\u00d7").arg(f), f);
+  for (double f : {1.0, 0.5, 0.25, 0.1, 0.05})
+    slowMotionCombo_->addItem(QStringLiteral("%1\u00d7").arg(f), f);
   connect(slowMotionCombo_, &QComboBox::activated, this,
           [this](int i) { worker_->setSlowMotion(slowMotionCombo_->itemData(i).toDouble()); });
   paceLayout->addWidget(slowMotionCombo_);
@@ -315,7 +318,8 @@ void LiveRigPanel::setKick(KickKind kind, double size_si) {
 void LiveRigPanel::kick() {
   const bool imp = options_.units == UnitSystem::Imperial;
   const double size = kickSizeBox_->value() * (imp ? kInch : 1e-3);
-  post(Kick{kickKindCombo_->currentIndex() == 0 ? KickKind::Displacement : KickKind::Velocity, size});
+  post(Kick{kickKindCombo_->currentIndex() == 0 ? KickKind::Displacement : KickKind::Velocity,
+            size});
 }
 
 void LiveRigPanel::recentre() { post(Recentre{}); }
@@ -396,15 +400,14 @@ void LiveRigPanel::refreshStatus() {
   criticalLabel_->setText(s.linear_critical_speed ? speedString(*s.linear_critical_speed)
                                                   : tr("none below 100 ft/s"));
   const auto preset = findPreset(s.setup.empty() ? std::string(kDefaultPreset) : s.setup);
-  setupLabel_->setText(
-      tr("setup: %1   \u00b7   t = %2 s   \u00b7   %3\u00d7")
-          .arg(preset ? QString::fromStdString(s.setup) : tr("(custom)"))
-          .arg(s.t, 0, 'f', 1)
-          .arg(worker_->slowMotion()));
+  setupLabel_->setText(tr("setup: %1   \u00b7   t = %2 s   \u00b7   %3\u00d7")
+                           .arg(preset ? QString::fromStdString(s.setup) : tr("(custom)"))
+                           .arg(s.t, 0, 'f', 1)
+                           .arg(worker_->slowMotion()));
   messageLabel_->setVisible(!s.message.empty());
-  messageLabel_->setText(QString::fromStdString(s.message) +
-                         (m.cls == LiveClass::Derailed ? tr("  Press Re-centre to put it back.")
-                                                       : QString()));
+  messageLabel_->setText(
+      QString::fromStdString(s.message) +
+      (m.cls == LiveClass::Derailed ? tr("  Press Re-centre to put it back.") : QString()));
 }
 
 void LiveRigPanel::refreshPlots() {
@@ -419,10 +422,10 @@ void LiveRigPanel::refreshPlots() {
     x.push_back(s.q[kX] * lengthScale);
     v.push_back(fromSi(s.speed, Dimension::Speed, options_.units));
   }
-  plot_->setReferences(clearance_ * lengthScale,
-                       status_.linear_critical_speed
-                           ? fromSi(*status_.linear_critical_speed, Dimension::Speed, options_.units)
-                           : std::numeric_limits<double>::quiet_NaN());
+  plot_->setReferences(clearance_ * lengthScale, status_.linear_critical_speed
+                                                     ? fromSi(*status_.linear_critical_speed,
+                                                              Dimension::Speed, options_.units)
+                                                     : std::numeric_limits<double>::quiet_NaN());
   plot_->setData(t, x, v, options_.plotWindow);
   if (view3d_ && !history_.empty()) {
     // A bounded rolling snapshot (the last 2 s) shown at its newest sample.

@@ -49,7 +49,7 @@ class LiveRigPanel : public QWidget {
   void stop();
   bool isRunning() const;
   void setSpeedTarget(double speed_si);  // moves the slider too
-  double speedTarget() const;            // m/s, as the slider shows it
+  double speedTarget() const;  // m/s, as the slider shows it
   bool setSetup(const QString& presetName);  // false for an unknown preset
   QString setupName() const;
   void kick();  // with the panel's kick size and kind

@@ -64,7 +64,8 @@ void AutosaveStore::writeInBackground(const ParameterSet& set, const QString& or
     } catch (const InputError& e) {
       const QString message = QString::fromUtf8(e.what());
       if (ctx && onError)
-        QMetaObject::invokeMethod(ctx, [onError, message] { onError(message); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            ctx, [onError, message] { onError(message); }, Qt::QueuedConnection);
     }
   });
 }
@@ -93,10 +94,10 @@ std::vector<RecoverableSession> AutosaveStore::orphans() const {
       continue;
     try {
       const std::string params = o.value(QStringLiteral("parameters")).toString().toStdString();
-      out.push_back({file, o.value(QStringLiteral("origin")).toString(),
-                     QDateTime::fromString(o.value(QStringLiteral("saved_at")).toString(),
-                                           Qt::ISODate),
-                     parseParameterJson(params, file.toStdString())});
+      out.push_back(
+          {file, o.value(QStringLiteral("origin")).toString(),
+           QDateTime::fromString(o.value(QStringLiteral("saved_at")).toString(), Qt::ISODate),
+           parseParameterJson(params, file.toStdString())});
     } catch (const InputError&) {
       continue;
     }

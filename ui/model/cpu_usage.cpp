@@ -22,7 +22,8 @@ QByteArray readAll(const QString& path) {
 
 std::optional<double> statMs(const QString& path) {
   const QByteArray text = readAll(path);
-  const auto ticks = statTicks(std::string_view(text.constData(), static_cast<std::size_t>(text.size())));
+  const auto ticks =
+      statTicks(std::string_view(text.constData(), static_cast<std::size_t>(text.size())));
   return ticks ? std::optional<double>(ticksToMs(*ticks)) : std::nullopt;
 }
 
@@ -37,7 +38,8 @@ std::optional<QString> xServerStat() {
     if (!pid.front().isDigit()) continue;
     const QByteArray comm = readAll(proc.filePath(pid + QStringLiteral("/comm"))).trimmed();
     if (comm != "Xvfb" && comm != "Xorg") continue;
-    const QList<QByteArray> args = readAll(proc.filePath(pid + QStringLiteral("/cmdline"))).split('\0');
+    const QList<QByteArray> args =
+        readAll(proc.filePath(pid + QStringLiteral("/cmdline"))).split('\0');
     if (args.contains(number)) return proc.filePath(pid + QStringLiteral("/stat"));
   }
   return std::nullopt;

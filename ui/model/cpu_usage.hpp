@@ -9,10 +9,10 @@
 namespace rrw::ui {
 
 struct CpuTimes {
-  double mainMs = 0;      // the GUI thread (this process's first thread)
-  double renderMs = 0;    // the 3D view's render thread (named rrw-render; osg_render_thread)
+  double mainMs = 0;  // the GUI thread (this process's first thread)
+  double renderMs = 0;  // the 3D view's render thread (named rrw-render; osg_render_thread)
   double llvmpipeMs = 0;  // Mesa's rasteriser threads (named llvmpipe-N)
-  double otherMs = 0;     // every other thread of this process (workers, Qt's event reader)
+  double otherMs = 0;  // every other thread of this process (workers, Qt's event reader)
   std::optional<double> xServerMs;  // the X server of $DISPLAY, when it can be found
   double processMs() const { return mainMs + renderMs + llvmpipeMs + otherMs; }
 };

@@ -75,8 +75,8 @@ void LiveRigWorker::publish(const LiveSimulation& sim, double dropped) {
     if (!fresh.empty()) published_to_ = fresh.back().t;
     staged_.insert(staged_.end(), fresh.begin(), fresh.end());
     // A UI that stops draining gets the latest history, not an ever-growing list.
-    const std::size_t cap = static_cast<std::size_t>(sim.settings().history /
-                                                     sim.settings().sample_interval);
+    const std::size_t cap =
+        static_cast<std::size_t>(sim.settings().history / sim.settings().sample_interval);
     if (staged_.size() > cap)
       staged_.erase(staged_.begin(), staged_.end() - static_cast<std::ptrdiff_t>(cap));
     staged_status_ = std::move(status);

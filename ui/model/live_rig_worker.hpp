@@ -20,7 +20,7 @@ namespace rrw::ui {
 
 struct LiveUpdate {
   std::vector<LiveSample> samples;  // new since the last take, in time order
-  LiveStatus status;                // as of the last sample
+  LiveStatus status;  // as of the last sample
   bool running = false;
   double dropped_time = 0;  // simulated s given up because the thread fell behind
 };
@@ -35,7 +35,7 @@ class LiveRigWorker : public QObject {
   ~LiveRigWorker() override;
 
   void start();  // no-op when running; continues from where the rig stopped
-  void stop();   // joins the thread; the state is kept
+  void stop();  // joins the thread; the state is kept
   bool isRunning() const { return running_; }
 
   // Thread-safe. Returns the intent's sequence number.

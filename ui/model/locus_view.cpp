@@ -13,7 +13,8 @@ bool sameSetup(const thesis::DampingRow& row, double yaw_lbft, double warp_lbft)
          std::abs(row.warp_stiffness_lbft - warp_lbft) < 0.05;
 }
 
-std::vector<ThesisPoint> rowsFor(std::span<const thesis::DampingRow> rows, double yaw, double warp) {
+std::vector<ThesisPoint> rowsFor(std::span<const thesis::DampingRow> rows, double yaw,
+                                 double warp) {
   std::vector<ThesisPoint> out;
   for (const auto& row : rows)
     if (sameSetup(row, yaw, warp))

@@ -21,11 +21,8 @@ QColor table6Colour() { return QColor(0x2c, 0xa0, 0x2c); }
 
 QColor speedColour(double fraction) {
   // Viridis at five stops, linearly interpolated: perceptually ordered and colour-blind safe.
-  static constexpr std::array<std::array<double, 3>, 5> kStops{{{68, 1, 84},
-                                                                {59, 82, 139},
-                                                                {33, 145, 140},
-                                                                {94, 201, 98},
-                                                                {253, 231, 37}}};
+  static constexpr std::array<std::array<double, 3>, 5> kStops{
+      {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}};
   const double f = std::clamp(fraction, 0.0, 1.0) * 4.0;
   const auto i = std::min<std::size_t>(static_cast<std::size_t>(f), 3);
   const double w = f - static_cast<double>(i);

@@ -9,7 +9,7 @@ namespace rrw::ui {
 
 struct ParameterDifference {
   const ParameterInfo* info;
-  double ours;    // SI
+  double ours;  // SI
   double theirs;  // SI
 };
 

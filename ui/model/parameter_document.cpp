@@ -3,8 +3,8 @@
 #include <QFileInfo>
 #include <QUndoCommand>
 
-#include "rrw/parameter_file.hpp"
 #include "model/unit_text.hpp"
+#include "rrw/parameter_file.hpp"
 
 namespace rrw::ui {
 

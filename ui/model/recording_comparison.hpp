@@ -9,8 +9,8 @@
 namespace rrw::ui {
 
 struct ComparisonChoice {
-  std::function<int()> recording;    // the selected recording's RecordingStore id, 0 for none
-  std::function<int()> run;          // the compared run's RunStore id, 0 for none
+  std::function<int()> recording;  // the selected recording's RecordingStore id, 0 for none
+  std::function<int()> run;  // the compared run's RunStore id, 0 for none
   std::function<Channel()> channel;  // the channel chosen beside the run
 };
 

@@ -30,8 +30,8 @@ struct RecordingImportRequest {
   HeaderMode header = HeaderMode::Auto;
   QString lengthUnit = QStringLiteral("ft");  // of unit-less x columns
   QString angleUnit = QStringLiteral("rad");  // of unit-less yaw/warp columns
-  QString timeUnit = QStringLiteral("s");     // of a unit-less time column
-  double sampleRate = 0;                      // Hz, a processed file without a time column
+  QString timeUnit = QStringLiteral("s");  // of a unit-less time column
+  double sampleRate = 0;  // Hz, a processed file without a time column
   // Processed files: t, x, yaw, warp chosen by hand (none set: by header names).
   std::array<ColumnRef, 4> processedColumns{};
 };
@@ -54,7 +54,7 @@ struct LoadProgress {
 
 struct LoadOutcome {
   std::shared_ptr<const Recording> recording;  // set on success
-  QString error;                               // core's message (file:line: column ...)
+  QString error;  // core's message (file:line: column ...)
   bool cancelled = false;
 };
 

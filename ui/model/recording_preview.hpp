@@ -23,20 +23,20 @@ struct PreviewSource {
   QString path;
   std::string text;  // the first lines, cut at a line end
   std::uint64_t fileBytes = 0;
-  int lines = 0;           // lines in `text`
+  int lines = 0;  // lines in `text`
   bool truncated = false;  // the file goes on past `text`
-  QString error;           // the file cannot be opened
+  QString error;  // the file cannot be opened
 };
 // Reads at most `maxBytes` and `maxLines` lines from the start of `path`.
 PreviewSource readPreviewSource(const QString& path, std::size_t maxBytes = kPreviewBytes,
                                 int maxLines = kPreviewLines);
 
 struct PreviewTable {
-  TextLayout layout;                      // delimiter, header, column names, comments
+  TextLayout layout;  // delimiter, header, column names, comments
   std::vector<std::vector<double>> rows;  // the first rows' cells
-  std::vector<std::uint64_t> lines;       // their line numbers in the file
-  std::uint64_t skipped = 0;              // bad lines among them (left out)
-  QString error;                          // core's message when the text cannot be split
+  std::vector<std::uint64_t> lines;  // their line numbers in the file
+  std::uint64_t skipped = 0;  // bad lines among them (left out)
+  QString error;  // core's message when the text cannot be split
   // The column's name: the header's, else "column N" (1-based).
   QString columnName(int index) const;
 };
@@ -46,7 +46,7 @@ PreviewTable previewTable(const PreviewSource& source, TextReadOptions options,
 
 struct PreviewRecording {
   std::optional<Recording> recording;  // x, yaw, warp of the first lines
-  QString error;                       // core's message (file:line: column ...)
+  QString error;  // core's message (file:line: column ...)
 };
 // Runs the reader `request` resolves to on the source's lines.
 PreviewRecording previewRecording(const PreviewSource& source,

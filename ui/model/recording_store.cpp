@@ -21,7 +21,8 @@ int RecordingStore::add(RecordingEntry entry) {
 }
 
 const RecordingEntry* RecordingStore::find(int id) const {
-  auto it = std::find_if(entries_.begin(), entries_.end(), [id](const auto& e) { return e.id == id; });
+  auto it =
+      std::find_if(entries_.begin(), entries_.end(), [id](const auto& e) { return e.id == id; });
   return it == entries_.end() ? nullptr : &*it;
 }
 

@@ -23,9 +23,9 @@ struct RecordingEntry {
   std::shared_ptr<const Recording> data;
   QColor colour;
   bool visible = true;
-  double shift = 0;               // s: drawn at t + shift on the simulation's clock
+  double shift = 0;  // s: drawn at t + shift on the simulation's clock
   std::optional<double> release;  // s, on the recording's clock, if detected
-  std::optional<double> speed;    // m/s, from the header
+  std::optional<double> speed;  // m/s, from the header
 };
 
 // Recordings get dark, saturated colours that no run (Tableau 10), table point or the

@@ -66,8 +66,8 @@ void RunController::startNext() {
   emit runStarted(current_);
   emit progressChanged(0);
   RunWorker* worker = worker_;
-  QMetaObject::invokeMethod(worker, [worker, next] { worker->execute(next); },
-                            Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      worker, [worker, next] { worker->execute(next); }, Qt::QueuedConnection);
 }
 
 void RunController::drain() {
@@ -86,7 +86,7 @@ void RunController::onFinished(int id, RunOutcome outcome, const QString& messag
   drainTimer_.stop();
   drain();  // everything the worker produced was staged before it said "finished"
   current_ = 0;
-  const RunStatus status = outcome == RunOutcome::Completed ? RunStatus::Completed
+  const RunStatus status = outcome == RunOutcome::Completed   ? RunStatus::Completed
                            : outcome == RunOutcome::Cancelled ? RunStatus::Cancelled
                                                               : RunStatus::Failed;
   store_.setStatus(id, status, message);

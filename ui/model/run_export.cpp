@@ -3,9 +3,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "rrw/time_history_csv.hpp"
-#include "rrw/parameter_file.hpp"
 #include "model/run_store.hpp"
+#include "rrw/parameter_file.hpp"
+#include "rrw/time_history_csv.hpp"
 
 namespace rrw::ui {
 

@@ -3,9 +3,9 @@
 
 #include <QString>
 
+#include "model/wheel_sample.hpp"
 #include "rrw/state.hpp"
 #include "rrw/units.hpp"
-#include "model/wheel_sample.hpp"
 
 namespace rrw::ui {
 

@@ -48,8 +48,7 @@ std::string nonlinearEndNote(const NonlinearRunResult& res) {
     std::snprintf(first, sizeof first, "first flange contact at t = %.3f s (%d onsets)",
                   *res.first_flange_contact, res.flange_contact_onsets);
   switch (res.status) {
-    case rrw::RunStatus::FlangeClimbDerailment:
-      return "flange climb / derailment: " + res.message;
+    case rrw::RunStatus::FlangeClimbDerailment: return "flange climb / derailment: " + res.message;
     case rrw::RunStatus::FlangeContact:
     case rrw::RunStatus::Completed: return first;
     default: return {};
@@ -81,8 +80,9 @@ void validate(const RunRequest& r) {
     case ModelKind::Nonlinear: validateNonlinear(r); break;
   }
   if (r.duration / r.step + 1 > kMaxSamplesPerRun)
-    throw InputError("duration/step gives more than 1e6 samples, the most a run keeps; "
-                     "use a larger step or a shorter duration");
+    throw InputError(
+        "duration/step gives more than 1e6 samples, the most a run keeps; "
+        "use a larger step or a shorter duration");
   if (!std::isfinite(r.pace) || r.pace < 0)
     throw InputError("pace must be 0 (as fast as possible) or a positive speed-up factor");
   if (auto issues = rrw::validate(r.parameters.values); !issues.empty())

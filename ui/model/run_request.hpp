@@ -11,12 +11,12 @@
 #include <string>
 #include <string_view>
 
+#include "model/wheel_sample.hpp"
 #include "rrw/linear_response.hpp"
 #include "rrw/nonlinear_setup.hpp"
 #include "rrw/nonlinear_simulation.hpp"
 #include "rrw/parameters.hpp"
 #include "rrw/state.hpp"
-#include "model/wheel_sample.hpp"
 
 namespace rrw::ui {
 
@@ -31,9 +31,9 @@ struct RunRequest {
   QString name;
   ModelKind model = ModelKind::Linear;
   ParameterSet parameters;
-  double speed = 0;     // m/s
+  double speed = 0;  // m/s
   double duration = 5;  // s
-  double step = 1e-3;   // s, output step (and the fixed step of a fixed-step integrator)
+  double step = 1e-3;  // s, output step (and the fixed step of a fixed-step integrator)
   State initial = thesisInitialState();
   LinearMethod linearMethod = LinearMethod::Exact;
   // Nonlinear model: adaptive Dormand-Prince (output every `step`) or RK4 at `step` (NLINMOD).

@@ -34,7 +34,9 @@ const RunRecord* RunStore::find(int id) const {
   return it == runs_.end() ? nullptr : &*it;
 }
 
-RunRecord* RunStore::findMutable(int id) { return const_cast<RunRecord*>(std::as_const(*this).find(id)); }
+RunRecord* RunStore::findMutable(int id) {
+  return const_cast<RunRecord*>(std::as_const(*this).find(id));
+}
 
 std::shared_ptr<const TimeHistory> RunStore::snapshot(int id) const {
   const RunRecord* r = find(id);

@@ -13,9 +13,9 @@
 #include <memory>
 #include <vector>
 
-#include "rrw/chunked_history.hpp"
 #include "model/run_request.hpp"
 #include "model/staging_buffer.hpp"
+#include "rrw/chunked_history.hpp"
 
 namespace rrw::ui {
 

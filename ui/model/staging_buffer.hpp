@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <mutex>
 
-#include "rrw/state.hpp"
 #include "model/wheel_sample.hpp"
+#include "rrw/state.hpp"
 
 namespace rrw::ui {
 

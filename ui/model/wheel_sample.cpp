@@ -7,8 +7,8 @@ WheelSample wheelSample(const NonlinearSample& s) {
   w.t = s.t;
   for (std::size_t i = 0; i < 4; ++i) {
     const WheelDiagnostics& d = s.diagnostics.wheels[i];
-    w.wheels[i] = {d.forces.lateral,  d.creepage.longitudinal, d.creepage.lateral,
-                   d.creepage.spin,   d.saturation_ratio,      d.contact.contact_angle};
+    w.wheels[i] = {d.forces.lateral, d.creepage.longitudinal, d.creepage.lateral,
+                   d.creepage.spin,  d.saturation_ratio,      d.contact.contact_angle};
   }
   return w;
 }
@@ -23,9 +23,8 @@ void writeWheelCsvValues(std::ostream& out, const WheelSample& w, UnitSystem uni
   const double force = 1.0 / toSiFactor(Dimension::Force, units);
   const double len = 1.0 / toSiFactor(Dimension::Length, units);
   for (const WheelValues& v : w.wheels)
-    out << ',' << v.lateral_force * force << ',' << v.creep_longitudinal << ','
-        << v.creep_lateral << ',' << v.creep_spin / len << ',' << v.saturation_ratio << ','
-        << v.contact_angle;
+    out << ',' << v.lateral_force * force << ',' << v.creep_longitudinal << ',' << v.creep_lateral
+        << ',' << v.creep_spin / len << ',' << v.saturation_ratio << ',' << v.contact_angle;
 }
 
 }  // namespace rrw::ui

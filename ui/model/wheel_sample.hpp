@@ -14,12 +14,12 @@
 namespace rrw::ui {
 
 struct WheelValues {
-  double lateral_force = 0;       // F_la after saturation, N (3.3.19 and the saturation)
+  double lateral_force = 0;  // F_la after saturation, N (3.3.19 and the saturation)
   double creep_longitudinal = 0;  // gamma_lo, - (3.3.1-3.3.4)
-  double creep_lateral = 0;       // gamma_la, - (3.3.5-3.3.6)
-  double creep_spin = 0;          // gamma_sp, 1/m (3.3.7-3.3.10)
-  double saturation_ratio = 0;    // r = |F_linear| / (mu N), -; 0 with saturation off
-  double contact_angle = 0;       // delta_i, rad
+  double creep_lateral = 0;  // gamma_la, - (3.3.5-3.3.6)
+  double creep_spin = 0;  // gamma_sp, 1/m (3.3.7-3.3.10)
+  double saturation_ratio = 0;  // r = |F_linear| / (mu N), -; 0 with saturation off
+  double contact_angle = 0;  // delta_i, rad
 };
 
 struct WheelSample {

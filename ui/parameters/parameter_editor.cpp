@@ -26,7 +26,8 @@ ParameterEditor::ParameterEditor(ParameterDocument& doc, UnitSystem units, QWidg
   rows_.reserve(parameterTable().size());
   for (ParameterGroup group : kGroups) {
     const std::string_view title = groupTitle(group);
-    auto* box = new QGroupBox(QString::fromUtf8(title.data(), static_cast<qsizetype>(title.size())));
+    auto* box =
+        new QGroupBox(QString::fromUtf8(title.data(), static_cast<qsizetype>(title.size())));
     auto* grid = new QGridLayout(box);
     grid->setHorizontalSpacing(6);
     grid->setVerticalSpacing(2);
@@ -108,8 +109,8 @@ bool ParameterEditor::check(Row& row, double& value_si) {
   double shown = 0;
   QString problem;
   if (!parseValue(row.edit->text(), shown)) {
-    problem = tr("%1: '%2' is not a number").arg(QString::fromUtf8(row.info->key.data()),
-                                                 row.edit->text());
+    problem = tr("%1: '%2' is not a number")
+                  .arg(QString::fromUtf8(row.info->key.data()), row.edit->text());
   } else {
     value_si = toSi(shown, row.info->dimension, units_);
     if (auto why = checkValue(*row.info, value_si)) problem = QString::fromStdString(*why);

@@ -58,8 +58,13 @@ WhatIfPanel::WhatIfPanel(ParameterDocument& doc, UnitSystem units, QWidget* pare
 }
 
 void WhatIfPanel::addRow(const ParameterInfo* info, Dimension dim, double loImp, double hiImp) {
-  Row row{info, dim, toSi(loImp, dim, UnitSystem::Imperial), toSi(hiImp, dim, UnitSystem::Imperial),
-          new QSlider(Qt::Horizontal), new QDoubleSpinBox, new QLabel};
+  Row row{info,
+          dim,
+          toSi(loImp, dim, UnitSystem::Imperial),
+          toSi(hiImp, dim, UnitSystem::Imperial),
+          new QSlider(Qt::Horizontal),
+          new QDoubleSpinBox,
+          new QLabel};
   row.slider->setRange(0, kSteps);
   row.slider->setObjectName(QStringLiteral("whatif_") +
                             (info ? QString::fromUtf8(info->key.data()) : QStringLiteral("speed")));

@@ -69,7 +69,8 @@ void FitCurves::set(int source, Channel channel, std::vector<double> t, std::vec
   Curve& c = d_->curves[{source, channel}];
   if (!c.graph) {
     QCPAxisRect* rect = d_->plot.panelRect(panelOf(channel));
-    c.graph = d_->plot.canvas()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    c.graph =
+        d_->plot.canvas()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
     // Dashed over the traces, with gaps as long as the dashes: it must read through a noisy
     // recording, and a run it fits well (its line under the curve) must still show between.
     QPen pen(recordingFitColour(), 1.8);

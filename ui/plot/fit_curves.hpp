@@ -24,9 +24,9 @@ class FitCurves {
   // source's own clock, drawn at t + shift; values SI. Replaces an earlier curve of the pair.
   void set(int source, Channel channel, std::vector<double> t, std::vector<double> value,
            double shift, bool visible);
-  void setShift(int source, double shift);        // every channel of the source
+  void setShift(int source, double shift);  // every channel of the source
   void setVisible(int source, bool visible);
-  void remove(int source);                        // every channel of the source
+  void remove(int source);  // every channel of the source
   void remove(int source, Channel channel);
   void setUnits(UnitSystem units);
   // Points drawn for the pair (0 when none), for tests.

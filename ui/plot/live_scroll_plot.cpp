@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "plot/plot_canvas.hpp"
 #include "model/palette.hpp"
+#include "plot/plot_canvas.hpp"
 
 namespace rrw::ui {
 
@@ -25,7 +25,9 @@ struct LiveScrollPlot::Impl {
   double criticalSpeed = std::numeric_limits<double>::quiet_NaN();
 };
 
-QColor LiveScrollPlot::traceColour(Panel p) { return p == LateralPanel ? runColour(0) : runColour(1); }
+QColor LiveScrollPlot::traceColour(Panel p) {
+  return p == LateralPanel ? runColour(0) : runColour(1);
+}
 QColor LiveScrollPlot::referenceColour() { return criticalColour(); }
 
 LiveScrollPlot::LiveScrollPlot(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
@@ -54,8 +56,8 @@ LiveScrollPlot::LiveScrollPlot(QWidget* parent) : QWidget(parent), d_(std::make_
   auto refLine = [&](QCPAxisRect* rect) {
     auto* line = new QCPItemStraightLine(plot);
     line->setClipAxisRect(rect);
-    for (auto* pos : {line->point1, line->point2}) pos->setAxes(rect->axis(QCPAxis::atBottom),
-                                                                rect->axis(QCPAxis::atLeft));
+    for (auto* pos : {line->point1, line->point2})
+      pos->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
     QPen pen(referenceColour());
     pen.setWidth(2);
     pen.setStyle(Qt::DashLine);

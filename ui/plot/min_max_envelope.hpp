@@ -28,8 +28,14 @@ struct Bucket {
     vMin = vMax = v;
   }
   void add(double t, double v) {
-    if (v < vMin) { vMin = v; tMin = t; }
-    if (v > vMax) { vMax = v; tMax = t; }
+    if (v < vMin) {
+      vMin = v;
+      tMin = t;
+    }
+    if (v > vMax) {
+      vMax = v;
+      tMax = t;
+    }
   }
   void flushTo(QVector<double>& keys, QVector<double>& values) const {
     if (index < 0) return;

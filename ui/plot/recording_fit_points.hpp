@@ -15,10 +15,10 @@ namespace rrw::ui {
 class RootLocusPlot;
 
 struct RecordingFitPoint {
-  double speed = 0;                         // m/s
-  double zeta = 0, zetaHalfWidth = 0;       // the 95% interval is value +- half width
-  double wn = 0, wnHalfWidth = 0;           // rad/s
-  bool simulated = false;                   // a run's fit, not a recording's
+  double speed = 0;  // m/s
+  double zeta = 0, zetaHalfWidth = 0;  // the 95% interval is value +- half width
+  double wn = 0, wnHalfWidth = 0;  // rad/s
+  bool simulated = false;  // a run's fit, not a recording's
 };
 
 // The points' colour (tests look for it): a purple no run, table or speed colour uses.
@@ -33,7 +33,7 @@ class RecordingFitPoints {
 
   // Replaces the points; widens the speed panels' value axes to show them.
   void setPoints(const QList<RecordingFitPoint>& points, UnitSystem units);
-  int pointCount() const;           // recordings' points
+  int pointCount() const;  // recordings' points
   int simulatedPointCount() const;  // runs' points
 
  private:

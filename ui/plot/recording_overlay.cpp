@@ -41,7 +41,9 @@ class ShiftDragFilter : public QObject {
  public:
   ShiftDragFilter(TimeHistoryPlot& plot, std::function<int()> target,
                   std::function<double(int)> shiftOf, std::function<void(int, double)> onShift)
-      : plot_(plot), target_(std::move(target)), shiftOf_(std::move(shiftOf)),
+      : plot_(plot),
+        target_(std::move(target)),
+        shiftOf_(std::move(shiftOf)),
         onShift_(std::move(onShift)) {}
 
   bool eventFilter(QObject* watched, QEvent* event) override {
@@ -172,7 +174,8 @@ RecordingOverlay::RecordingOverlay(TimeHistoryPlot& plot, UnitSystem units)
   // Recordings under the runs: the measured trace is noisy and would hide the simulated line.
   QCustomPlot* c = plot.canvas();
   if (!c->layer(QStringLiteral("recordings")))
-    c->addLayer(QStringLiteral("recordings"), c->layer(QStringLiteral("main")), QCustomPlot::limBelow);
+    c->addLayer(QStringLiteral("recordings"), c->layer(QStringLiteral("main")),
+                QCustomPlot::limBelow);
 }
 
 RecordingOverlay::~RecordingOverlay() {
@@ -204,7 +207,8 @@ void RecordingOverlay::set(int id, const QString& label, const QColor& colour,
   for (int p = 0; p < TimeHistoryPlot::PanelCount; ++p) {
     if (!tr.data->has(panelChannel(p))) continue;
     QCPAxisRect* rect = d_->plot.panelRect(p);
-    QCPGraph* g = d_->canvas()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    QCPGraph* g =
+        d_->canvas()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
     g->setName(label);
     g->setLayer(QStringLiteral("recordings"));
     // Thin and solid: a noisy measured trace under the simulated ones' 1.5 px lines.

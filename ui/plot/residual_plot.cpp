@@ -1,7 +1,7 @@
 #include "plot/residual_plot.hpp"
 
-#include "plot/plot_canvas.hpp"
 #include <qcustomplot.h>
+#include "plot/plot_canvas.hpp"
 
 #include <QVBoxLayout>
 #include <algorithm>

@@ -7,8 +7,8 @@
 #include <array>
 #include <cmath>
 
-#include "plot/plot_canvas.hpp"
 #include "model/palette.hpp"
+#include "plot/plot_canvas.hpp"
 
 namespace rrw::ui {
 
@@ -17,9 +17,7 @@ namespace {
 constexpr int kSpeedBins = 24;  // the locus's points are grouped into this many speed colours
 constexpr std::array<double, 4> kZetaLines{0.05, 0.1, 0.2, 0.4};
 
-QString speedUnit(UnitSystem u) {
-  return QString::fromUtf8(unitLabel(Dimension::Speed, u).data());
-}
+QString speedUnit(UnitSystem u) { return QString::fromUtf8(unitLabel(Dimension::Speed, u).data()); }
 
 QCPGraph* scatterGraph(QCustomPlot* plot, QCPAxisRect* rect, QCPScatterStyle::ScatterShape shape,
                        const QColor& pen, const QColor& brush, double size) {
@@ -212,10 +210,11 @@ void RootLocusPlot::Impl::build() {
     model[k]->setName(QObject::tr("linear model"));
     table2[k] = scatterGraph(plot, r, QCPScatterStyle::ssSquare, table2Colour(), table2Colour(), 7);
     table2[k]->setName(QObject::tr("Table 2: rig"));
-    table6[k] = scatterGraph(plot, r, QCPScatterStyle::ssTriangle, table6Colour(), table6Colour(), 8);
+    table6[k] =
+        scatterGraph(plot, r, QCPScatterStyle::ssTriangle, table6Colour(), table6Colour(), 8);
     table6[k]->setName(QObject::tr("Table 6: LINMOD"));
-    current[k] = scatterGraph(plot, r, QCPScatterStyle::ssCircle, QColor(0x20, 0x20, 0x20),
-                              Qt::NoBrush, 9);
+    current[k] =
+        scatterGraph(plot, r, QCPScatterStyle::ssCircle, QColor(0x20, 0x20, 0x20), Qt::NoBrush, 9);
   }
   // The legend gets its own row under the speed panels: they are too small to give up a corner
   // without hiding the thesis's points or the critical-speed line.
@@ -295,9 +294,9 @@ void RootLocusPlot::Impl::fill() {
   }
 
   const bool crit = view.critical.speed.has_value();
-  criticalPoint->setData(crit ? QVector<double>{0.0} : QVector<double>{},
-                         crit ? QVector<double>{view.critical.frequency.value_or(0)}
-                              : QVector<double>{});
+  criticalPoint->setData(
+      crit ? QVector<double>{0.0} : QVector<double>{},
+      crit ? QVector<double>{view.critical.frequency.value_or(0)} : QVector<double>{});
   criticalText->setVisible(crit);
   for (std::size_t k = 0; k < 2; ++k) criticalLine[k]->setVisible(crit);
   if (crit) {
@@ -329,8 +328,14 @@ void RootLocusPlot::Impl::fill() {
     table6[k]->setVisible(view.showTable6 && !view.table6.empty());
   }
   // The legend names only what is drawn.
-  if (table2[0]->visible()) table2[0]->addToLegend(legend); else table2[0]->removeFromLegend(legend);
-  if (table6[0]->visible()) table6[0]->addToLegend(legend); else table6[0]->removeFromLegend(legend);
+  if (table2[0]->visible())
+    table2[0]->addToLegend(legend);
+  else
+    table2[0]->removeFromLegend(legend);
+  if (table6[0]->visible())
+    table6[0]->addToLegend(legend);
+  else
+    table6[0]->removeFromLegend(legend);
 }
 
 void RootLocusPlot::Impl::fitComplexPlane() {
@@ -363,10 +368,9 @@ void RootLocusPlot::Impl::fitComplexPlane() {
     hidden = std::max(hidden, here);
   }
   offscreenNote->setText(
-      hidden == 0 ? QString()
-                  : QObject::tr("%1 modes off to the left\n(Re s to %2)")
-                        .arg(hidden)
-                        .arg(far, 0, 'f', 0));
+      hidden == 0
+          ? QString()
+          : QObject::tr("%1 modes off to the left\n(Re s to %2)").arg(hidden).arg(far, 0, 'f', 0));
   placeZetaLabels();
 
   const double v0 = speedShown(view.from), v1 = speedShown(view.to);
@@ -471,8 +475,8 @@ RootLocusPlot::~RootLocusPlot() = default;
 
 void RootLocusPlot::setView(const LocusView& view) {
   const bool first = d_->view.locus.empty();
-  const bool rangeChanged = view.from != d_->view.from || view.to != d_->view.to ||
-                            view.units != d_->view.units;
+  const bool rangeChanged =
+      view.from != d_->view.from || view.to != d_->view.to || view.units != d_->view.units;
   d_->view = view;
   d_->fill();
   // A what-if drag keeps the frame still so the motion is visible, widening it only when the

@@ -49,7 +49,6 @@ class RootLocusPlot : public QWidget {
   QCPAxisRect* panelRect(int panel) const;
   QCPLegend* legend() const;
 
-
  public:
   // Milliseconds the last redraw took (the responsiveness benchmark's trace names the slow one).
   double lastReplotMs() const;

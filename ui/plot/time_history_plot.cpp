@@ -11,11 +11,11 @@
 #include <optional>
 #include <set>
 
+#include "model/palette.hpp"
 #include "plot/legend_fit.hpp"
 #include "plot/min_max_envelope.hpp"
 #include "plot/panel_rows.hpp"
 #include "plot/plot_canvas.hpp"
-#include "model/palette.hpp"
 #include "plot/shared_time_axis.hpp"
 
 namespace rrw::ui {
@@ -93,8 +93,12 @@ struct TimeHistoryPlot::Impl {
   std::optional<SharedTimeAxis> time;  // the three panels' one time axis, once built
   QPoint pressPos;
 
-  QCPAxis* timeAxis(int panel) const { return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atBottom); }
-  QCPAxis* valueAxis(int panel) const { return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atLeft); }
+  QCPAxis* timeAxis(int panel) const {
+    return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atBottom);
+  }
+  QCPAxis* valueAxis(int panel) const {
+    return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atLeft);
+  }
 
   void build();
   void fit();
@@ -164,8 +168,9 @@ void TimeHistoryPlot::Impl::build() {
   hint->position->setAxisRect(rects[1]);
   hint->position->setCoords(0.5, 0.5);
   // Two lines: it must fit the narrowest central column the window gives the plot.
-  hint->setText(QObject::tr("No runs yet: choose a speed and duration\n"
-                            "in the Run panel and press Run (F5)."));
+  hint->setText(
+      QObject::tr("No runs yet: choose a speed and duration\n"
+                  "in the Run panel and press Run (F5)."));
   hint->setColor(QColor(0x66, 0x66, 0x66));
 
   // Hover crosshair and the time cursor live on the buffered overlay layer, so moving them
@@ -307,13 +312,13 @@ TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
   QCustomPlot* plot = d_->plot;
   connect(plot, &QCustomPlot::mousePress, this,
           [this](QMouseEvent* e) { d_->pressPos = e->pos(); });
-  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->time->setUserView(true); });
+  connect(plot, &QCustomPlot::mouseWheel, this,
+          [this](QWheelEvent*) { d_->time->setUserView(true); });
   connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
     if ((e->buttons() & Qt::LeftButton) && (e->pos() - d_->pressPos).manhattanLength() > 3)
       d_->time->setUserView(true);  // a pan: live data stop refitting the view until Reset
-    const bool inside = std::any_of(d_->rects.begin(), d_->rects.end(), [&](QCPAxisRect* r) {
-      return r->rect().contains(e->pos());
-    });
+    const bool inside = std::any_of(d_->rects.begin(), d_->rects.end(),
+                                    [&](QCPAxisRect* r) { return r->rect().contains(e->pos()); });
     d_->updateHover(d_->timeAxis(0)->pixelToCoord(e->pos().x()), inside);
   });
   connect(plot, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
@@ -335,7 +340,8 @@ void TimeHistoryPlot::addRun(int id, const QString& label, const QColor& colour,
                              double step) {
   RunTraces r;
   r.duration = duration;
-  if (step > 0 && duration / step > kFullResolutionSamples) r.bucketWidth = duration / kEnvelopeBuckets;
+  if (step > 0 && duration / step > kFullResolutionSamples)
+    r.bucketWidth = duration / kEnvelopeBuckets;
   for (int p = 0; p < PanelCount; ++p) {
     QCPGraph* g = d_->plot->addGraph(d_->timeAxis(p), d_->valueAxis(p));
     g->setName(label);
@@ -448,8 +454,8 @@ void TimeHistoryPlot::removeRun(int id) {
 void TimeHistoryPlot::setUnits(UnitSystem units) {
   if (units == d_->units) return;
   // Only the lateral panel depends on the unit system; its data are rescaled in place.
-  const double factor = fromSi(1.0, Dimension::Length, units) /
-                        fromSi(1.0, Dimension::Length, d_->units);
+  const double factor =
+      fromSi(1.0, Dimension::Length, units) / fromSi(1.0, Dimension::Length, d_->units);
   d_->units = units;
   for (auto& [id, r] : d_->runs) {
     auto points = r.graphs[LateralPanel]->data();

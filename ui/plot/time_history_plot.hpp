@@ -87,7 +87,6 @@ class TimeHistoryPlot : public QWidget {
   // The user put the time cursor somewhere (a click on a panel).
   void timeCursorMoved(double t);
 
-
  public:
   // Milliseconds the last redraw took (the responsiveness benchmark's trace names the slow one).
   double lastReplotMs() const;

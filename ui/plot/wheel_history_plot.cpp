@@ -191,7 +191,8 @@ void WheelHistoryPlot::Impl::build() {
     auto* line = new QCPItemStraightLine(plot);
     line->setLayer(overlay);
     line->setClipAxisRect(rects[p]);
-    for (QCPItemPosition* pos : {line->point1, line->point2}) pos->setAxes(timeAxis(p), valueAxis(p));
+    for (QCPItemPosition* pos : {line->point1, line->point2})
+      pos->setAxes(timeAxis(p), valueAxis(p));
     line->point1->setCoords(0, 0);
     line->point2->setCoords(0, 1);
     line->setPen(QPen(QColor(0xd6, 0x27, 0x28), 1.5));
@@ -266,7 +267,8 @@ WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
   QCustomPlot* plot = d_->plot;
   connect(plot, &QCustomPlot::mousePress, this,
           [this](QMouseEvent* e) { d_->pressPos = e->pos(); });
-  connect(plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { d_->time->setUserView(true); });
+  connect(plot, &QCustomPlot::mouseWheel, this,
+          [this](QWheelEvent*) { d_->time->setUserView(true); });
   connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
     if ((e->buttons() & Qt::LeftButton) && (e->pos() - d_->pressPos).manhattanLength() > 3)
       d_->time->setUserView(true);
@@ -406,8 +408,8 @@ int WheelHistoryPlot::runCount() const { return static_cast<int>(d_->runs.size()
 void WheelHistoryPlot::setUnits(UnitSystem units) {
   if (units == d_->units) return;
   for (std::size_t p = 0; p < kPanels; ++p) {
-    const double factor = unitScale(static_cast<int>(p), units) /
-                          unitScale(static_cast<int>(p), d_->units);
+    const double factor =
+        unitScale(static_cast<int>(p), units) / unitScale(static_cast<int>(p), d_->units);
     d_->names[p]->setText(label(static_cast<int>(p), units));
     if (factor == 1.0) continue;
     for (auto& [id, r] : d_->runs) {

@@ -11,8 +11,8 @@
 #include <QWidget>
 #include <memory>
 
-#include "rrw/units.hpp"
 #include "model/wheel_sample.hpp"
+#include "rrw/units.hpp"
 
 namespace rrw::ui {
 
@@ -73,7 +73,6 @@ class WheelHistoryPlot : public QWidget {
   // The user asked for the fitted view again (a double-click on a panel).
   void viewResetByUser();
   void timeCursorMoved(double t);
-
 
  public:
   // Milliseconds the last redraw took (the responsiveness benchmark's trace names the slow one).

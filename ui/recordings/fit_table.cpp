@@ -52,7 +52,8 @@ FitTable::FitTable(QWidget* parent) : QTableWidget(parent) {
   horizontalHeaderItem(kOffset)->setToolTip(tr("Constant offset c"));
   horizontalHeaderItem(kRms)->setToolTip(tr("RMS of the residual (data minus fitted curve)"));
   verticalHeader()->hide();
-  verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 4);  // compact: 4 rows in the dock
+  verticalHeader()->setDefaultSectionSize(fontMetrics().height() +
+                                          4);  // compact: 4 rows in the dock
   horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   // The source's name elided to a fixed width, so zeta and wn come into the narrow dock's view;
   // the rest scrolls, and every cell's tooltip says it all.
@@ -100,15 +101,14 @@ void FitTable::setRows(const std::vector<FitTableRow>& rows, UnitSystem units) {
     if (!row.note.isEmpty()) tip << row.note;
     if (!f.warning.empty()) tip << QString::fromStdString(f.warning);
     const QString tooltip = tip.join(QLatin1Char('\n'));
-    const QStringList cells{
-        row.source,
-        QString::fromUtf8(channelName(row.channel).data()),
-        withError(f.value.zeta, f.standard_error.zeta, 5),
-        withError(f.value.wn, f.standard_error.wn, 4),
-        QStringLiteral("%1 %2").arg(f.value.amplitude * k, 0, 'g', 3).arg(unit),
-        QString::number(f.value.phase, 'f', 3),
-        QStringLiteral("%1 %2").arg(f.value.offset * k, 0, 'g', 3).arg(unit),
-        QStringLiteral("%1 %2").arg(f.rms_residual * k, 0, 'g', 3).arg(unit)};
+    const QStringList cells{row.source,
+                            QString::fromUtf8(channelName(row.channel).data()),
+                            withError(f.value.zeta, f.standard_error.zeta, 5),
+                            withError(f.value.wn, f.standard_error.wn, 4),
+                            QStringLiteral("%1 %2").arg(f.value.amplitude * k, 0, 'g', 3).arg(unit),
+                            QString::number(f.value.phase, 'f', 3),
+                            QStringLiteral("%1 %2").arg(f.value.offset * k, 0, 'g', 3).arg(unit),
+                            QStringLiteral("%1 %2").arg(f.rms_residual * k, 0, 'g', 3).arg(unit)};
     for (int c = 0; c < kColumnCount; ++c) {
       auto* it = new QTableWidgetItem(cells[c]);
       it->setToolTip(tooltip);

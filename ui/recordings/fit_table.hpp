@@ -23,7 +23,7 @@ struct FitTableRow {
   Channel channel = Channel::X;
   DecayFit fit;
   double from = 0, to = 0;  // the window, s
-  QString note;             // e.g. which speed the point is plotted at
+  QString note;  // e.g. which speed the point is plotted at
 };
 
 class FitTable : public QTableWidget {

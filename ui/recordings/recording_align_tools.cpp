@@ -9,8 +9,8 @@
 #include "model/background_jobs.hpp"
 #include "model/history_columns.hpp"
 #include "model/recording_store.hpp"
-#include "rrw/recording_alignment.hpp"
 #include "model/run_store.hpp"
+#include "rrw/recording_alignment.hpp"
 
 namespace rrw::ui {
 
@@ -28,8 +28,9 @@ RecordingAlignTools::RecordingAlignTools(RunStore& runs, RecordingStore& recordi
   shiftSpin_->setAccelerated(true);
   shiftSpin_->setMinimumWidth(110);
   shiftSpin_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
-  shiftSpin_->setToolTip(tr("The recording is drawn at t + shift (arrows or mouse wheel step "
-                            "5 ms, Ctrl for 50 ms), or Shift + drag it on the time plot"));
+  shiftSpin_->setToolTip(
+      tr("The recording is drawn at t + shift (arrows or mouse wheel step "
+         "5 ms, Ctrl for 50 ms), or Shift + drag it on the time plot"));
   releaseBtn_ = new QPushButton(tr("Release"));
   releaseBtn_->setToolTip(tr("Line the recording's release point up with the run's start"));
   correlateBtn_ = new QPushButton(tr("Correlate"));
@@ -46,7 +47,8 @@ RecordingAlignTools::RecordingAlignTools(RunStore& runs, RecordingStore& recordi
   connect(releaseBtn_, &QPushButton::clicked, this, [this] {
     if (!alignByRelease()) emit statusMessage(tr("No release point found in this recording"), 5000);
   });
-  connect(correlateBtn_, &QPushButton::clicked, this, &RecordingAlignTools::alignByCrossCorrelation);
+  connect(correlateBtn_, &QPushButton::clicked, this,
+          &RecordingAlignTools::alignByCrossCorrelation);
 }
 
 void RecordingAlignTools::refresh() {

@@ -28,8 +28,8 @@ class RecordingAlignTools : public QWidget {
                       ComparisonChoice choice, QWidget* parent = nullptr);
 
   void setShift(double shift);  // of the selected recording
-  double shift() const;         // the selected recording's, 0 without one
-  bool alignByRelease();        // false when no release was detected
+  double shift() const;  // the selected recording's, 0 without one
+  bool alignByRelease();  // false when no release was detected
   void alignByCrossCorrelation();  // asynchronous: shiftEstimated() follows
 
   // The dock calls these: another recording was selected; the store changed its shift.

@@ -12,12 +12,12 @@
 
 #include "model/background_jobs.hpp"
 #include "model/colour_swatch.hpp"
-#include "recordings/fit_table.hpp"
-#include "plot/fit_curves.hpp"
-#include "plot/recording_fit_points.hpp"
 #include "model/recording_store.hpp"
 #include "model/run_store.hpp"
 #include "model/unit_text.hpp"
+#include "plot/fit_curves.hpp"
+#include "plot/recording_fit_points.hpp"
+#include "recordings/fit_table.hpp"
 
 namespace rrw::ui {
 
@@ -47,8 +47,9 @@ RecordingFitTab::RecordingFitTab(RunStore& runs, RecordingStore& recordings,
   sourceCombo_->setObjectName(QStringLiteral("fitSourceCombo"));
   sourceCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   sourceCombo_->setMinimumContentsLength(8);
-  sourceCombo_->setToolTip(tr("What to fit: a recording (filled swatch) or a simulated run "
-                              "(open swatch); the channel is the one chosen above"));
+  sourceCombo_->setToolTip(
+      tr("What to fit: a recording (filled swatch) or a simulated run "
+         "(open swatch); the channel is the one chosen above"));
 
   from_ = new QDoubleSpinBox;
   to_ = new QDoubleSpinBox;
@@ -65,9 +66,10 @@ RecordingFitTab::RecordingFitTab(RunStore& runs, RecordingStore& recordings,
   }
   fitBtn_ = new QPushButton(tr("Fit"));
   fitBtn_->setObjectName(QStringLiteral("recordingFitButton"));
-  fitBtn_->setToolTip(tr("Least-squares fit of A exp(-ζ ωₙ t) sin(ωₙ √(1-ζ²) t + φ) + c to this "
-                         "channel over the window (the source's own clock); Cancel or Escape "
-                         "stops a running fit"));
+  fitBtn_->setToolTip(
+      tr("Least-squares fit of A exp(-ζ ωₙ t) sin(ωₙ √(1-ζ²) t + φ) + c to this "
+         "channel over the window (the source's own clock); Cancel or Escape "
+         "stops a running fit"));
   // Escape stops a running fit wherever the focus is in the window; enabled only then, so it
   // takes nothing from anyone otherwise.
   cancelAct_ = new QAction(tr("Cancel Fit"), this);
@@ -102,7 +104,8 @@ RecordingFitTab::RecordingFitTab(RunStore& runs, RecordingStore& recordings,
   connect(sourceCombo_, &QComboBox::currentIndexChanged, this, [this] { setSource(source()); });
   connect(table_, &FitTable::removeRequested, this, [this](int row) {
     if (row >= 0 && row < static_cast<int>(fits_.size()))
-      removeFit(fits_[static_cast<std::size_t>(row)].source, fits_[static_cast<std::size_t>(row)].channel);
+      removeFit(fits_[static_cast<std::size_t>(row)].source,
+                fits_[static_cast<std::size_t>(row)].channel);
   });
   // A row of the table picks its source and channel, so its curve and window are the ones shown.
   connect(table_, &QTableWidget::cellClicked, this, [this](int row) {
@@ -140,7 +143,8 @@ void RecordingFitTab::refillSources() {
   sourceCombo_->clear();
   // Recordings first (filled swatches), then runs (open ones), as in the fit table.
   for (const RecordingEntry& e : store_.recordings())
-    sourceCombo_->addItem(colourSwatch(e.colour), e.name, FitSource{FitSource::Recording, e.id}.key());
+    sourceCombo_->addItem(colourSwatch(e.colour), e.name,
+                          FitSource{FitSource::Recording, e.id}.key());
   for (const RunRecord& r : runs_.runs())
     sourceCombo_->addItem(fitSourceIcon(r.colour, true), r.request.name,
                           FitSource{FitSource::Run, r.id()}.key());
@@ -265,7 +269,8 @@ void RecordingFitTab::fit() {
         }
         if (!o.fit) {
           emit fitFailed(o.error);
-          setLabel(tr("<span style='color:#b00'>Fit failed: %1</span>").arg(o.error.toHtmlEscaped()));
+          setLabel(
+              tr("<span style='color:#b00'>Fit failed: %1</span>").arg(o.error.toHtmlEscaped()));
           emit fitFinished(false);
           return;
         }
@@ -282,7 +287,8 @@ void RecordingFitTab::fit() {
           ft[i] = t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(ft.size() - 1);
           fv[i] = (*o.fit)(ft[i]);
         }
-        const RecordingEntry* e = source.kind == FitSource::Recording ? store_.find(source.id) : nullptr;
+        const RecordingEntry* e =
+            source.kind == FitSource::Recording ? store_.find(source.id) : nullptr;
         curves_->set(source.key(), c, std::move(ft), std::move(fv), e ? e->shift : 0.0,
                      sourceVisible(source));
         updateTable();
@@ -302,7 +308,8 @@ void RecordingFitTab::cancel() {
 
 void RecordingFitTab::removeFit(FitSource source, Channel channel) {
   const auto before = fits_.size();
-  std::erase_if(fits_, [&](const FitRecord& r) { return r.source == source && r.channel == channel; });
+  std::erase_if(fits_,
+                [&](const FitRecord& r) { return r.source == source && r.channel == channel; });
   if (fits_.size() == before) return;
   curves_->remove(source.key(), channel);
   updateTable();
@@ -352,8 +359,9 @@ void RecordingFitTab::updateText() {
   } else if (source.kind == FitSource::Recording) {
     const RecordingEntry* e = store_.find(source.id);
     if (e && !e->speed)
-      note = runs_.find(choice_.run()) ? tr("Plotted at the run's speed (the file names none).")
-                                       : tr("Not plotted: the file names no speed and there is no run.");
+      note = runs_.find(choice_.run())
+                 ? tr("Plotted at the run's speed (the file names none).")
+                 : tr("Not plotted: the file names no speed and there is no run.");
   }
   QString tip = tr("%1 of %2, %3: %L4 samples, %5")
                     .arg(source.kind == FitSource::Run ? tr("Run") : tr("Recording"))
@@ -374,9 +382,11 @@ void RecordingFitTab::setLabel(const QString& html, const QString& note, bool wa
 
 void RecordingFitTab::showLabel() {
   if (labelNote_.isEmpty()) return label_->setText(labelHtml_);
-  const QString line = label_->fontMetrics().elidedText(labelNote_, Qt::ElideRight, std::max(width(), 40));
-  label_->setText(labelHtml_ + (noteIsWarning_ ? QStringLiteral("<br><span style='color:#b00'>%1</span>")
-                                               : QStringLiteral("<br>%1"))
+  const QString line =
+      label_->fontMetrics().elidedText(labelNote_, Qt::ElideRight, std::max(width(), 40));
+  label_->setText(labelHtml_ + (noteIsWarning_
+                                    ? QStringLiteral("<br><span style='color:#b00'>%1</span>")
+                                    : QStringLiteral("<br>%1"))
                                    .arg(line.toHtmlEscaped()));
 }
 
@@ -426,8 +436,12 @@ void RecordingFitTab::updatePoints() {
     }
     if (!speed) continue;
     const DecayFit& f = r.fit;
-    points << RecordingFitPoint{*speed, f.value.zeta, kZ95 * f.standard_error.zeta, f.value.wn,
-                                kZ95 * f.standard_error.wn, r.source.kind == FitSource::Run};
+    points << RecordingFitPoint{*speed,
+                                f.value.zeta,
+                                kZ95 * f.standard_error.zeta,
+                                f.value.wn,
+                                kZ95 * f.standard_error.wn,
+                                r.source.kind == FitSource::Run};
   }
   points_->setPoints(points, units_);
 }

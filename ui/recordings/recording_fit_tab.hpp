@@ -46,7 +46,9 @@ struct FitSource {
   explicit operator bool() const { return id != 0; }
   // One int for both kinds (recordings > 0, runs < 0): the combo's data and the curves' key.
   int key() const { return kind == Run ? -id : id; }
-  static FitSource fromKey(int key) { return key < 0 ? FitSource{Run, -key} : FitSource{Recording, key}; }
+  static FitSource fromKey(int key) {
+    return key < 0 ? FitSource{Run, -key} : FitSource{Recording, key};
+  }
 };
 
 struct FitRecord {
@@ -81,7 +83,7 @@ class RecordingFitTab : public QWidget {
   bool running() const { return cancel_ != nullptr; }
   void removeFit(FitSource source, Channel channel);
   void removeFitsOf(FitSource source);  // its source went
-  void focusWindow();                   // the keyboard to the window's first field
+  void focusWindow();  // the keyboard to the window's first field
   void setUnits(UnitSystem units);
 
   // The dock calls these when what they show may have changed.
@@ -102,7 +104,7 @@ class RecordingFitTab : public QWidget {
   void fitFinished(bool ok);
   void fitCancelled();
   void fitFailed(const QString& message);  // core's message, before fitFinished(false)
-  void channelRequested(Channel c);        // a table row was clicked: show its channel
+  void channelRequested(Channel c);  // a table row was clicked: show its channel
   void statusMessage(const QString& text, int timeoutMs);
 
  protected:

@@ -26,9 +26,9 @@
 
 #include "model/app_settings.hpp"
 #include "model/background_jobs.hpp"
-#include "recordings/import_mapping_editor.hpp"
 #include "model/import_profiles.hpp"
 #include "plot/recording_preview_plot.hpp"
+#include "recordings/import_mapping_editor.hpp"
 
 namespace rrw::ui {
 

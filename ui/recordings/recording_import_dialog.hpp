@@ -97,7 +97,7 @@ class RecordingImportDialog : public QDialog {
   void schedulePreview();
   void refreshPreview();
   QString mappingProblem() const;  // a field or profile core refuses, before any reading
-  void startPreview(bool now);     // now: on this thread; else on a worker
+  void startPreview(bool now);  // now: on this thread; else on a worker
   void showPreview(PreviewRecording pr);
   void showCheckResult(PreviewRecording pr);
   void setChecking(bool checking);
@@ -132,8 +132,8 @@ class RecordingImportDialog : public QDialog {
   QTimer* previewTimer_ = nullptr;
   BackgroundJobs* jobs_ = nullptr;
   int previewGeneration_ = 0;  // the latest preview asked for; older results are dropped
-  int sourceGeneration_ = 0;   // the latest file asked for; older reads are dropped
-  bool reading_ = false;       // its first lines are still being read
+  int sourceGeneration_ = 0;  // the latest file asked for; older reads are dropped
+  bool reading_ = false;  // its first lines are still being read
   bool checking_ = false;
   bool acceptWhenChecked_ = false;
 
@@ -141,9 +141,9 @@ class RecordingImportDialog : public QDialog {
   PreviewTable tableData_;
   std::optional<Recording> previewRec_;
   QString fallbackProfile_;
-  QString error_;                         // what keeps Import disabled (core's message), or empty
-  QString profileError_;                  // core's message about the profile file last chosen
-  QString appliedPath_;                   // the profile file the mapping came from
+  QString error_;  // what keeps Import disabled (core's message), or empty
+  QString profileError_;  // core's message about the profile file last chosen
+  QString appliedPath_;  // the profile file the mapping came from
   std::optional<ImportProfile> applied_;  // and what it held
 };
 

@@ -24,19 +24,19 @@
 
 #include "model/background_jobs.hpp"
 #include "model/colour_swatch.hpp"
-#include "recordings/fit_table.hpp"
+#include "model/history_columns.hpp"
+#include "model/run_store.hpp"
+#include "model/unit_text.hpp"
 #include "plot/fit_curves.hpp"
 #include "plot/recording_overlay.hpp"
 #include "plot/residual_plot.hpp"
 #include "plot/time_history_plot.hpp"
-#include "model/history_columns.hpp"
+#include "recordings/fit_table.hpp"
 #include "recordings/recording_align_tools.hpp"
 #include "recordings/recording_import_dialog.hpp"
 #include "rrw/recording_alignment.hpp"
 #include "rrw/recording_csv.hpp"
 #include "rrw/recording_speed.hpp"
-#include "model/run_store.hpp"
-#include "model/unit_text.hpp"
 
 namespace rrw::ui {
 
@@ -200,7 +200,8 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
     updateResidual();
     fitTab_->updateText();
   });
-  connect(alignTools_, &RecordingAlignTools::shiftEstimated, this, &RecordingsPanel::shiftEstimated);
+  connect(alignTools_, &RecordingAlignTools::shiftEstimated, this,
+          &RecordingsPanel::shiftEstimated);
   connect(alignTools_, &RecordingAlignTools::statusMessage, this, &RecordingsPanel::statusMessage);
   // A finished fit shows its table; then the dock's own listeners hear of it.
   connect(fitTab_, &RecordingFitTab::fitFinished, this, [this](bool ok) {
@@ -360,7 +361,8 @@ void RecordingsPanel::finishImport(const RecordingImportRequest& request, LoadOu
     e.path = request.path;
     e.data = std::move(outcome.recording);
     e.speed = recordingSpeedFromComments(e.data->comments);
-    if (auto c = releaseChannel(*e.data)) e.release = detectReleaseTime(e.data->t, e.data->channel(*c));
+    if (auto c = releaseChannel(*e.data))
+      e.release = detectReleaseTime(e.data->t, e.data->channel(*c));
     // Simulated runs start at their release (t = 0): line the release up with that.
     e.shift = e.release ? -*e.release : 0.0;
     e.id = store_.add(e);  // the list, the overlay and the run list follow its signal
@@ -374,7 +376,9 @@ void RecordingsPanel::finishImport(const RecordingImportRequest& request, LoadOu
       const auto& first = e.data->skipped.first;
       msg += tr(", %L1 bad lines skipped").arg(e.data->skipped.count);
       if (!first.empty())
-        msg += tr(" (first: line %1: %2)").arg(first.front().line).arg(QString::fromStdString(first.front().message));
+        msg += tr(" (first: line %1: %2)")
+                   .arg(first.front().line)
+                   .arg(QString::fromStdString(first.front().message));
       loadLabel_->setText(msg);
       loadLabel_->show();
     } else {
@@ -419,7 +423,9 @@ void RecordingsPanel::rememberRecent(const QString& path) {
 
 // ---- the list -----------------------------------------------------------------------------
 
-const std::vector<RecordingEntry>& RecordingsPanel::recordings() const { return store_.recordings(); }
+const std::vector<RecordingEntry>& RecordingsPanel::recordings() const {
+  return store_.recordings();
+}
 
 const RecordingEntry* RecordingsPanel::find(int id) const { return store_.find(id); }
 
@@ -445,7 +451,8 @@ void RecordingsPanel::recordingChanged(int id) {
 
 void RecordingsPanel::recordingRemoved(int id) {
   for (int i = 0; i < tree_->topLevelItemCount(); ++i)
-    if (tree_->topLevelItem(i)->data(kName, kIdRole).toInt() == id) delete tree_->takeTopLevelItem(i);
+    if (tree_->topLevelItem(i)->data(kName, kIdRole).toInt() == id)
+      delete tree_->takeTopLevelItem(i);
   overlay_->remove(id);
   fitTab_->removeFitsOf({FitSource::Recording, id});
   if (selected_ == id) selected_ = 0;
@@ -469,8 +476,8 @@ void RecordingsPanel::refreshRow(const RecordingEntry& e) {
     const QSignalBlocker block(tree_);
     it->setText(kName, e.name);
     it->setIcon(kName, colourSwatch(e.colour));
-    it->setToolTip(kName, e.path + (e.data->synthetic() ? tr("\nSYNTHETIC (made by a program)")
-                                                        : QString()));
+    it->setToolTip(
+        kName, e.path + (e.data->synthetic() ? tr("\nSYNTHETIC (made by a program)") : QString()));
     it->setCheckState(kName, e.visible ? Qt::Checked : Qt::Unchecked);
     QStringList ch;
     for (Channel c : kChannels)
@@ -517,7 +524,8 @@ void RecordingsPanel::refillRuns() {
   const int keep = comparedRun();
   const QSignalBlocker b(runCombo_);
   runCombo_->clear();
-  for (const RunRecord& r : runs_.runs()) runCombo_->addItem(colourSwatch(r.colour), r.request.name, r.id());
+  for (const RunRecord& r : runs_.runs())
+    runCombo_->addItem(colourSwatch(r.colour), r.request.name, r.id());
   int index = runCombo_->findData(keep);
   if (index < 0) index = runCombo_->count() - 1;  // the newest run
   runCombo_->setCurrentIndex(index);
@@ -561,19 +569,23 @@ void RecordingsPanel::updateResidual() {
   const auto sim = runs_.snapshot(comparedRun());
   const Channel c = channel();
   if (!e) return residual_->clear(tr("Select a recording"));
-  if (!e->data->has(c)) return residual_->clear(tr("The recording has no %1 channel").arg(QString::fromUtf8(channelName(c).data())));
+  if (!e->data->has(c))
+    return residual_->clear(
+        tr("The recording has no %1 channel").arg(QString::fromUtf8(channelName(c).data())));
   if (!sim || sim->empty()) return residual_->clear(tr("Run a simulation to compare with"));
-  const Residual r = recordingResidual(e->data->t, e->data->channel(c), e->shift, historyTimes(*sim),
-                                       historyColumn(*sim, stateIndex(c)), kResidualPoints);
+  const Residual r =
+      recordingResidual(e->data->t, e->data->channel(c), e->shift, historyTimes(*sim),
+                        historyColumn(*sim, stateIndex(c)), kResidualPoints);
   if (r.t.empty()) return residual_->clear(tr("The shifted recording does not overlap the run"));
   residualRms_ = r.rms;
   const double f = displayFactor(c, units_);
   std::vector<double> shown(r.value.size());
   for (std::size_t i = 0; i < shown.size(); ++i) shown[i] = r.value[i] * f;
   const QString unit = displayUnit(c, units_);
-  residual_->setResidual(r.t, shown, unit,
-                         tr("RMS %1 %2 over %L3 points").arg(r.rms * f, 0, 'g', 4).arg(unit).arg(r.t.size()),
-                         e->colour);
+  residual_->setResidual(
+      r.t, shown, unit,
+      tr("RMS %1 %2 over %L3 points").arg(r.rms * f, 0, 'g', 4).arg(unit).arg(r.t.size()),
+      e->colour);
 }
 
 // ---- export ---------------------------------------------------------------------------------
@@ -586,9 +598,10 @@ void RecordingsPanel::exportRecording(int id, const QString& path) {
   }
   auto rec = e->data;
   std::vector<std::string> comments = rec->comments;  // the SYNTHETIC label and the speed stay
-  comments.push_back(QStringLiteral("exported by Roller Rig Workbench from %1 (time shift not applied)")
-                         .arg(e->path)
-                         .toStdString());
+  comments.push_back(
+      QStringLiteral("exported by Roller Rig Workbench from %1 (time shift not applied)")
+          .arg(e->path)
+          .toStdString());
   const UnitSystem units = units_;
   emit statusMessage(tr("Writing %1...").arg(path), 0);
   jobs_->run<QString>(

@@ -24,9 +24,9 @@
 #include <optional>
 #include <vector>
 
-#include "recordings/recording_fit_tab.hpp"
 #include "model/recording_loader.hpp"
 #include "model/recording_store.hpp"
+#include "recordings/recording_fit_tab.hpp"
 #include "rrw/decay_fit.hpp"
 #include "rrw/recording_data.hpp"
 #include "rrw/units.hpp"
@@ -81,7 +81,7 @@ class RecordingsPanel : public QWidget {
   void setChannel(Channel c);
   // The shift row's (RecordingAlignTools).
   void setShift(double shift);  // of the selected recording
-  bool alignByRelease();        // false when no release was detected
+  bool alignByRelease();  // false when no release was detected
   void alignByCrossCorrelation();  // asynchronous: shiftEstimated() follows
   // The Fit tab's (RecordingFitTab). Selecting a recording makes it the fit source.
   void setFitSource(FitSource source) { fitTab_->setSource(source); }
@@ -108,7 +108,9 @@ class RecordingsPanel : public QWidget {
   std::pair<double, double> fitWindow() const { return fitTab_->window(); }
   bool fitting() const { return fitTab_->running(); }
   const std::vector<FitRecord>& fits() const { return fitTab_->fits(); }
-  const FitRecord* fitOf(FitSource source, Channel channel) const { return fitTab_->fitOf(source, channel); }
+  const FitRecord* fitOf(FitSource source, Channel channel) const {
+    return fitTab_->fitOf(source, channel);
+  }
   RecordingFitTab* fitTab() const { return fitTab_; }
   FitTable* fitTable() const { return fitTab_->table(); }
   FitCurves& fitCurves() const { return fitTab_->curves(); }

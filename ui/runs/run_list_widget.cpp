@@ -37,7 +37,8 @@ QIcon recordingIcon(const QColor& c) {
   QPainterPath wave;
   for (int i = 0; i <= 20; ++i) {
     const double x = 2.5 + 9.0 * i / 20.0;
-    const double y = 7.0 - 3.5 * std::exp(-1.2 * i / 20.0) * std::sin(2 * std::numbers::pi * 1.5 * i / 20.0);
+    const double y =
+        7.0 - 3.5 * std::exp(-1.2 * i / 20.0) * std::sin(2 * std::numbers::pi * 1.5 * i / 20.0);
     i == 0 ? wave.moveTo(x, y) : wave.lineTo(x, y);
   }
   p.setPen(QPen(Qt::white, 1.3));
@@ -75,16 +76,21 @@ RunListWidget::RunListWidget(RunStore& store, RecordingStore* recordings, UnitSy
     if (auto* it = tree_->currentItem()) tree_->editItem(it, kName);
   });
   fit_ = new QAction(tr("Fit Decaying Sinusoid..."), tree_);
-  fit_->setToolTip(tr("Fit A exp(-ζ ωₙ t) sin(ωₙ √(1-ζ²) t + φ) + c to this run or recording in "
-                      "the Recordings dock (choose the window and channel there)"));
+  fit_->setToolTip(
+      tr("Fit A exp(-ζ ωₙ t) sin(ωₙ √(1-ζ²) t + φ) + c to this run or recording in "
+         "the Recordings dock (choose the window and channel there)"));
   connect(fit_, &QAction::triggered, this, [this] {
-    if (int id = selectedRun()) emit fitRunRequested(id);
-    else if (int rec = selectedRecording()) emit fitRecordingRequested(rec);
+    if (int id = selectedRun())
+      emit fitRunRequested(id);
+    else if (int rec = selectedRecording())
+      emit fitRecordingRequested(rec);
   });
   auto* exportAct = new QAction(tr("Export CSV..."), tree_);
   connect(exportAct, &QAction::triggered, this, [this] {
-    if (int id = selectedRun()) emit exportRequested(id);
-    else if (int rec = selectedRecording()) emit recordingExportRequested(rec);
+    if (int id = selectedRun())
+      emit exportRequested(id);
+    else if (int rec = selectedRecording())
+      emit recordingExportRequested(rec);
   });
   auto* del = new QAction(tr("Delete"), tree_);
   del->setShortcut(QKeySequence::Delete);
@@ -93,8 +99,9 @@ RunListWidget::RunListWidget(RunStore& store, RecordingStore* recordings, UnitSy
   tree_->addActions({rename, fit_, exportAct, del});
 
   export_ = new QPushButton(tr("Export..."));
-  export_->setToolTip(tr("A run: its samples (CSV) and its parameter set (JSON). A recording: "
-                         "its samples as a processed CSV (t, x, yaw, warp)."));
+  export_->setToolTip(
+      tr("A run: its samples (CSV) and its parameter set (JSON). A recording: "
+         "its samples as a processed CSV (t, x, yaw, warp)."));
   delete_ = new QPushButton(tr("Delete"));
   connect(export_, &QPushButton::clicked, exportAct, &QAction::trigger);
   connect(delete_, &QPushButton::clicked, this, &RunListWidget::deleteSelected);
@@ -128,8 +135,10 @@ RunListWidget::RunListWidget(RunStore& store, RecordingStore* recordings, UnitSy
   connect(&store_, &RunStore::runRemoved, this, &RunListWidget::removeRow);
   if (recordings_) {
     connect(recordings_, &RecordingStore::recordingAdded, this, &RunListWidget::addRecordingRow);
-    connect(recordings_, &RecordingStore::recordingChanged, this, &RunListWidget::updateRecordingRow);
-    connect(recordings_, &RecordingStore::recordingRemoved, this, &RunListWidget::removeRecordingRow);
+    connect(recordings_, &RecordingStore::recordingChanged, this,
+            &RunListWidget::updateRecordingRow);
+    connect(recordings_, &RecordingStore::recordingRemoved, this,
+            &RunListWidget::removeRecordingRow);
     connect(recordings_, &RecordingStore::shiftChanged, this, &RunListWidget::updateRecordingRow);
     for (const RecordingEntry& e : recordings_->recordings()) addRecordingRow(e.id);
   }
@@ -146,12 +155,16 @@ void RunListWidget::setUnits(UnitSystem units) {
 
 int RunListWidget::selectedRun() const {
   const auto items = tree_->selectedItems();
-  return items.isEmpty() || isRecordingRow(items.front()) ? 0 : items.front()->data(kName, kIdRole).toInt();
+  return items.isEmpty() || isRecordingRow(items.front())
+             ? 0
+             : items.front()->data(kName, kIdRole).toInt();
 }
 
 int RunListWidget::selectedRecording() const {
   const auto items = tree_->selectedItems();
-  return items.isEmpty() || !isRecordingRow(items.front()) ? 0 : items.front()->data(kName, kIdRole).toInt();
+  return items.isEmpty() || !isRecordingRow(items.front())
+             ? 0
+             : items.front()->data(kName, kIdRole).toInt();
 }
 
 void RunListWidget::selectRun(int id) {
@@ -223,9 +236,10 @@ void RunListWidget::updateRecordingRow(int id) {
   updating_ = true;
   it->setText(kName, e->name);
   it->setIcon(kName, recordingIcon(e->colour));
-  it->setToolTip(kName, tr("Recording %1%2").arg(e->path, e->data->synthetic()
-                                                             ? tr("\nSYNTHETIC (made by a program)")
-                                                             : QString()));
+  it->setToolTip(
+      kName,
+      tr("Recording %1%2")
+          .arg(e->path, e->data->synthetic() ? tr("\nSYNTHETIC (made by a program)") : QString()));
   it->setCheckState(kName, e->visible ? Qt::Checked : Qt::Unchecked);
   it->setText(kSet, QString::fromUtf8(recordingKindName(e->data->kind).data()));
   it->setToolTip(kSet, tr("The file's kind"));
@@ -236,7 +250,8 @@ void RunListWidget::updateRecordingRow(int id) {
                                      .arg(unitText(Dimension::Speed, units_))
                                : tr("?"));
   it->setText(kStatus, tr("%L1 samples").arg(e->data->size()));
-  it->setToolTip(kStatus, tr("Time shift %1 s (the Recordings dock sets it)").arg(e->shift, 0, 'f', 4));
+  it->setToolTip(kStatus,
+                 tr("Time shift %1 s (the Recordings dock sets it)").arg(e->shift, 0, 'f', 4));
   updating_ = false;
 }
 
@@ -251,8 +266,10 @@ QTreeWidgetItem* RunListWidget::item(int id, bool recording) const {
 }
 
 void RunListWidget::deleteSelected() {
-  if (int id = selectedRun()) store_.remove(id);
-  else if (int rec = selectedRecording(); rec && recordings_) recordings_->remove(rec);
+  if (int id = selectedRun())
+    store_.remove(id);
+  else if (int rec = selectedRecording(); rec && recordings_)
+    recordings_->remove(rec);
 }
 
 }  // namespace rrw::ui

@@ -29,7 +29,7 @@ class RunListWidget : public QWidget {
                 QWidget* parent = nullptr);
 
   void setUnits(UnitSystem units);
-  int selectedRun() const;        // 0 when none (or a recording is selected)
+  int selectedRun() const;  // 0 when none (or a recording is selected)
   int selectedRecording() const;  // 0 when none (or a run is selected)
   void selectRun(int id);
   void selectRecording(int id);

@@ -42,9 +42,10 @@ QWidget* withUnit(QWidget* field, QLabel* unit) {
 RunPanel::RunPanel(UnitSystem units, QWidget* parent) : QWidget(parent), units_(units) {
   model_ = new QComboBox;
   for (ModelKind m : availableModels()) model_->addItem(modelName(m), static_cast<int>(m));
-  model_->setToolTip(tr("Linear: constant contact angles, no saturation or bearing friction "
-                        "(3.4.8-3.4.10). Nonlinear: contact geometry, creep saturation and "
-                        "Coulomb bearing friction (3.4.5-3.4.7)."));
+  model_->setToolTip(
+      tr("Linear: constant contact angles, no saturation or bearing friction "
+         "(3.4.8-3.4.10). Nonlinear: contact geometry, creep saturation and "
+         "Coulomb bearing friction (3.4.5-3.4.7)."));
   speed_ = spin(0.01, 1000, 2, 0.5);
   speed_->setObjectName(QStringLiteral("runSpeed"));
   duration_ = spin(0.01, 10000, 2, 1);
@@ -67,22 +68,25 @@ RunPanel::RunPanel(UnitSystem units, QWidget* parent) : QWidget(parent), units_(
                      static_cast<int>(GeometryKind::Conical));
   geometry_->addItem(tr("Appendix C contact table"), static_cast<int>(GeometryKind::ContactTable));
   geometry_->setCurrentIndex(geometry_->findData(static_cast<int>(defaults.kind)));
-  geometry_->setToolTip(tr("Nonlinear model's wheel/roller contact: the linear model's cone on a "
-                           "crowned roller up to the flange clearance, or the thesis's "
-                           "Appendix C WHRAILA1 table (radii and contact angles with flange "
-                           "contact)."));
+  geometry_->setToolTip(
+      tr("Nonlinear model's wheel/roller contact: the linear model's cone on a "
+         "crowned roller up to the flange clearance, or the thesis's "
+         "Appendix C WHRAILA1 table (radii and contact angles with flange "
+         "contact)."));
   creep_ = new QComboBox;
   creep_->setObjectName(QStringLiteral("runCreep"));
   creep_->addItem(tr("Constant (f11..f33 of the set)"), static_cast<int>(CreepKind::Constant));
   creep_->addItem(tr("Hertz/Kalker per wheel"), static_cast<int>(CreepKind::HertzKalker));
   creep_->setCurrentIndex(creep_->findData(static_cast<int>(defaults.creep)));
-  creep_->setToolTip(tr("Creep coefficients: the parameter set's constants (what LINMOD uses), "
-                        "or recomputed for each wheel from its contact (NLINMOD's CREEP)."));
+  creep_->setToolTip(
+      tr("Creep coefficients: the parameter set's constants (what LINMOD uses), "
+         "or recomputed for each wheel from its contact (NLINMOD's CREEP)."));
   wheels_ = new QCheckBox(tr("Per-wheel panels"));
   wheels_->setObjectName(QStringLiteral("runWheelDiagnostics"));
   wheels_->setChecked(RunRequest{}.wheelDiagnostics);
-  wheels_->setToolTip(tr("Stream each wheel's lateral force, creepages, saturation ratio and "
-                         "contact angle with the run (View > Wheel Panels), and export them."));
+  wheels_->setToolTip(
+      tr("Stream each wheel's lateral force, creepages, saturation ratio and "
+         "contact angle with the run (View > Wheel Panels), and export them."));
   pace_ = new QComboBox;
   pace_->setObjectName(QStringLiteral("runPace"));
   pace_->addItem(tr("Real time"), 1.0);
@@ -137,9 +141,8 @@ RunPanel::RunPanel(UnitSystem units, QWidget* parent) : QWidget(parent), units_(
 
   connect(run_, &QPushButton::clicked, this, &RunPanel::runRequested);
   connect(cancel_, &QPushButton::clicked, this, &RunPanel::cancelRequested);
-  connect(speed_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-    emit speedChanged(toSi(v, Dimension::Speed, units_));
-  });
+  connect(speed_, &QDoubleSpinBox::valueChanged, this,
+          [this](double v) { emit speedChanged(toSi(v, Dimension::Speed, units_)); });
   setUnits(units);
   setSpeed(toSi(19.85, Dimension::Speed, UnitSystem::Imperial));  // Figure 15's speed
   x0_->setValue(fromSi(thesisInitialState()[kX], Dimension::Length, units_));
@@ -182,7 +185,8 @@ void RunPanel::setWheelDiagnostics(bool on) { wheels_->setChecked(on); }
 void RunPanel::modelChanged() {
   fillMethods();
   // The sources and the wheel values exist only in the nonlinear model.
-  const bool nonlinear = static_cast<ModelKind>(model_->currentData().toInt()) == ModelKind::Nonlinear;
+  const bool nonlinear =
+      static_cast<ModelKind>(model_->currentData().toInt()) == ModelKind::Nonlinear;
   for (QWidget* w : {static_cast<QWidget*>(geometry_), static_cast<QWidget*>(creep_),
                      static_cast<QWidget*>(wheels_)})
     w->setEnabled(nonlinear);

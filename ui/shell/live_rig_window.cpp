@@ -56,7 +56,8 @@ QAction* attachLiveRig(MainWindow& window) {
 }
 
 LiveRigWindow* liveRigWindow(MainWindow& window) {
-  return window.findChild<LiveRigWindow*>(QStringLiteral("liveRigWindow"), Qt::FindDirectChildrenOnly);
+  return window.findChild<LiveRigWindow*>(QStringLiteral("liveRigWindow"),
+                                          Qt::FindDirectChildrenOnly);
 }
 
 }  // namespace rrw::ui

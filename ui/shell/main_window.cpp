@@ -20,27 +20,27 @@
 #include <QUndoStack>
 
 #include "model/app_settings.hpp"
-#include "parameters/compare_dialog.hpp"
 #include "model/locus_view.hpp"
 #include "model/parameter_document.hpp"
+#include "model/recording_store.hpp"
+#include "model/run_controller.hpp"
+#include "model/run_export.hpp"
+#include "model/run_store.hpp"
+#include "model/unit_text.hpp"
+#include "parameters/compare_dialog.hpp"
 #include "parameters/parameter_editor.hpp"
+#include "parameters/whatif_panel.hpp"
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
 #include "plot/wheel_history_plot.hpp"
-#include "shell/plot_split.hpp"
-#include "model/recording_store.hpp"
 #include "recordings/recordings_panel.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
-#include "model/run_controller.hpp"
-#include "model/run_export.hpp"
 #include "runs/run_list_widget.hpp"
 #include "runs/run_panel.hpp"
-#include "model/run_store.hpp"
-#include "model/unit_text.hpp"
-#include "view3d/osg_widget.hpp"
-#include "parameters/whatif_panel.hpp"
+#include "shell/plot_split.hpp"
 #include "shell/wheel_panels_link.hpp"
+#include "view3d/osg_widget.hpp"
 
 namespace rrw::ui {
 
@@ -155,17 +155,16 @@ void MainWindow::buildDocks() {
   // Left: what the truck is (editor above, what-if sliders below); right: what it does.
   QDockWidget* params =
       dock(editor_, tr("Parameters"), QStringLiteral("parametersDock"), Qt::LeftDockWidgetArea);
-  QDockWidget* what = dock(whatIf_, tr("What-if"), QStringLiteral("whatIfDock"),
-                           Qt::LeftDockWidgetArea);
+  QDockWidget* what =
+      dock(whatIf_, tr("What-if"), QStringLiteral("whatIfDock"), Qt::LeftDockWidgetArea);
   QDockWidget* run = dock(runPanel_, tr("Run"), QStringLiteral("runDock"), Qt::RightDockWidgetArea);
-  QDockWidget* list = dock(runList_, tr("Runs"), QStringLiteral("runListDock"),
-                           Qt::RightDockWidgetArea);
+  QDockWidget* list =
+      dock(runList_, tr("Runs"), QStringLiteral("runListDock"), Qt::RightDockWidgetArea);
   splitDockWidget(params, what, Qt::Vertical);
   splitDockWidget(run, list, Qt::Vertical);
 }
 
-QDockWidget* MainWindow::addViewDock(QWidget* view, const QString& title,
-                                     Qt::DockWidgetArea area) {
+QDockWidget* MainWindow::addViewDock(QWidget* view, const QString& title, Qt::DockWidgetArea area) {
   auto* d = new QDockWidget(title, this);
   QString name = title.toLower();
   name.replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("_"));
@@ -201,8 +200,8 @@ void MainWindow::buildActions() {
   openAct_->setShortcut(QKeySequence::Open);
   connect(openAct_, &QAction::triggered, this, [this] {
     if (!maybeSave()) return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open parameter file"), {},
-                                                      tr(kFileFilter));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open parameter file"), {}, tr(kFileFilter));
     if (!path.isEmpty()) openFile(path);
   });
   saveAct_ = new QAction(tr("&Save"), this);
@@ -235,7 +234,8 @@ void MainWindow::buildActions() {
   // F11 always: the platform's own binding is Ctrl+Meta+F on macOS, F11 on Windows and KDE, and
   // none at all on GNOME and plain X11, where a projector set-up would find no key for it.
   QList<QKeySequence> fullScreenKeys = QKeySequence::keyBindings(QKeySequence::FullScreen);
-  if (!fullScreenKeys.contains(QKeySequence(Qt::Key_F11))) fullScreenKeys << QKeySequence(Qt::Key_F11);
+  if (!fullScreenKeys.contains(QKeySequence(Qt::Key_F11)))
+    fullScreenKeys << QKeySequence(Qt::Key_F11);
   fullScreenAct_->setShortcuts(fullScreenKeys);
   fullScreenAct_->setCheckable(true);
   connect(fullScreenAct_, &QAction::toggled, this,
@@ -251,8 +251,9 @@ void MainWindow::buildActions() {
   wheelPanelsAct_ = new QAction(tr("&Wheel Panels (nonlinear runs)"), this);
   wheelPanelsAct_->setCheckable(true);
   wheelPanelsAct_->setChecked(true);
-  wheelPanelsAct_->setToolTip(tr("Per-wheel lateral forces, creepages, saturation and contact "
-                                 "angles of the nonlinear runs"));
+  wheelPanelsAct_->setToolTip(
+      tr("Per-wheel lateral forces, creepages, saturation and contact "
+         "angles of the nonlinear runs"));
 }
 
 void MainWindow::buildMenus() {
@@ -279,14 +280,12 @@ void MainWindow::buildMenus() {
   });
   QMenu* comparePreset = file->addMenu(tr("Compare with &Preset"));
   for (const PresetInfo& p : presets())
-    comparePreset->addAction(qs(p.name), this, [this, name = p.name] {
-      compareWith(*findPreset(name), qs(name));
-    });
+    comparePreset->addAction(qs(p.name), this,
+                             [this, name = p.name] { compareWith(*findPreset(name), qs(name)); });
   file->addSeparator();
   file->addAction(tr("Export &Time Histories (PNG/PDF)..."), this, [this] { exportPlot(true); });
   file->addAction(tr("Export Root &Locus (PNG/PDF)..."), this, [this] { exportPlot(false); });
-  file->addAction(tr("Export Selected R&un (CSV + JSON)..."), this,
-                  &MainWindow::exportSelectedRun);
+  file->addAction(tr("Export Selected R&un (CSV + JSON)..."), this, &MainWindow::exportSelectedRun);
   file->addSeparator();
   file->addAction(quitAct_);
   rebuildRecentMenu();
@@ -383,7 +382,8 @@ void MainWindow::connectParts() {
   connect(runList_, &RunListWidget::selectedRecordingChanged, recordings_,
           &RecordingsPanel::selectRecording);
   connect(runList_, &RunListWidget::recordingExportRequested, this, &MainWindow::exportRecording);
-  connect(runList_, &RunListWidget::fitRunRequested, this, [this](int id) { showFitFor(false, id); });
+  connect(runList_, &RunListWidget::fitRunRequested, this,
+          [this](int id) { showFitFor(false, id); });
   connect(runList_, &RunListWidget::fitRecordingRequested, this,
           [this](int id) { showFitFor(true, id); });
 
@@ -492,7 +492,8 @@ void MainWindow::recomputeLocus() {
   else if (view.critical.unstable_at_start)
     text += tr("unstable over the whole speed range");
   else
-    text += tr("stable up to %1 %2").arg(fromSi(view.to, Dimension::Speed, units_), 0, 'f', 0).arg(su);
+    text +=
+        tr("stable up to %1 %2").arg(fromSi(view.to, Dimension::Speed, units_), 0, 'f', 0).arg(su);
   if (modeLabel_) modeLabel_->setText(text);
 }
 
@@ -500,9 +501,12 @@ void MainWindow::rebuildRecentMenu() {
   recentMenu_->clear();
   const QStringList files = options_.restoreSettings ? AppSettings::recentFiles() : QStringList{};
   for (const QString& f : files)
-    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
-      if (maybeSave()) openFile(f);
-    })->setToolTip(f);
+    recentMenu_
+        ->addAction(QFileInfo(f).fileName(), this,
+                    [this, f] {
+                      if (maybeSave()) openFile(f);
+                    })
+        ->setToolTip(f);
   recentMenu_->setToolTipsVisible(true);
   recentMenu_->setEnabled(!files.isEmpty());
 }
@@ -536,15 +540,13 @@ bool MainWindow::saveTo(const QString& path) {
   return true;
 }
 
-bool MainWindow::save() {
-  return doc_->filePath().isEmpty() ? saveAs() : saveTo(doc_->filePath());
-}
+bool MainWindow::save() { return doc_->filePath().isEmpty() ? saveAs() : saveTo(doc_->filePath()); }
 
 bool MainWindow::saveAs() {
   QString suggested = doc_->filePath();
   if (suggested.isEmpty()) suggested = QString::fromStdString(doc_->set().name) + ".json";
-  QString path = QFileDialog::getSaveFileName(this, tr("Save parameter file"), suggested,
-                                              tr(kFileFilter));
+  QString path =
+      QFileDialog::getSaveFileName(this, tr("Save parameter file"), suggested, tr(kFileFilter));
   if (path.isEmpty()) return false;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
   return saveTo(path);
@@ -653,9 +655,9 @@ void MainWindow::compareWith(const ParameterSet& other, const QString& name) {
 void MainWindow::exportPlot(bool timeHistory) {
   const QString base = timeHistory ? QStringLiteral("time-history") : QStringLiteral("root-locus");
   QString filter;
-  QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), base + ".png",
-                                              tr("PNG image, 300 dpi (*.png);;PDF (*.pdf)"),
-                                              &filter);
+  QString path =
+      QFileDialog::getSaveFileName(this, tr("Export plot"), base + ".png",
+                                   tr("PNG image, 300 dpi (*.png);;PDF (*.pdf)"), &filter);
   if (path.isEmpty()) return;
   const bool pdf = path.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive) ||
                    (QFileInfo(path).suffix().isEmpty() && filter.contains(QLatin1String("pdf")));
@@ -680,8 +682,8 @@ void MainWindow::exportSelectedRun() {
   }
   QString name = r->request.name;
   name.replace(QLatin1Char(' '), QLatin1Char('-'));
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export run"), name + ".csv",
-                                                    tr("CSV (*.csv)"));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export run"), name + ".csv", tr("CSV (*.csv)"));
   if (path.isEmpty()) return;
   try {
     const QStringList written =
@@ -698,9 +700,8 @@ void MainWindow::exportRecording(int id) {
   QString name = QFileInfo(e->name).completeBaseName();
   if (name.isEmpty()) name = e->name;
   name.replace(QLatin1Char(' '), QLatin1Char('-'));
-  QString path = QFileDialog::getSaveFileName(this, tr("Export recording"),
-                                              name + QStringLiteral("-processed.csv"),
-                                              tr("CSV (*.csv)"));
+  QString path = QFileDialog::getSaveFileName(
+      this, tr("Export recording"), name + QStringLiteral("-processed.csv"), tr("CSV (*.csv)"));
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".csv");
   recordings_->exportRecording(id, path);

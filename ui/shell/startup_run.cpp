@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "shell/main_window.hpp"
-#include "runs/run_panel.hpp"
 #include "rrw/units.hpp"
+#include "runs/run_panel.hpp"
+#include "shell/main_window.hpp"
 
 namespace rrw::ui {
 
@@ -37,8 +37,8 @@ StartupRunParse parseStartupRun(const QString& model, const QString& speedFtPerS
   if (!speedFtPerS.isEmpty()) {
     auto v = positiveNumber(speedFtPerS, false);
     if (!v) {
-      out.error = QStringLiteral("--speed: '%1' is not a speed in ft/s greater than zero")
-                      .arg(speedFtPerS);
+      out.error =
+          QStringLiteral("--speed: '%1' is not a speed in ft/s greater than zero").arg(speedFtPerS);
       return out;
     }
     run.speed = *v * kMetresPerFoot;

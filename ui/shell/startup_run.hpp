@@ -15,14 +15,14 @@ class MainWindow;
 
 struct StartupRun {
   ModelKind model = ModelKind::Linear;
-  std::optional<double> speed;     // m/s; the run panel's value when absent
+  std::optional<double> speed;  // m/s; the run panel's value when absent
   std::optional<double> duration;  // s
-  std::optional<double> cursor;    // s: where the time cursor goes when the run has finished
+  std::optional<double> cursor;  // s: where the time cursor goes when the run has finished
 };
 
 struct StartupRunParse {
   std::optional<StartupRun> run;  // empty when the arguments are not admissible
-  QString error;                  // names the option and the value
+  QString error;  // names the option and the value
 };
 
 // speedFtPerS, duration and cursor may be empty (not given). The speed is in ft/s, the unit of

@@ -1,10 +1,10 @@
 #include "shell/truck_view_dock.hpp"
 
-#include "shell/main_window.hpp"
 #include "model/parameter_document.hpp"
 #include "model/run_store.hpp"
-#include "view3d/truck_view.hpp"
+#include "shell/main_window.hpp"
 #include "view3d/nonlinear_indicators.hpp"
+#include "view3d/truck_view.hpp"
 
 namespace rrw::ui {
 namespace {

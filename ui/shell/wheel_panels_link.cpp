@@ -2,9 +2,9 @@
 
 #include <QAction>
 
+#include "model/run_store.hpp"
 #include "plot/wheel_history_plot.hpp"
 #include "shell/plot_split.hpp"
-#include "model/run_store.hpp"
 
 namespace rrw::ui {
 

@@ -22,8 +22,9 @@ Spread spreadOf(std::span<const double> values) {
 
 QString describe(const FrameFigures& f, const QString& indent) {
   const double n = std::max<double>(1.0, static_cast<double>(f.frames));
-  QString cpu = QStringLiteral("%1CPU per frame: %2 ms in this process (GUI thread %3, render "
-                               "thread %4, llvmpipe threads %5, other threads %6)")
+  QString cpu = QStringLiteral(
+                    "%1CPU per frame: %2 ms in this process (GUI thread %3, render "
+                    "thread %4, llvmpipe threads %5, other threads %6)")
                     .arg(indent)
                     .arg(f.cpu.processMs() / n, 0, 'f', 1)
                     .arg(f.cpu.mainMs / n, 0, 'f', 1)
@@ -32,8 +33,9 @@ QString describe(const FrameFigures& f, const QString& indent) {
                     .arg(f.cpu.otherMs / n, 0, 'f', 1);
   if (f.cpu.xServerMs)
     cpu += QStringLiteral(", X server %1 ms").arg(*f.cpu.xServerMs / n, 0, 'f', 1);
-  return QStringLiteral("%1%2 frames/s (%3 frames in %4 s); frame interval p50 %5, p99 %6, max "
-                        "%7 ms; paint to swap p50 %8, p99 %9, max %10 ms\n%11")
+  return QStringLiteral(
+             "%1%2 frames/s (%3 frames in %4 s); frame interval p50 %5, p99 %6, max "
+             "%7 ms; paint to swap p50 %8, p99 %9, max %10 ms\n%11")
       .arg(indent)
       .arg(f.framesPerSecond(), 0, 'f', 1)
       .arg(f.frames)
@@ -56,7 +58,8 @@ FrameRecorder::FrameRecorder(OsgWidget& view, QObject* parent)
       intervals_.push_back(now - lastSwapMs_);
       // RRW_BENCH_TRACE=1: each frame that came late, to find what delays it.
       if (trace_ && now - lastSwapMs_ > 25)
-        std::fprintf(stderr, "    late frame: %.1f ms after the last, at %.0f ms, drawn in %.1f ms\n",
+        std::fprintf(stderr,
+                     "    late frame: %.1f ms after the last, at %.0f ms, drawn in %.1f ms\n",
                      now - lastSwapMs_, now, view_.lastFrameMs());
     }
     lastSwapMs_ = now;

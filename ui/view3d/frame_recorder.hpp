@@ -26,8 +26,8 @@ struct FrameFigures {
   std::size_t frames = 0;
   double seconds = 0;
   Spread interval;  // ms from one swap to the next
-  Spread draw;      // ms from a frame's paint to its swap
-  CpuTimes cpu;     // over the window
+  Spread draw;  // ms from a frame's paint to its swap
+  CpuTimes cpu;  // over the window
   double framesPerSecond() const { return seconds > 0 ? static_cast<double>(frames) / seconds : 0; }
 };
 

@@ -68,10 +68,11 @@ std::vector<QString> statusLines(const HudStatus& s) {
                       : QStringLiteral("%1 %2\u00d7")
                             .arg(s.playing ? QStringLiteral("playing") : QStringLiteral("paused"))
                             .arg(s.playback_rate, 0, 'f', 1)),
-      QStringLiteral("Displacements drawn \u00d7%1 (true values below)").arg(s.exaggeration, 0, 'g'),
+      QStringLiteral("Displacements drawn \u00d7%1 (true values below)")
+          .arg(s.exaggeration, 0, 'g'),
       QStringLiteral("x_T = %1 mm     yaw \u03b8_T = %2 mrad     warp \u03b8_w = %3 mrad")
-          .arg(QString::asprintf("%+.2f", s.lateral * 1e3),
-               QString::asprintf("%+.2f", s.yaw * 1e3), QString::asprintf("%+.2f", s.warp * 1e3)),
+          .arg(QString::asprintf("%+.2f", s.lateral * 1e3), QString::asprintf("%+.2f", s.yaw * 1e3),
+               QString::asprintf("%+.2f", s.warp * 1e3)),
   };
   if (!s.note.empty()) out.push_back(QString::fromStdString(s.note));
   return out;

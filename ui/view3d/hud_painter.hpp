@@ -18,9 +18,9 @@
 namespace rrw::ui::hud {
 
 // Colours of the overlay, shared with the tests that look for them.
-QColor ink();       // text and swatch borders
+QColor ink();  // text and swatch borders
 QColor emphasis();  // the exaggeration line and notes
-QColor panel();     // panel background (translucent white)
+QColor panel();  // panel background (translucent white)
 
 struct LegendItem {
   QString label;

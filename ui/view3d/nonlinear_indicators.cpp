@@ -36,7 +36,7 @@ PerWheelFlag flangeContacts(const NonlinearModel& m, const State& q, const Deriv
   const double edge = m.geometry().maxLateral() - kFlangeReach;
   const double ys[2] = {y.front, y.rear};
   for (std::size_t w = 0; w < 2; ++w) {
-    if (ys[w] >= edge) out[2 * w] = true;       // left wheel, +y
+    if (ys[w] >= edge) out[2 * w] = true;  // left wheel, +y
     if (ys[w] <= -edge) out[2 * w + 1] = true;  // right wheel, -y
   }
   return out;

@@ -317,8 +317,8 @@ class ThreadedSurface final : public OsgSurface {
   std::optional<QSurfaceFormat> actual_;
 
   bool releaseWindow_ = false;  // the GUI thread asks the context off the window (under m_)
-  bool stopped_ = false;        // the render thread has ended (under m_)
-  bool onWindow_ = false;       // the render thread's: the context is current on the window
+  bool stopped_ = false;  // the render thread has ended (under m_)
+  bool onWindow_ = false;  // the render thread's: the context is current on the window
 };
 
 RenderWindow::RenderWindow(ThreadedSurface& owner) : owner_(owner) {
@@ -336,9 +336,7 @@ void RenderWindow::resizeEvent(QResizeEvent*) { owner_.resized(); }
 bool RenderWindow::event(QEvent* e) {
   if (e->type() == QEvent::PlatformSurface) {
     switch (static_cast<QPlatformSurfaceEvent*>(e)->surfaceEventType()) {
-      case QPlatformSurfaceEvent::SurfaceCreated:
-        owner_.surfaceCreated();
-        break;
+      case QPlatformSurfaceEvent::SurfaceCreated: owner_.surfaceCreated(); break;
       case QPlatformSurfaceEvent::SurfaceAboutToBeDestroyed:
         owner_.surfaceAboutToBeDestroyed();
         break;

@@ -210,12 +210,9 @@ class WindowSurface final : public OsgSurface {
 
 const char* backendName(OsgBackend backend) {
   switch (backend) {
-    case OsgBackend::Threaded:
-      return "render thread";
-    case OsgBackend::Window:
-      return "QOpenGLWindow";
-    case OsgBackend::Widget:
-      break;
+    case OsgBackend::Threaded: return "render thread";
+    case OsgBackend::Window: return "QOpenGLWindow";
+    case OsgBackend::Widget: break;
   }
   return "QOpenGLWidget";
 }
@@ -231,13 +228,10 @@ std::unique_ptr<OsgSurface> makeOsgSurface(OsgBackend backend, OsgViewerHost& ho
                                            SurfaceHooks hooks, QWidget* parent) {
   switch (backend) {
     case OsgBackend::Threaded:
-      if (threadedRenderingSupported())
-        return makeThreadedSurface(host, std::move(hooks), parent);
+      if (threadedRenderingSupported()) return makeThreadedSurface(host, std::move(hooks), parent);
       break;
-    case OsgBackend::Widget:
-      return std::make_unique<WidgetSurface>(host, std::move(hooks), parent);
-    case OsgBackend::Window:
-      break;
+    case OsgBackend::Widget: return std::make_unique<WidgetSurface>(host, std::move(hooks), parent);
+    case OsgBackend::Window: break;
   }
   return std::make_unique<WindowSurface>(host, std::move(hooks), parent);
 }

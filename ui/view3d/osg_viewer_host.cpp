@@ -28,14 +28,10 @@ QVector3D toQt(const osg::Vec3d& v) {
 
 int osgButton(Qt::MouseButton b) {
   switch (b) {
-    case Qt::LeftButton:
-      return 1;
-    case Qt::MiddleButton:
-      return 2;
-    case Qt::RightButton:
-      return 3;
-    default:
-      return 0;
+    case Qt::LeftButton: return 1;
+    case Qt::MiddleButton: return 2;
+    case Qt::RightButton: return 3;
+    default: return 0;
   }
 }
 
@@ -230,7 +226,8 @@ void OsgViewerHost::pointerRelease(QPointF at, Qt::MouseButton button) {
 }
 
 void OsgViewerHost::pointerMove(QPointF at) {
-  if (auto* q = d_->events()) q->mouseMotion(static_cast<float>(at.x()), static_cast<float>(at.y()));
+  if (auto* q = d_->events())
+    q->mouseMotion(static_cast<float>(at.x()), static_cast<float>(at.y()));
 }
 
 void OsgViewerHost::scroll(int dy) {

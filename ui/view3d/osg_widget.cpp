@@ -28,7 +28,8 @@ OsgWidget::OsgWidget(QWidget* parent, std::optional<OsgBackend> backend)
   hooks.pressed = [this] { setFocus(Qt::MouseFocusReason); };
   d_->clock.start();
   d_->host.setClock(&d_->clock);
-  d_->surface = makeOsgSurface(backend.value_or(defaultBackend()), d_->host, std::move(hooks), this);
+  d_->surface =
+      makeOsgSurface(backend.value_or(defaultBackend()), d_->host, std::move(hooks), this);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(d_->surface->widget());
@@ -42,7 +43,8 @@ OsgWidget::~OsgWidget() {
 }
 
 void OsgWidget::prepareProcess() {
-  if (!qEnvironmentVariableIsSet("QT_QPA_UPDATE_IDLE_TIME")) qputenv("QT_QPA_UPDATE_IDLE_TIME", "0");
+  if (!qEnvironmentVariableIsSet("QT_QPA_UPDATE_IDLE_TIME"))
+    qputenv("QT_QPA_UPDATE_IDLE_TIME", "0");
 }
 
 OsgBackend OsgWidget::defaultBackend() {

@@ -27,16 +27,16 @@ using PerWheelFlag = std::array<bool, 4>;
 
 // What the overlay says besides the fixed title and legend.
 struct HudStatus {
-  double time = 0;          // s
-  double speed = 0;         // m/s
+  double time = 0;  // s
+  double speed = 0;  // m/s
   double exaggeration = 1;  // factor applied to x_T, theta_T, theta_w
-  double lateral = 0;       // x_T, m (true value)
-  double yaw = 0;           // theta_T, rad
-  double warp = 0;          // theta_w, rad
+  double lateral = 0;  // x_T, m (true value)
+  double yaw = 0;  // theta_T, rad
+  double warp = 0;  // theta_w, rad
   double playback_rate = 1;
   bool playing = false;
   bool live = false;  // a live rig's view: no playback; the status says "live"
-  std::string note;               // e.g. "live" or "no run loaded"
+  std::string note;  // e.g. "live" or "no run loaded"
   bool wheel_indicators = false;  // the legend explains the flange-contact colour
 };
 
@@ -73,9 +73,9 @@ class TruckScene {
   // Points of interest for framing the camera and for tests, in the rig frame (m).
   struct Bounds {
     double half_length;  // longitudinal half-extent of the rig shown
-    double half_width;   // lateral half-extent
-    double floor_z;      // height of the table top
-    double top_z;        // highest point of the truck
+    double half_width;  // lateral half-extent
+    double floor_z;  // height of the table top
+    double top_z;  // highest point of the truck
   };
   Bounds bounds() const;
   static Bounds boundsFor(const Parameters& p);

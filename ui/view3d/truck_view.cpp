@@ -54,7 +54,7 @@ struct TruckView::Impl {
   }
 
   ChunkedHistory run;  // shares the chunks it is given
-  bool live = false;   // following a run with appendLive
+  bool live = false;  // following a run with appendLive
   double speed = 0;
   double time = 0;
   double exaggeration = 10;
@@ -80,7 +80,7 @@ struct TruckView::Impl {
   }
 
   QWidget* transportRow = nullptr;  // play, time slider, time
-  QWidget* rateRow = nullptr;       // playback rate and loop
+  QWidget* rateRow = nullptr;  // playback rate and loop
   QToolButton* sequenceButton = nullptr;
 
   QToolButton* play = nullptr;
@@ -99,9 +99,8 @@ TruckView::TruckView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
   d_->osg->setHeadlight(false);  // the scene has its own lights, fixed to the rig
   d_->osg->setSceneData(d_->scene->root());
   connect(d_->osg, &OsgWidget::viewportResized, this, [this](int w, int h) {
-    d_->changeScene([w, h, dpr = d_->osg->devicePixelRatioF()](TruckScene& s) {
-      s.resizeHud(w, h, dpr);
-    });
+    d_->changeScene(
+        [w, h, dpr = d_->osg->devicePixelRatioF()](TruckScene& s) { s.resizeHud(w, h, dpr); });
   });
 
   d_->timer = new QTimer(this);
@@ -203,8 +202,9 @@ void TruckView::buildControls() {
   views->addStretch(1);
   addButton(tr("PNG\u2026"), tr("Save the view as a PNG image"),
             [this] { exportImageInteractively(); });
-  d_->sequenceButton = addButton(tr("Sequence\u2026"), tr("Save the whole run as numbered PNG frames"),
-                                [this] { exportSequenceInteractively(); });
+  d_->sequenceButton =
+      addButton(tr("Sequence\u2026"), tr("Save the whole run as numbered PNG frames"),
+                [this] { exportSequenceInteractively(); });
   layout->addLayout(views);
 }
 
@@ -236,8 +236,9 @@ void TruckView::setRun(ChunkedHistory run, double speed) {
 }
 
 void TruckView::appendLive(std::span<const Sample> samples, double speed) {
-  auto chunk = samples.empty() ? nullptr
-                              : std::make_shared<const TimeHistory>(samples.begin(), samples.end());
+  auto chunk = samples.empty()
+                   ? nullptr
+                   : std::make_shared<const TimeHistory>(samples.begin(), samples.end());
   appendLive(std::move(chunk), speed);
 }
 
@@ -317,9 +318,7 @@ CameraPose TruckView::presetPose(CameraPreset preset) const {
     case CameraPreset::Isometric:
       pose = {centre + dist * QVector3D(0.62f, -0.80f, 0.72f).normalized(), centre, {0, 0, 1}};
       break;
-    case CameraPreset::Top:
-      pose = {centre + QVector3D(0, 0, dist), centre, {0, 1, 0}};
-      break;
+    case CameraPreset::Top: pose = {centre + QVector3D(0, 0, dist), centre, {0, 1, 0}}; break;
     case CameraPreset::Front:
       pose = {centre + QVector3D(dist, 0, 0.08f * dist), centre, {0, 0, 1}};
       break;

@@ -8,9 +8,9 @@
 #include <QTimer>
 #include <cstdio>
 
-#include "shell/main_window.hpp"
 #include "rrw/units.hpp"
 #include "runs/run_panel.hpp"
+#include "shell/main_window.hpp"
 #include "view3d/frame_recorder.hpp"
 #include "view3d/osg_widget.hpp"
 #include "view3d/truck_view.hpp"
@@ -137,16 +137,17 @@ int runFrameRateBench(MainWindow& window, TruckView& view, const FrameRateBenchO
     return 2;
   }
   bool ended = false;
-  const auto c = QObject::connect(&window, &MainWindow::runFinished, gl,
-                                  [&ended, nonlinear](int id) { ended = ended || id == nonlinear; });
+  const auto c =
+      QObject::connect(&window, &MainWindow::runFinished, gl,
+                       [&ended, nonlinear](int id) { ended = ended || id == nonlinear; });
   waitMs(kWarmUpMs);
   recorder.start();
   QEventLoop loop;
   QTimer::singleShot(measureMs, &loop, &QEventLoop::quit);
-  const auto quit = QObject::connect(&window, &MainWindow::runFinished, &loop,
-                                     [&loop, nonlinear](int id) {
-                                       if (id == nonlinear) loop.quit();
-                                     });
+  const auto quit =
+      QObject::connect(&window, &MainWindow::runFinished, &loop, [&loop, nonlinear](int id) {
+        if (id == nonlinear) loop.quit();
+      });
   if (!ended) loop.exec();
   const FrameFigures streaming = recorder.stop();
   QObject::disconnect(c);

@@ -18,7 +18,7 @@ class MainWindow;
 class TruckView;
 
 struct FrameRateBenchOptions {
-  double seconds = 10;           // per phase
+  double seconds = 10;  // per phase
   std::optional<QSize> viewSize;  // the 3D area floated to this size; else the docked layout
   double goalFps = 60;
 };

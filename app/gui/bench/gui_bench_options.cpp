@@ -27,8 +27,9 @@ std::optional<int> GuiBenchOptions::read(const QCommandLineParser& parser) {
       return 2;
     }
     if (QGuiApplication::platformName() == QLatin1String("offscreen")) {
-      std::fprintf(stderr, "rollerrig: --measure-fps needs OpenGL (run it under xvfb-run, not "
-                           "on the offscreen platform)\n");
+      std::fprintf(stderr,
+                   "rollerrig: --measure-fps needs OpenGL (run it under xvfb-run, not "
+                   "on the offscreen platform)\n");
       return 2;
     }
   }

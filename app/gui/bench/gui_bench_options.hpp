@@ -1,6 +1,6 @@
-// The GUI's measurement flags, `--bench-responsiveness` and `--measure-fps S [--fps-view-size WxH]`:
-// their options, their checks and the start of the chosen measurement, kept out of the shipped
-// ui/ libraries. rollerrig links this only in a build with RRW_BUILD_BENCH on.
+// The GUI's measurement flags, `--bench-responsiveness` and `--measure-fps S [--fps-view-size
+// WxH]`: their options, their checks and the start of the chosen measurement, kept out of the
+// shipped ui/ libraries. rollerrig links this only in a build with RRW_BUILD_BENCH on.
 #pragma once
 
 #include <QCommandLineOption>

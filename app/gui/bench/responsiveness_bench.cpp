@@ -12,17 +12,17 @@
 #include <string>
 #include <vector>
 
-#include "shell/main_window.hpp"
+#include "model/locus_view.hpp"
+#include "model/run_controller.hpp"
+#include "model/run_store.hpp"
+#include "parameters/whatif_panel.hpp"
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
 #include "plot/wheel_history_plot.hpp"
-#include "model/locus_view.hpp"
 #include "rrw/modal_analysis.hpp"
 #include "rrw/units.hpp"
-#include "model/run_controller.hpp"
 #include "runs/run_panel.hpp"
-#include "model/run_store.hpp"
-#include "parameters/whatif_panel.hpp"
+#include "shell/main_window.hpp"
 
 namespace rrw::ui {
 
@@ -84,7 +84,8 @@ struct StallFigures {
 };
 StallFigures figures(const std::vector<double>& s) {
   if (s.empty()) return {};
-  return {s.size(), percentile(s, 0.50), percentile(s, 0.99), *std::max_element(s.begin(), s.end())};
+  return {s.size(), percentile(s, 0.50), percentile(s, 0.99),
+          *std::max_element(s.begin(), s.end())};
 }
 
 }  // namespace
@@ -130,7 +131,8 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
   probe.setContext([&window] {
     char text[160];
     std::snprintf(text, sizeof text, "; last redraws: truck %.1f, wheels %.1f, locus %.1f ms",
-                  window.timeHistoryPlot()->lastReplotMs(), window.wheelHistoryPlot()->lastReplotMs(),
+                  window.timeHistoryPlot()->lastReplotMs(),
+                  window.wheelHistoryPlot()->lastReplotMs(),
                   window.rootLocusPlot()->lastReplotMs());
     return std::string(text);
   });
@@ -190,9 +192,10 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
                 f.readLine().split(' ').mid(0, 3).join(' ').constData());
   std::printf("  start-up to shown window   %6lld ms    (goal < %.0f ms)\n",
               static_cast<long long>(startupMs), goals.startupMs);
-  std::printf("  load 1: nonlinear 19.85 ft/s, real time, %.0f samples + %.0f wheel samples in "
-              "%.0f ms wall\n",
-              nlSamples, nlWheelSamples, firstEndMs);
+  std::printf(
+      "  load 1: nonlinear 19.85 ft/s, real time, %.0f samples + %.0f wheel samples in "
+      "%.0f ms wall\n",
+      nlSamples, nlWheelSamples, firstEndMs);
   std::printf("  load 2: linear, as fast as possible, %.0f samples in %.0f ms (%.2f M samples/s)\n",
               linSamples, endMs - firstEndMs, linSamples / std::max(1.0, endMs - firstEndMs) / 1e3);
   std::printf("  %d slider moves at 60 Hz throughout; wheel panels' redraw %.2f ms (average)\n",
@@ -205,12 +208,14 @@ int runResponsivenessBench(MainWindow& window, qint64 startupMs, const Responsiv
   line("(linear, unpaced)", linPhase);
   line("(whole load)", all);
   std::printf("  goals: p99 < %.0f ms, max < %.0f ms\n", goals.p99StallMs, goals.maxStallMs);
-  std::printf("  what-if slider step (re-solve %d speeds + critical speed + redraw): "
-              "p50 %.2f ms, max %.2f ms\n",
-              kLocusSteps, percentile(whatIf, 0.5), *std::max_element(whatIf.begin(), whatIf.end()));
-  std::printf("  linear analysis: %.1f us at one speed; what-if re-solve (locus + critical speed) "
-              "%.2f ms\n",
-              oneAnalysisUs, resolveMs);
+  std::printf(
+      "  what-if slider step (re-solve %d speeds + critical speed + redraw): "
+      "p50 %.2f ms, max %.2f ms\n",
+      kLocusSteps, percentile(whatIf, 0.5), *std::max_element(whatIf.begin(), whatIf.end()));
+  std::printf(
+      "  linear analysis: %.1f us at one speed; what-if re-solve (locus + critical speed) "
+      "%.2f ms\n",
+      oneAnalysisUs, resolveMs);
   std::printf("  %s\n", ok ? "all goals met" : "GOALS MISSED");
   return ok ? 0 : 1;
 }

@@ -13,7 +13,7 @@
 namespace rrw {
 
 struct WheelContact {
-  double wheel_radius = 0;   // r_i: rolling radius of the wheel at the contact point, m
+  double wheel_radius = 0;  // r_i: rolling radius of the wheel at the contact point, m
   double roller_radius = 0;  // R_i: rolling radius of the roller at the contact point, m
   double contact_angle = 0;  // delta_i: angle between contact plane and axle centreline, rad
 };

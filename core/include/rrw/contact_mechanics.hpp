@@ -57,8 +57,8 @@ struct ContactEllipse {
 // in the plane of the smaller relative curvature: along the rolling direction when the rolling
 // curvature sum is the smaller (FAST1: "IF SMRI + ROLRI < RPINV + RINV, THEN BTRANS < ALONG").
 // Throws std::domain_error when A + B <= 0 or the inputs are not finite and positive.
-ContactEllipse hertzEllipse(const PrincipalCurvatures& k, double normal_load,
-                            double youngs_modulus, double poisson_ratio);
+ContactEllipse hertzEllipse(const PrincipalCurvatures& k, double normal_load, double youngs_modulus,
+                            double poisson_ratio);
 
 // Kalker's linear creep coefficients in his notation: C11 longitudinal, C22 lateral, C23
 // lateral/spin, C33 spin (dimensionless).

@@ -17,12 +17,12 @@
 namespace rrw {
 
 struct ContactTableRow {
-  double xw = 0;          // lateral displacement, in (positive: towards the left flange)
+  double xw = 0;  // lateral displacement, in (positive: towards the left flange)
   double rr = 0, yr = 0;  // right wheel rolling radius, right rail height, in
   double rl = 0, yl = 0;  // left wheel rolling radius, left rail height, in
   double mr = 0, ml = 0;  // right and left contact angles, rad
-  double wr = 0;          // wheelset roll angle, rad
-  int line = 0;           // line of the source file the row came from
+  double wr = 0;  // wheelset roll angle, rad
+  int line = 0;  // line of the source file the row came from
 };
 
 struct ContactTable {

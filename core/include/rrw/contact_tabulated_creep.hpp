@@ -16,11 +16,11 @@
 // The table: f11, f12, f22, f33 at the reference load on a uniform grid in k, linear in between.
 // The exact function is smooth between the kinks of FAST1's own linear interpolations (Hertz m, n
 // in theta; Kalker's columns in a/b), so a fine grid's error is O(h^2 f'') away from them and
-// O(h |jump of f'|) in the cells that contain one; measured in tests/core/test_contact_tabulated_creep.cpp
-// and docs/nonlinear-model.md (3.8e-6 relative at worst with the default grid on the thesis set,
-// 2e-9 on the tread).
-// Outside the tabulated range, or for a load that is not finite and positive, it asks the exact
-// source, so its domain errors and the lifted wheel's zero coefficients are the exact source's.
+// O(h |jump of f'|) in the cells that contain one; measured in
+// tests/core/test_contact_tabulated_creep.cpp and docs/nonlinear-model.md (3.8e-6 relative at worst
+// with the default grid on the thesis set, 2e-9 on the tread). Outside the tabulated range, or for
+// a load that is not finite and positive, it asks the exact source, so its domain errors and the
+// lifted wheel's zero coefficients are the exact source's.
 #pragma once
 
 #include <array>
@@ -55,7 +55,7 @@ class TabulatedHertzKalkerCreep final : public CreepCoefficientSource {
  private:
   HertzKalkerCreep exact_;
   double transverse_ = 0;  // the constant transverse curvature sum, 1/m
-  double load_ = 0;        // reference load, N
+  double load_ = 0;  // reference load, N
   double k0_ = 0, h_ = 0, inv_h_ = 0;
   std::size_t cells_ = 0;
   std::vector<std::array<double, 4>> nodes_;  // f11, f12, f22, f33 at k0 + i h

@@ -50,28 +50,28 @@ class FitCancelled : public std::runtime_error {
 };
 
 enum class FitStatus {
-  Converged,      // relative change of cost and of every parameter below 1e-10
-  IterationLimit, // max_iterations spent; the values are the best found
-  Stalled,        // no step lowers the cost any more (a flat or noisy optimum); values usable
+  Converged,  // relative change of cost and of every parameter below 1e-10
+  IterationLimit,  // max_iterations spent; the values are the best found
+  Stalled,  // no step lowers the cost any more (a flat or noisy optimum); values usable
 };
 std::string_view fitStatusName(FitStatus s);  // "converged", "iteration-limit", "stalled"
 
 struct DecayParameters {
-  double zeta = 0;       // damping ratio
-  double wn = 0;         // natural frequency, rad/s
+  double zeta = 0;  // damping ratio
+  double wn = 0;  // natural frequency, rad/s
   double amplitude = 0;  // A >= 0, in y's units
-  double phase = 0;      // phi, rad, in (-pi, pi]
-  double offset = 0;     // c, in y's units
+  double phase = 0;  // phi, rad, in (-pi, pi]
+  double offset = 0;  // c, in y's units
 };
 
 struct DecayFit {
   DecayParameters value;
   DecayParameters standard_error;
-  double decay_rate = 0;         // sigma = zeta wn, 1/s
-  double damped_frequency = 0;   // wd, rad/s
-  double time_origin = 0;        // t0, s
-  double rms_residual = 0;       // sqrt(SSR / n)
-  std::size_t samples = 0;       // n, in the window
+  double decay_rate = 0;  // sigma = zeta wn, 1/s
+  double damped_frequency = 0;  // wd, rad/s
+  double time_origin = 0;  // t0, s
+  double rms_residual = 0;  // sqrt(SSR / n)
+  std::size_t samples = 0;  // n, in the window
   int iterations = 0;
   FitStatus status = FitStatus::Converged;
   DecayParameters initial_guess;

@@ -12,23 +12,23 @@
 #include <vector>
 
 #include "rrw/decay_fit.hpp"
-#include "rrw/oscillation_extrema.hpp"
 #include "rrw/nonlinear_simulation.hpp"
+#include "rrw/oscillation_extrema.hpp"
 
 namespace rrw {
 
 enum class HuntingClass {
-  Decaying,                  // the oscillation dies out (fitted zeta, omega_n)
+  Decaying,  // the oscillation dies out (fitted zeta, omega_n)
   SmallAmplitudeLimitCycle,  // sustained, steady amplitude, no flange contact
-  Growing,                   // sustained and still growing when the run ends, no flange contact
+  Growing,  // sustained and still growing when the run ends, no flange contact
   // Sustained with flange contact: the flange is still touched in the run's last window. A run
   // that touches the flange only on its first swings (x0 = -0.011 ft starts within 0.02 in full
   // size of the flange) and then settles is classed by what it settles to: the thesis recorded
   // the hunting speed where the truck "continuously oscillated laterally and flange contact
   // occurred" (4.3), not where a transient touched the flange.
   FlangeContactHunting,
-  Derailment,                // left the geometry's range (flange climb)
-  Failed,                    // the run could not be classified (blow-up, bad input)
+  Derailment,  // left the geometry's range (flange climb)
+  Failed,  // the run could not be classified (blow-up, bad input)
 };
 std::string_view huntingClassName(HuntingClass c);
 // Sustained oscillation: anything but Decaying and Failed.
@@ -45,7 +45,7 @@ bool hasFlangeContact(HuntingClass c);
 inline constexpr double kHuntingScanRtol = 1e-5;
 
 struct HuntingSettings {
-  double duration = 20;            // s per run (stops early once decided)
+  double duration = 20;  // s per run (stops early once decided)
   State initial = thesisInitialState();  // x0 = -0.011 ft (5.2)
   IntegratorKind integrator = IntegratorKind::DormandPrince;
   double rtol = 1e-7;  // kHuntingScanRtol for a table of hunting speeds
@@ -81,9 +81,9 @@ struct HuntingRun {
   std::string message;
   double end_time = 0;
   bool stopped_early = false;  // the class was settled before the duration ran out
-  long long evaluations = 0;   // of the model's right-hand side
+  long long evaluations = 0;  // of the model's right-hand side
   std::optional<double> first_flange_contact;  // s (may be a transient's)
-  std::optional<double> last_flange_contact;   // s
+  std::optional<double> last_flange_contact;  // s
   State final_state = State::Zero();
   SliderState final_slider;
 };
@@ -93,7 +93,7 @@ HuntingRun classifyHunting(const NonlinearModel& m, double speed, const HuntingS
                            std::optional<SliderState> slider = std::nullopt);
 
 struct HuntingSearch {
-  std::optional<double> onset_speed;          // m/s: first sustained oscillation
+  std::optional<double> onset_speed;  // m/s: first sustained oscillation
   std::optional<double> flange_contact_speed;  // m/s: first flange contact or derailment
   // One per speed, in speed order (up to the flange-contact speed with
   // stop_at_flange_contact_speed).
@@ -112,19 +112,19 @@ std::vector<HuntingSearch> huntingSpeedSearches(const std::vector<const Nonlinea
                                                 const HuntingSettings& s);
 
 struct BifurcationPoint {
-  double speed = 0;      // m/s
+  double speed = 0;  // m/s
   double amplitude = 0;  // m: over the last window, whatever the class
   double frequency = 0;  // rad/s
   HuntingClass cls = HuntingClass::Failed;
 };
 struct BifurcationDiagram {
-  std::vector<BifurcationPoint> up;    // rising speed, from near-centred (x0 = `centred_x`)
+  std::vector<BifurcationPoint> up;  // rising speed, from near-centred (x0 = `centred_x`)
   std::vector<BifurcationPoint> down;  // falling speed, from a hunting state (settings.initial)
 };
 // Each point starts from the previous point's final state (continuation); after a derailment the
 // sweep restarts from its own starting state. The two sweeps run in parallel.
-BifurcationDiagram bifurcationDiagram(const NonlinearModel& m, double from, double to,
-                                      double step, const HuntingSettings& s,
+BifurcationDiagram bifurcationDiagram(const NonlinearModel& m, double from, double to, double step,
+                                      const HuntingSettings& s,
                                       double centred_x = -1e-4 * kMetresPerFoot);
 
 }  // namespace rrw

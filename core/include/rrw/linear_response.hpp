@@ -8,13 +8,13 @@ namespace rrw {
 
 enum class LinearMethod {
   Exact,  // q(t + h) = exp(A h) q(t): exact to round-off at any step
-  Rk4,    // classical 4th-order Runge-Kutta at the fixed step, as LINMOD does
+  Rk4,  // classical 4th-order Runge-Kutta at the fixed step, as LINMOD does
 };
 
 struct LinearRunSettings {
-  double speed = 0;      // m/s
-  double duration = 0;   // s
-  double step = 1e-3;    // s, output (and RK4) step
+  double speed = 0;  // m/s
+  double duration = 0;  // s
+  double step = 1e-3;  // s, output (and RK4) step
   State initial = State::Zero();
   LinearMethod method = LinearMethod::Exact;
 };

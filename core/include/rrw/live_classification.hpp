@@ -9,18 +9,18 @@
 namespace rrw {
 
 enum class LiveClass {
-  Stable,                  // centred, or the oscillation is dying out
-  SmallAmplitudeHunting,   // sustained, no flange contact in the window
-  FlangeContact,           // a wheel reached its flange in the window
-  Derailed,                // a wheelset left the geometry's range: the rig stops until re-centred
+  Stable,  // centred, or the oscillation is dying out
+  SmallAmplitudeHunting,  // sustained, no flange contact in the window
+  FlangeContact,  // a wheel reached its flange in the window
+  Derailed,  // a wheelset left the geometry's range: the rig stops until re-centred
 };
 std::string_view liveClassName(LiveClass c);
 
 struct LiveClassification {
   LiveClass cls = LiveClass::Stable;
   bool decaying = false;  // Stable because the oscillation is dying out (not yet settled)
-  double amplitude = 0;   // m: half peak-to-peak of x_T over the last window
-  double frequency = 0;   // rad/s: from the spacing of the extrema in the last window; 0 if < 2
+  double amplitude = 0;  // m: half peak-to-peak of x_T over the last window
+  double frequency = 0;  // rad/s: from the spacing of the extrema in the last window; 0 if < 2
 };
 
 struct LiveClassifierSettings {

@@ -29,7 +29,7 @@ struct ChangeSetup {
 
 enum class KickKind {
   Displacement,  // the truck pushed sideways by `size` (m) and let go, as by hand (4.3)
-  Velocity,      // a lateral blow: `size` (m/s) added to the lateral velocity
+  Velocity,  // a lateral blow: `size` (m/s) added to the lateral velocity
 };
 struct Kick {
   KickKind kind = KickKind::Displacement;

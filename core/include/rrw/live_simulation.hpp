@@ -20,11 +20,12 @@
 namespace rrw {
 
 struct LiveSettings {
-  double sample_interval = 5e-3;  // s: history resolution; the speed ramp is piecewise constant on it
-  double history = 20.0;          // s of history kept (bounded)
+  double sample_interval =
+      5e-3;  // s: history resolution; the speed ramp is piecewise constant on it
+  double history = 20.0;  // s of history kept (bounded)
   // Motor ramp, m/s^2: 2 ft/s per second, so 20 -> 40 ft/s takes 10 s, as "gradually" (4.3).
   double acceleration = 2.0 * kMetresPerFoot;
-  double min_speed = 2.0 * kMetresPerFoot;   // the creepages go as 1/V: keep V away from 0
+  double min_speed = 2.0 * kMetresPerFoot;  // the creepages go as 1/V: keep V away from 0
   double max_speed = 60.0 * kMetresPerFoot;  // above every setup's hunting speed (Table 4/8)
   double initial_speed = 10.0 * kMetresPerFoot;
   // The contact table (Appendix C): real flange contact, and hunting that stays on the rollers.

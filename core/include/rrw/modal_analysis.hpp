@@ -18,17 +18,17 @@ struct ModeShape {
 
 struct Mode {
   std::complex<double> eigenvalue;  // 1/s
-  double damping_ratio;             // zeta = -Re/|s|
-  double natural_frequency;         // omega_n = |s|, rad/s
-  double damped_frequency;          // |Im s|, rad/s
-  bool oscillatory;                 // Im s != 0
+  double damping_ratio;  // zeta = -Re/|s|
+  double natural_frequency;  // omega_n = |s|, rad/s
+  double damped_frequency;  // |Im s|, rad/s
+  bool oscillatory;  // Im s != 0
   ModeShape shape;
 };
 
 struct ModalAnalysis {
-  double speed = 0;         // m/s
+  double speed = 0;  // m/s
   std::vector<Mode> modes;  // all six, ordered by natural frequency, Im >= 0 first in a pair
-  int hunting_mode = -1;    // least-damped oscillatory mode with Im > 0; -1 if none
+  int hunting_mode = -1;  // least-damped oscillatory mode with Im > 0; -1 if none
   double spectral_abscissa = 0;  // largest real part
 };
 
@@ -43,15 +43,15 @@ std::vector<ModalAnalysis> rootLocus(const Parameters& p, double from, double to
                                      ShapeOutput shapes = ShapeOutput::Skip);
 
 struct CriticalSpeed {
-  std::optional<double> speed;      // m/s, where the largest real part crosses zero upwards
+  std::optional<double> speed;  // m/s, where the largest real part crosses zero upwards
   std::optional<double> frequency;  // rad/s, |Im| of the crossing mode there
-  bool unstable_at_start = false;   // already unstable at `from`: no crossing inside the range
-  int evaluations = 0;              // eigen-analyses spent
+  bool unstable_at_start = false;  // already unstable at `from`: no crossing inside the range
+  int evaluations = 0;  // eigen-analyses spent
 };
 
 // Brackets on a scan of `scan_steps` intervals, then refines by bisection to `tolerance` (m/s).
 // "No crossing in the range" is an answer (speed empty), not an error.
-CriticalSpeed linearCriticalSpeed(const Parameters& p, double from, double to,
-                                  int scan_steps = 100, double tolerance = 1e-6 * 0.3048);
+CriticalSpeed linearCriticalSpeed(const Parameters& p, double from, double to, int scan_steps = 100,
+                                  double tolerance = 1e-6 * 0.3048);
 
 }  // namespace rrw

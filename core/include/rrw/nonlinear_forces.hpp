@@ -38,15 +38,15 @@ std::array<double, 4> groundContactAngles(const TruckContact& c);
 // creepages and the equations of motion (it is most of an evaluation's cost).
 struct ContactTrig {
   std::array<double, 4> sin_ground, cos_ground, tan_ground;  // of groundContactAngles
-  std::array<double, 4> sin_contact, cos_contact;            // sin(delta_i), cos(delta_i)
+  std::array<double, 4> sin_contact, cos_contact;  // sin(delta_i), cos(delta_i)
   double sin_roll_front = 0, sin_roll_rear = 0;
 };
 ContactTrig contactTrig(const TruckContact& c);
 
 struct Creepage {
   double longitudinal = 0;  // gamma_lo
-  double lateral = 0;       // gamma_la
-  double spin = 0;          // gamma_sp, 1/m
+  double lateral = 0;  // gamma_la
+  double spin = 0;  // gamma_sp, 1/m
 };
 
 // 3.3.1-3.3.10. The wheelset yaw angle is theta_T + theta_w.
@@ -54,9 +54,9 @@ std::array<Creepage, 4> creepages(const Parameters& p, double speed, const State
                                   const TruckContact& c, const ContactTrig& trig);
 
 struct ContactForces {
-  double lateral = 0;       // F_la, N
+  double lateral = 0;  // F_la, N
   double longitudinal = 0;  // F_lo, N
-  double spin_moment = 0;   // M_sp, N m
+  double spin_moment = 0;  // M_sp, N m
 };
 
 // Kalker's linear theory, 3.3.19-3.3.21, with the applied (creep_factor times 100%) coefficients.
@@ -69,7 +69,7 @@ struct ContactForces {
 // wheel (the saturation's sqrt and division were the largest item of an evaluation's profile).
 inline ContactForces kalkerForces(const Creepage& g, const CreepCoefficients& f) {
   return {-f.f11 * g.lateral - f.f12 * g.spin,  // 3.3.19
-          f.f33 * g.longitudinal,               // 3.3.20 (sign: see above)
+          f.f33 * g.longitudinal,  // 3.3.20 (sign: see above)
           f.f12 * g.lateral - f.f22 * g.spin};  // 3.3.21
 }
 
@@ -122,8 +122,8 @@ double gravitationalMoment(const Parameters& p, const State& q, double beta, dou
 // The right-hand sides of 3.4.5 (lateral force, N), 3.4.6 (yaw moment, N m) and 3.4.7 (warp
 // moment, N m) without the bearing moment: normal-force components N tan(delta +- phi),
 // creep forces and spin moments, and the gravitational terms a sin(psi) beta + N a^2 sin(psi) eta.
-Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q,
-                                         const TruckContact& c, const ContactTrig& trig,
+Eigen::Vector3d contactGeneralisedForces(const Parameters& p, const State& q, const TruckContact& c,
+                                         const ContactTrig& trig,
                                          const std::array<ContactForces, 4>& F);
 
 }  // namespace rrw

@@ -12,8 +12,8 @@
 #include <array>
 
 #include "rrw/bearing_friction.hpp"
-#include "rrw/contact_geometry.hpp"
 #include "rrw/contact_creep_source.hpp"
+#include "rrw/contact_geometry.hpp"
 #include "rrw/nonlinear_forces.hpp"
 #include "rrw/parameters.hpp"
 #include "rrw/state.hpp"
@@ -21,7 +21,7 @@
 namespace rrw {
 
 struct NonlinearOptions {
-  bool saturation = true;        // Shen-Hedrick-Elkins creep force saturation
+  bool saturation = true;  // Shen-Hedrick-Elkins creep force saturation
   bool bearing_friction = true;  // Davila's slider in the bearings
   // Reproduce NLINMOD as printed where this program corrects it: contact forces and bearing
   // moment frozen over each RK4 step (CALCNL once per step), BEAR's signs (which feed energy in),
@@ -61,9 +61,9 @@ class NonlinearModel {
 };
 
 struct WheelDiagnostics {
-  WheelContact contact;         // radii and contact angle at this evaluation
+  WheelContact contact;  // radii and contact angle at this evaluation
   Creepage creepage;
-  ContactForces forces;         // after saturation
+  ContactForces forces;  // after saturation
   double saturation_ratio = 0;  // r = |F_linear| / (mu N); 0 with saturation off
   bool flange_contact = false;  // contact angle >= the geometry's flange contact angle
 };

@@ -7,8 +7,8 @@
 #include <string_view>
 
 #include "rrw/contact_conical_geometry.hpp"
-#include "rrw/contact_geometry.hpp"
 #include "rrw/contact_creep_source.hpp"
+#include "rrw/contact_geometry.hpp"
 #include "rrw/nonlinear_model.hpp"
 
 namespace rrw {
@@ -23,10 +23,10 @@ enum class GeometryKind {
 std::string_view geometryKindName(GeometryKind k);
 
 enum class CreepKind {
-  Constant,     // the parameter set's f11..f33 (what LINMOD uses)
+  Constant,  // the parameter set's f11..f33 (what LINMOD uses)
   // NLINMOD CREEP/FAST1's per-wheel Hertz/Kalker coefficients, tabulated when the setup is built
-  // against the contact's rolling curvature (contact_tabulated_creep.hpp: the same numbers to < 4e-6
-  // relative, the derivative evaluation 2.4 times faster).
+  // against the contact's rolling curvature (contact_tabulated_creep.hpp: the same numbers to <
+  // 4e-6 relative, the derivative evaluation 2.4 times faster).
   HertzKalker,
   // The same recomputed from the contact at every wheel and evaluation, as NLINMOD does (the
   // reference the tabulation is tested against; `--creep hertz-kalker-exact`).

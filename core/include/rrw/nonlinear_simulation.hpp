@@ -15,12 +15,12 @@
 namespace rrw {
 
 enum class IntegratorKind {
-  Rk4,            // classical RK4 at `step`, as NLINMOD
+  Rk4,  // classical RK4 at `step`, as NLINMOD
   DormandPrince,  // adaptive 5(4) with dense output, error per `rtol`
 };
 
 struct NonlinearRunSettings {
-  double speed = 0;     // m/s, > 0
+  double speed = 0;  // m/s, > 0
   double duration = 0;  // s, > 0
   State initial = State::Zero();
   // Bearing anchors at the start; default: relaxed at the initial warp angle.
@@ -33,7 +33,7 @@ struct NonlinearRunSettings {
   double rtol = 1e-7;
   double max_step = 5e-3;  // s: bounds how far an event can hide inside one step
   double output_interval = 1e-3;  // s; <= 0 for no samples but the first and last
-  bool diagnostics = false;       // evaluate per-wheel diagnostics at each output sample
+  bool diagnostics = false;  // evaluate per-wheel diagnostics at each output sample
   bool stop_at_flange_contact = false;
   // Called after every accepted step with its end time, state and the slider history as it
   // stands after the step (for step statistics, and to test that history moves only here).
@@ -41,14 +41,14 @@ struct NonlinearRunSettings {
 };
 
 enum class RunStatus {
-  Completed,              // reached `duration`
-  Cancelled,              // the sink returned false
-  FlangeContact,          // stopped at the onset of flange contact (stop_at_flange_contact)
+  Completed,  // reached `duration`
+  Cancelled,  // the sink returned false
+  FlangeContact,  // stopped at the onset of flange contact (stop_at_flange_contact)
   FlangeClimbDerailment,  // a wheelset left the geometry's range: stopped at that time
-  BlowUp,                 // the state or its derivative became non-finite
-  StepSizeUnderflow,      // the adaptive step fell below 1e-12 s
-  ModelError,             // a geometry or creep source failed (its message says why)
-  InvalidInput,           // speed, duration, step, tolerance or initial state not admissible
+  BlowUp,  // the state or its derivative became non-finite
+  StepSizeUnderflow,  // the adaptive step fell below 1e-12 s
+  ModelError,  // a geometry or creep source failed (its message says why)
+  InvalidInput,  // speed, duration, step, tolerance or initial state not admissible
 };
 std::string_view runStatusName(RunStatus s);
 

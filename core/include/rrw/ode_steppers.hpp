@@ -34,8 +34,8 @@ Vec<N> hermite(const Vec<N>& y0, const Vec<N>& f0, const Vec<N>& y1, const Vec<N
 
 template <int N>
 struct Dp5Step {
-  Vec<N> y1;     // 5th-order solution at t + h
-  Vec<N> k7;     // f(t + h, y1): the next step's k1 (first same as last)
+  Vec<N> y1;  // 5th-order solution at t + h
+  Vec<N> k7;  // f(t + h, y1): the next step's k1 (first same as last)
   Vec<N> error;  // y1 minus the embedded 4th-order solution
   Vec<N> r1, r2, r3, r4, r5;  // dense-output coefficients (DOPRI5's rcont1..5)
 };
@@ -49,13 +49,13 @@ Dp5Step<N> dp5Step(F&& f, double t, const Vec<N>& y, const Vec<N>& k1, double h)
   constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
   constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
                    a54 = -212.0 / 729;
-  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
-                   a64 = 49.0 / 176, a65 = -5103.0 / 18656;
-  constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192,
-                   a75 = -2187.0 / 6784, a76 = 11.0 / 84;
+  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                   a65 = -5103.0 / 18656;
+  constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                   a76 = 11.0 / 84;
   // b - b_hat (5th minus 4th order weights).
-  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
-                   e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                   e6 = 22.0 / 525, e7 = -1.0 / 40;
   // Dense output (Hairer-Norsett-Wanner II.6, DOPRI5 CONTD5).
   constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 32700410799,
                    d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,

@@ -4,8 +4,8 @@
 #pragma once
 
 #include <optional>
-#include <stdexcept>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,27 +18,27 @@ namespace rrw {
 // presets.hpp for where each comes from.
 struct Parameters {
   // Geometry
-  double half_gauge = 0;                 // a
+  double half_gauge = 0;  // a
   double half_sideframe_separation = 0;  // d
-  double half_wheelbase = 0;             // l1
-  double wheel_radius = 0;               // R_o
-  double roller_radius = 0;              // R_r
-  double rail_crown_radius = 0;          // R_c
-  double conicity = 0;                   // lambda
+  double half_wheelbase = 0;  // l1
+  double wheel_radius = 0;  // R_o
+  double roller_radius = 0;  // R_r
+  double rail_crown_radius = 0;  // R_c
+  double conicity = 0;  // lambda
   // Load, masses and inertias
-  double load_per_wheel = 0;         // N
-  double wheelset_mass = 0;          // M_w (one wheelset)
-  double bolster_mass = 0;           // M_b
-  double sideframe_mass = 0;         // M_f (one sideframe)
-  double restraining_bar_mass = 0;   // M_rr
-  double wheelset_yaw_inertia = 0;   // I_w
+  double load_per_wheel = 0;  // N
+  double wheelset_mass = 0;  // M_w (one wheelset)
+  double bolster_mass = 0;  // M_b
+  double sideframe_mass = 0;  // M_f (one sideframe)
+  double restraining_bar_mass = 0;  // M_rr
+  double wheelset_yaw_inertia = 0;  // I_w
   double sideframe_yaw_inertia = 0;  // I_f
-  double bolster_yaw_inertia = 0;    // I_b
+  double bolster_yaw_inertia = 0;  // I_b
   // Suspension
   double warp_stiffness = 0;  // K_w
-  double yaw_stiffness = 0;   // K_theta
-  double warp_damping = 0;    // D_w
-  double yaw_damping = 0;     // D_theta
+  double yaw_stiffness = 0;  // K_theta
+  double warp_damping = 0;  // D_w
+  double yaw_damping = 0;  // D_theta
   // Contact and creep (100% Kalker values; creep_factor scales them)
   double f11 = 0;  // lateral creep coefficient
   double f12 = 0;  // spin/lateral creep coefficient
@@ -46,8 +46,8 @@ struct Parameters {
   double f33 = 0;  // longitudinal creep coefficient
   double creep_factor = 0;
   double friction_coefficient = 0;  // mu
-  double youngs_modulus = 0;        // E, wheel and roller (NLINMOD CREEP: E1 = E2)
-  double poisson_ratio = 0;         // nu, wheel and roller
+  double youngs_modulus = 0;  // E, wheel and roller (NLINMOD CREEP: E1 = E2)
+  double poisson_ratio = 0;  // nu, wheel and roller
   // Bearing friction (Davila's slider model)
   double bearing_breakaway_moment = 0;  // M_break
   double bearing_stiffness_factor = 0;  // K_bear / (K_w + K_theta)
@@ -67,13 +67,13 @@ struct Range {
 };
 
 struct ParameterInfo {
-  std::string_view key;     // name in files and in --set
+  std::string_view key;  // name in files and in --set
   std::string_view symbol;  // thesis symbol, plain text (e.g. "K_theta")
   ParameterGroup group;
   Dimension dimension;
   Range range;
   std::string_view meaning;  // one line, for tooltips and --help
-  std::string_view source;   // where the value comes from in the thesis
+  std::string_view source;  // where the value comes from in the thesis
   double Parameters::*member;
 };
 

@@ -13,7 +13,7 @@ namespace rrw {
 struct PresetInfo {
   std::string_view name;
   std::string_view description;
-  double yaw_stiffness_lbft;   // the setup's K_theta, lbf ft/rad
+  double yaw_stiffness_lbft;  // the setup's K_theta, lbf ft/rad
   double warp_stiffness_lbft;  // the setup's K_w, lbf ft/rad
 };
 

@@ -49,17 +49,17 @@ std::optional<double> detectReleaseTime(std::span<const double> t, std::span<con
 // every whole lag whose overlap covers at least half of the shorter signal, and the best lag is
 // refined by the parabola through it and its neighbours (sub-sample resolution).
 struct ShiftEstimate {
-  double shift = 0;        // s
+  double shift = 0;  // s
   double correlation = 0;  // Pearson coefficient at the best whole lag, in [-1, 1]
-  double step = 0;         // s, the grid step (the resolution before refinement)
+  double step = 0;  // s, the grid step (the resolution before refinement)
 };
 // Nothing when either signal has fewer than 4 samples, the range admits no lag with enough
 // overlap, or a signal is constant over every overlap. Times must increase.
 std::optional<ShiftEstimate> crossCorrelationShift(std::span<const double> t_rec,
                                                    std::span<const double> y_rec,
                                                    std::span<const double> t_sim,
-                                                   std::span<const double> y_sim,
-                                                   double min_shift, double max_shift,
+                                                   std::span<const double> y_sim, double min_shift,
+                                                   double max_shift,
                                                    std::size_t max_grid = std::size_t{1} << 16);
 
 // ---- residual ---------------------------------------------------------------------------------
@@ -68,7 +68,7 @@ std::optional<ShiftEstimate> crossCorrelationShift(std::span<const double> t_rec
 // stride that keeps at most `max_points`), the simulation linearly interpolated there (exact at
 // its samples). rms = sqrt(mean(residual^2)) over those points.
 struct Residual {
-  std::vector<double> t;      // on the simulation's clock, s
+  std::vector<double> t;  // on the simulation's clock, s
   std::vector<double> value;  // rec - sim, in the signals' units
   double rms = 0;
 };

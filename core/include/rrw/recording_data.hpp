@@ -19,7 +19,7 @@ enum class Channel { X = 0, Yaw = 1, Warp = 2 };
 inline constexpr std::array<Channel, 3> kChannels{Channel::X, Channel::Yaw, Channel::Warp};
 std::string_view channelName(Channel c);  // "x", "yaw", "warp"
 bool parseChannel(std::string_view text, Channel& out);
-StateIndex stateIndex(Channel c);         // kX, kYaw, kWarp
+StateIndex stateIndex(Channel c);  // kX, kYaw, kWarp
 
 enum class RecordingKind { Raw, Processed, ThesisOutput };
 std::string_view recordingKindName(RecordingKind k);  // "raw", "processed", "thesis-output"
@@ -27,9 +27,9 @@ std::string_view recordingKindName(RecordingKind k);  // "raw", "processed", "th
 struct Recording {
   std::string source;  // file name(s) it was read from
   RecordingKind kind = RecordingKind::Processed;
-  std::vector<double> t;                        // s, strictly increasing
+  std::vector<double> t;  // s, strictly increasing
   std::array<std::vector<double>, 3> channels;  // m, rad, rad; empty when the file lacks one
-  std::vector<std::string> comments;            // header comment lines, '#' removed
+  std::vector<std::string> comments;  // header comment lines, '#' removed
   Delimiter delimiter = Delimiter::Comma;
   bool had_header = false;
   SkipReport skipped;  // bad lines left out under BadLinePolicy::Skip
@@ -48,7 +48,7 @@ struct Recording {
 // Throws InputError naming `what` on an unknown unit.
 double lengthUnitToMetres(std::string_view unit, std::string_view what);  // m mm cm ft in
 double angleUnitToRadians(std::string_view unit, std::string_view what);  // rad mrad deg
-double timeUnitToSeconds(std::string_view unit, std::string_view what);   // s ms
+double timeUnitToSeconds(std::string_view unit, std::string_view what);  // s ms
 
 // The recording as model samples: missing channels are 0, velocities are the derivative of
 // the quadratic through each sample and its neighbours (one-sided at the ends), since a

@@ -42,20 +42,20 @@ namespace rrw {
 
 // Displacements of the four measured points, m, positive along +x (lateral) or +s (longitudinal).
 struct SensorDisplacements {
-  double lateral_front = 0;       // y_f, at s = +b/2
-  double lateral_rear = 0;        // y_r, at s = -b/2
-  double longitudinal_left = 0;   // u_L, sideframe at x = +d
+  double lateral_front = 0;  // y_f, at s = +b/2
+  double lateral_rear = 0;  // y_r, at s = -b/2
+  double longitudinal_left = 0;  // u_L, sideframe at x = +d
   double longitudinal_right = 0;  // u_R, sideframe at x = -d
 };
 
 struct SensorLayout {
-  double lateral_spacing = 0;       // b, m: distance between the two lateral sensors' points
+  double lateral_spacing = 0;  // b, m: distance between the two lateral sensors' points
   double sideframe_separation = 0;  // 2 d, m: distance between the sideframes
 };
 
 struct TruckDisplacement {
-  double x = 0;     // x_T, m
-  double yaw = 0;   // theta_T, rad
+  double x = 0;  // x_T, m
+  double yaw = 0;  // theta_T, rad
   double warp = 0;  // theta_w, rad
 };
 

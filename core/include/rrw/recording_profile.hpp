@@ -34,23 +34,22 @@ inline constexpr std::string_view kImportProfileFormat = "rollerrig-import-profi
 inline constexpr int kImportProfileFormatVersion = 1;
 
 enum class Sensor { LateralFront = 0, LateralRear, LongitudinalLeft, LongitudinalRight };
-inline constexpr std::array<Sensor, 4> kSensors{Sensor::LateralFront, Sensor::LateralRear,
-                                                Sensor::LongitudinalLeft,
-                                                Sensor::LongitudinalRight};
+inline constexpr std::array<Sensor, 4> kSensors{
+    Sensor::LateralFront, Sensor::LateralRear, Sensor::LongitudinalLeft, Sensor::LongitudinalRight};
 std::string_view sensorKey(Sensor s);  // "lateral_front", ...
 
 struct ColumnRef {
   std::string name;  // header name; used when index == 0
-  int index = 0;     // 1-based position, or 0
+  int index = 0;  // 1-based position, or 0
   bool operator==(const ColumnRef&) const = default;
 };
 std::string describe(const ColumnRef& c);  // "'lat_V'" or "column 3"
 
 struct SensorCalibration {
   ColumnRef column;
-  double gain = 1;    // length_unit per reading unit
+  double gain = 1;  // length_unit per reading unit
   double offset = 0;  // reading at the centred truck
-  double sign = 1;    // +1 or -1
+  double sign = 1;  // +1 or -1
   bool operator==(const SensorCalibration&) const = default;
 };
 
@@ -60,7 +59,7 @@ struct ImportProfile {
   Delimiter delimiter = Delimiter::Auto;
   std::string length_unit = "in";
   double lateral_sensor_spacing = 0;  // in length_unit
-  double sideframe_separation = 0;    // in length_unit
+  double sideframe_separation = 0;  // in length_unit
   bool has_time_column = true;
   ColumnRef time_column;
   std::string time_unit = "s";
@@ -68,9 +67,7 @@ struct ImportProfile {
   std::array<SensorCalibration, 4> sensors;
 
   SensorCalibration& sensor(Sensor s) { return sensors[static_cast<std::size_t>(s)]; }
-  const SensorCalibration& sensor(Sensor s) const {
-    return sensors[static_cast<std::size_t>(s)];
-  }
+  const SensorCalibration& sensor(Sensor s) const { return sensors[static_cast<std::size_t>(s)]; }
   SensorLayout layoutSi() const;  // the two lengths in m
   bool operator==(const ImportProfile&) const = default;
 };

@@ -34,7 +34,7 @@ struct RecordingReadOptions {
   double sample_rate = 0;  // Hz; used only by a processed file without a time column
   std::string length_unit = "ft";  // of unit-less x columns (processed, thesis output)
   std::string angle_unit = "rad";  // of unit-less yaw and warp columns
-  std::string time_unit = "s";     // of a unit-less time column
+  std::string time_unit = "s";  // of a unit-less time column
   // Processed files: the columns of t, x, yaw, warp chosen by hand (a header name or a 1-based
   // position, as in a profile). When any is set these are the columns and the unset ones are
   // absent; when none is set the header's names decide (detectProcessedColumns). A chosen

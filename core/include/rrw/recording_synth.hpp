@@ -16,16 +16,16 @@
 namespace rrw {
 
 struct SyntheticRecordingSpec {
-  double speed = 0;           // m/s
-  double sample_rate = 200;   // Hz
-  double duration = 5;        // s, the whole record
+  double speed = 0;  // m/s
+  double sample_rate = 200;  // Hz
+  double duration = 5;  // s, the whole record
   double release_time = 0.5;  // s, when the held truck is let go
   State initial = thesisInitialState();
   double sensor_noise = 0.002 * 0.0254;  // m, standard deviation per transducer
   std::uint64_t seed = 1;
-  int adc_bits = 12;       // converter resolution over [adc_min, adc_max]
-  double adc_min = 0;      // V
-  double adc_max = 10;     // V
+  int adc_bits = 12;  // converter resolution over [adc_min, adc_max]
+  double adc_min = 0;  // V
+  double adc_max = 10;  // V
   std::string parameter_set_name;  // for the header comment
 };
 

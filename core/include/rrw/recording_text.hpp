@@ -54,7 +54,7 @@ class RecordingError : public InputError {
 struct ReadProgress {
   std::uint64_t bytes_done = 0;
   std::uint64_t bytes_total = 0;  // 0 when unknown (a stream)
-  std::uint64_t rows = 0;         // data rows accepted so far
+  std::uint64_t rows = 0;  // data rows accepted so far
 };
 // Called about every MiB of input and once at the end; returning false cancels the read. It runs
 // on the reading thread: a GUI worker posts the numbers on, it never touches widgets here.
@@ -67,8 +67,8 @@ struct SkippedLine {
 };
 struct SkipReport {
   static constexpr std::size_t kDetailsKept = 20;
-  std::uint64_t count = 0;           // every skipped line
-  std::vector<SkippedLine> first;    // the first kDetailsKept of them, in file order
+  std::uint64_t count = 0;  // every skipped line
+  std::vector<SkippedLine> first;  // the first kDetailsKept of them, in file order
 };
 
 struct TextReadOptions {
@@ -81,11 +81,11 @@ struct TextReadOptions {
 struct TextLayout {
   Delimiter delimiter = Delimiter::Comma;
   bool has_header = false;
-  std::uint64_t header_line = 0;          // 0 without a header
+  std::uint64_t header_line = 0;  // 0 without a header
   std::vector<std::string> column_names;  // header cells, or empty without a header
-  int columns = 0;                        // cells per row
-  std::vector<std::string> comments;      // '#' lines before the data, '#' and one space removed
-  std::uint64_t estimated_rows = 0;       // from the size hint and the first lines (for reserve)
+  int columns = 0;  // cells per row
+  std::vector<std::string> comments;  // '#' lines before the data, '#' and one space removed
+  std::uint64_t estimated_rows = 0;  // from the size hint and the first lines (for reserve)
 };
 
 // A reader's verdict on a row it cannot use (its column is 1-based, 0 for the whole row).
@@ -118,10 +118,9 @@ struct TextReadResult {
 // feeds progress and the row estimate. Throws RecordingError on an empty file, a file without
 // data rows, an undetectable delimiter, a NUL byte, a line over 1 MiB, and (under Fail) on the
 // first bad line; cancellation is reported, not thrown.
-TextReadResult readDelimitedText(std::istream& in, std::string_view origin,
-                                 std::uint64_t size_hint, const TextReadOptions& options,
-                                 const LayoutSink& on_layout, const RowSink& on_row,
-                                 const ReadProgressCallback& progress = {});
+TextReadResult readDelimitedText(std::istream& in, std::string_view origin, std::uint64_t size_hint,
+                                 const TextReadOptions& options, const LayoutSink& on_layout,
+                                 const RowSink& on_row, const ReadProgressCallback& progress = {});
 
 // One cell as a number: optional sign, decimal or exponent form (Fortran's D exponent too).
 // Returns the reason it is not a finite number, or nothing on success.

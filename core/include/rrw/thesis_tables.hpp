@@ -11,7 +11,7 @@ namespace rrw::thesis {
 struct DampingRow {
   double speed_ft_s;
   double warp_stiffness_lbft;  // K_w, lbf ft/rad
-  double yaw_stiffness_lbft;   // K_theta, lbf ft/rad
+  double yaw_stiffness_lbft;  // K_theta, lbf ft/rad
   double damping_ratio;
   double natural_frequency_rad_s;
 };
@@ -26,7 +26,7 @@ struct HuntingRow {
 };
 
 std::span<const DampingRow> table2Experiment();  // 22 rows
-std::span<const DampingRow> table6Linmod();      // 23 rows
-std::span<const HuntingRow> table8Hunting();     // 7 rows
+std::span<const DampingRow> table6Linmod();  // 23 rows
+std::span<const HuntingRow> table8Hunting();  // 7 rows
 
 }  // namespace rrw::thesis

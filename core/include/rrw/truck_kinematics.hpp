@@ -17,9 +17,9 @@ namespace rrw {
 
 // A body's reference point in the rig frame and its yaw about the vertical.
 struct BodyPose {
-  double x = 0;    // longitudinal, m
-  double y = 0;    // lateral, m
-  double z = 0;    // vertical, m
+  double x = 0;  // longitudinal, m
+  double y = 0;  // lateral, m
+  double z = 0;  // vertical, m
   double yaw = 0;  // rad
 };
 

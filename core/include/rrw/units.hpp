@@ -14,20 +14,20 @@ enum class UnitSystem { Imperial, SI };
 // Physical dimension of a quantity, named by what it is in this model.
 enum class Dimension {
   Dimensionless,
-  Length,              // ft | m
-  Speed,               // ft/s | m/s
-  Force,               // lbf | N
-  Mass,                // slug | kg
-  Inertia,             // slug ft^2 | kg m^2
-  Moment,              // lbf ft | N m
-  RotationalStiffness, // lbf ft/rad | N m/rad
-  RotationalDamping,   // lbf ft s/rad | N m s/rad
-  ForceLength,         // lbf ft | N m   (the creep coefficient f12)
-  ForceLength2,        // lbf ft^2 | N m^2 (the creep coefficient f22)
-  Pressure,            // psi | Pa
-  Angle,               // rad | rad
-  AngularRate,         // rad/s | rad/s
-  Time,                // s | s
+  Length,  // ft | m
+  Speed,  // ft/s | m/s
+  Force,  // lbf | N
+  Mass,  // slug | kg
+  Inertia,  // slug ft^2 | kg m^2
+  Moment,  // lbf ft | N m
+  RotationalStiffness,  // lbf ft/rad | N m/rad
+  RotationalDamping,  // lbf ft s/rad | N m s/rad
+  ForceLength,  // lbf ft | N m   (the creep coefficient f12)
+  ForceLength2,  // lbf ft^2 | N m^2 (the creep coefficient f22)
+  Pressure,  // psi | Pa
+  Angle,  // rad | rad
+  AngularRate,  // rad/s | rad/s
+  Time,  // s | s
 };
 
 // Exact definitions (NIST SP 811): 1 ft = 0.3048 m, 1 lbf = 4.4482216152605 N.

@@ -1,10 +1,10 @@
 // The guided demo, end to end as a teacher runs it: Next through every step, each doing what its
 // text says, on a rig that simulates flat out (a fast clock). What each step claims is checked on
 // the model's own state: the push at 20 ft/s dies away; the search finds flange contact near the
-// model's hunting speed (38 ft/s for the thesis truck on the contact table, docs/nonlinear-model.md);
-// at 40 ft/s the centred truck stays centred until the demo kicks it, then flange contact; three
-// warp bars at 37 ft/s: no flange contact; one bar: flange contact; the last step's table shows
-// Table 4.
+// model's hunting speed (38 ft/s for the thesis truck on the contact table,
+// docs/nonlinear-model.md); at 40 ft/s the centred truck stays centred until the demo kicks it,
+// then flange contact; three warp bars at 37 ft/s: no flange contact; one bar: flange contact; the
+// last step's table shows Table 4.
 #include <QPushButton>
 #include <QtTest>
 
@@ -75,7 +75,8 @@ class TestLiveDemo : public QObject {
     const double found = *demo.foundHuntingSpeed() / ft;
     QVERIFY2(found >= 37 && found <= 41, qPrintable(QString::number(found)));
     QCOMPARE(panel.lastStatus().motion.cls, LiveClass::FlangeContact);
-    QVERIFY(pane.shownText().contains(QStringLiteral("Flange contact at %1").arg(found, 0, 'f', 1)));
+    QVERIFY(
+        pane.shownText().contains(QStringLiteral("Flange contact at %1").arg(found, 0, 'f', 1)));
     QVERIFY(std::abs(panel.speedTarget() / ft - found) < 0.051);  // held there
 
     // Step 3: stable past it, until kicked.
@@ -85,7 +86,8 @@ class TestLiveDemo : public QObject {
     QVERIFY(runFor(panel, 3));
     QCOMPARE(panel.lastStatus().motion.cls, LiveClass::Stable);
     QCOMPARE(panel.amplitudeText(), QStringLiteral("centred"));
-    QVERIFY(waitFor([&] { return panel.lastStatus().motion.cls == LiveClass::FlangeContact; }, kLong));
+    QVERIFY(
+        waitFor([&] { return panel.lastStatus().motion.cls == LiveClass::FlangeContact; }, kLong));
 
     // Step 4: three warp bars at 37 ft/s.
     QTest::mouseClick(pane.nextButton(), Qt::LeftButton);

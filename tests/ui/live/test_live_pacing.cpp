@@ -4,8 +4,8 @@
 #include <QElapsedTimer>
 #include <QtTest>
 
-#include "model/live_rig_worker.hpp"
 #include "live_test_support.hpp"
+#include "model/live_rig_worker.hpp"
 #include "rrw/presets.hpp"
 
 using namespace rrw;

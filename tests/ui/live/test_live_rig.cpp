@@ -7,9 +7,9 @@
 #include <QtTest>
 
 #include "live/live_rig_panel.hpp"
-#include "shell/live_rig_window.hpp"
 #include "live_test_support.hpp"
 #include "plot/live_scroll_plot.hpp"
+#include "shell/live_rig_window.hpp"
 #include "ui_test_support.hpp"
 
 using namespace rrw;
@@ -180,12 +180,14 @@ class TestLiveRig : public QObject {
                        lateral.height() / 3);
     QVERIFY2(rrw::test::countColour(img, top, xc) > 200, "lateral trace missing near +flange");
     QVERIFY2(rrw::test::countColour(img, bottom, xc) > 200, "lateral trace missing near -flange");
-    QVERIFY(rrw::test::countColour(img, speed, LiveScrollPlot::traceColour(LiveScrollPlot::SpeedPanel)) > 300);
+    QVERIFY(rrw::test::countColour(img, speed,
+                                   LiveScrollPlot::traceColour(LiveScrollPlot::SpeedPanel)) > 300);
     // Dashed reference lines: the flange clearance (two) and the critical speed.
     QVERIFY(rrw::test::countColour(img, lateral, LiveScrollPlot::referenceColour()) > 300);
     QVERIFY(rrw::test::countColour(img, speed, LiveScrollPlot::referenceColour()) > 150);
     // The status badge is red for flange contact.
-    QVERIFY(rrw::test::countColour(img, QRect(0, 0, img.width(), 140), QColor(0xc6, 0x28, 0x28)) > 2000);
+    QVERIFY(rrw::test::countColour(img, QRect(0, 0, img.width(), 140), QColor(0xc6, 0x28, 0x28)) >
+            2000);
     QVERIFY(panel.plot()->pointCount(LiveScrollPlot::LateralPanel) > 1000);
   }
 

@@ -32,7 +32,8 @@ class TestLiveRigGl : public QObject {
     QVERIFY(view);
     panel.start();
     panel.setSpeedTarget(40 * kMetresPerFoot);
-    QVERIFY(waitFor([&] { return panel.lastStatus().speed >= 40 * kMetresPerFoot - 1e-9; }, 120000));
+    QVERIFY(
+        waitFor([&] { return panel.lastStatus().speed >= 40 * kMetresPerFoot - 1e-9; }, 120000));
     panel.kick();
     const double t = panel.lastStatus().t;
     QVERIFY(waitFor([&] { return panel.lastStatus().t > t + 5; }, 120000));
@@ -78,7 +79,8 @@ class TestLiveRigGl : public QObject {
              qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(panel.speedTarget())));
     // The camera row fits: every button at least as wide as it asks to be.
     for (auto* b : view->findChildren<QToolButton*>())
-      if (b->isVisible()) QVERIFY2(b->width() >= b->minimumSizeHint().width(), qPrintable(b->text()));
+      if (b->isVisible())
+        QVERIFY2(b->width() >= b->minimumSizeHint().width(), qPrintable(b->text()));
     QVERIFY(rrw::ui::grabWithOsgViews(panel).save(
         rrw::test::artifactPath(QStringLiteral("live_rig_gl_controls.png"))));
   }

@@ -5,9 +5,9 @@
 #include <QUndoStack>
 
 #include "model/parameter_document.hpp"
+#include "model/unit_text.hpp"
 #include "parameters/parameter_editor.hpp"
 #include "ui_test_support.hpp"
-#include "model/unit_text.hpp"
 
 using namespace rrw;
 

@@ -4,18 +4,16 @@
 #include <QPushButton>
 #include <QUndoStack>
 
-#include "parameters/compare_dialog.hpp"
 #include "model/parameter_diff.hpp"
 #include "model/parameter_document.hpp"
+#include "parameters/compare_dialog.hpp"
 #include "rrw/parameter_file.hpp"
 #include "ui_test_support.hpp"
 
 using namespace rrw;
 
 namespace {
-bool sameValues(const Parameters& a, const Parameters& b) {
-  return ui::differences(a, b).empty();
-}
+bool sameValues(const Parameters& a, const Parameters& b) { return ui::differences(a, b).empty(); }
 }  // namespace
 
 class TestParameterFiles : public QObject {

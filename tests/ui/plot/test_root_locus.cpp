@@ -4,9 +4,9 @@
 #include <QUndoStack>
 
 #include "model/parameter_document.hpp"
+#include "parameters/whatif_panel.hpp"
 #include "plot/root_locus_plot.hpp"
 #include "ui_test_support.hpp"
-#include "parameters/whatif_panel.hpp"
 
 using namespace rrw;
 

@@ -20,20 +20,20 @@
 #include <numbers>
 #include <random>
 
-#include "recordings/fit_table.hpp"
+#include "model/recording_store.hpp"
+#include "model/run_controller.hpp"
 #include "plot/fit_curves.hpp"
 #include "plot/recording_fit_points.hpp"
 #include "plot/recording_overlay.hpp"
 #include "plot/residual_plot.hpp"
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
-#include "model/recording_store.hpp"
+#include "recordings/fit_table.hpp"
 #include "recordings/recordings_panel.hpp"
 #include "rrw/modal_analysis.hpp"
 #include "rrw/recording_profile.hpp"
 #include "rrw/recording_readers.hpp"
 #include "rrw/recording_synth.hpp"
-#include "model/run_controller.hpp"
 #include "runs/run_list_widget.hpp"
 #include "runs/run_panel.hpp"
 #include "ui_test_support.hpp"
@@ -166,9 +166,13 @@ class TestRecordingFits : public QObject {
     QCOMPARE(table->item(0, ui::FitTable::kSource)->text(), w->runStore().find(run)->request.name);
     QCOMPARE(table->item(0, ui::FitTable::kChannel)->text(), QStringLiteral("x"));
     const ui::FitRecord* fx = panel->fitOf({ui::FitSource::Run, run}, Channel::X);
-    QVERIFY2(table->item(0, ui::FitTable::kZeta)->text().startsWith(QString::number(fx->fit.value.zeta, 'f', 5)),
+    QVERIFY2(table->item(0, ui::FitTable::kZeta)
+                 ->text()
+                 .startsWith(QString::number(fx->fit.value.zeta, 'f', 5)),
              qPrintable(table->item(0, ui::FitTable::kZeta)->text()));
-    QVERIFY(table->item(0, ui::FitTable::kWn)->text().startsWith(QString::number(fx->fit.value.wn, 'f', 4)));
+    QVERIFY(table->item(0, ui::FitTable::kWn)
+                ->text()
+                .startsWith(QString::number(fx->fit.value.wn, 'f', 4)));
     QVERIFY(table->item(0, ui::FitTable::kRms)->text().endsWith(QStringLiteral(" ft")));
     QVERIFY(table->item(1, ui::FitTable::kAmplitude)->text().endsWith(QStringLiteral(" mrad")));
     QVERIFY(table->isVisible());  // the dock's Fits tab came to the front
@@ -183,7 +187,8 @@ class TestRecordingFits : public QObject {
     w->runStore().remove(run);
     QCOMPARE(table->rowCount(), 0);
     QVERIFY(panel->fits().empty());
-    QCOMPARE(panel->fitCurves().pointCount(ui::FitSource{ui::FitSource::Run, run}.key(), Channel::X), 0);
+    QCOMPARE(
+        panel->fitCurves().pointCount(ui::FitSource{ui::FitSource::Run, run}.key(), Channel::X), 0);
     QCOMPARE(panel->fitPoints().simulatedPointCount(), 0);
   }
 
@@ -231,8 +236,9 @@ class TestRecordingFits : public QObject {
     QVERIFY(!finished.front().at(0).toBool());
     // Core checks every 4096 samples (a few milliseconds unoptimised); the rest is the thread's
     // end and one event-loop pass: 8-30 ms on an idle machine, where the uncancelled fit still
-    // ran after 400 ms (checked above). The bound leaves room for a 2-core machine shared with builds (load 8 here once
-    // gave 85 ms): it tells a prompt stop from a fit run to its end, not a speed.
+    // ran after 400 ms (checked above). The bound leaves room for a 2-core machine shared with
+    // builds (load 8 here once gave 85 ms): it tells a prompt stop from a fit run to its end, not a
+    // speed.
     QVERIFY2(ms < 250, qPrintable(QStringLiteral("cancel took %1 ms").arg(ms)));
     // Consistent: no fit recorded, the button is Fit again, the fields editable, the text says so.
     QVERIFY(!panel->fitting());
@@ -273,7 +279,8 @@ class TestRecordingFits : public QObject {
     QCOMPARE(rowA->text(0), QStringLiteral("first.csv"));
     QCOMPARE(rowA->text(kModelColumn), QStringLiteral("recording"));
     QCOMPARE(rowA->text(3), QStringLiteral("19.85 ft/s"));
-    QCOMPARE(rowA->text(4).remove(QRegularExpression("[^0-9a-z ]")), QStringLiteral("1001 samples"));
+    QCOMPARE(rowA->text(4).remove(QRegularExpression("[^0-9a-z ]")),
+             QStringLiteral("1001 samples"));
     QCOMPARE(rowA->checkState(0), Qt::Checked);
     QVERIFY(!rowA->icon(0).isNull());
     list->tree()->header()->resizeSections(QHeaderView::ResizeToContents);
@@ -323,7 +330,8 @@ class TestRecordingFits : public QObject {
     QCOMPARE(back->size(), orig.size());
     for (std::size_t i = 0; i < orig.size(); i += 97)
       for (Channel c : kChannels)
-        QVERIFY(std::abs(back->channel(c)[i] - orig.channel(c)[i]) <= 1e-9 * std::abs(orig.channel(c)[i]) + 1e-15);
+        QVERIFY(std::abs(back->channel(c)[i] - orig.channel(c)[i]) <=
+                1e-9 * std::abs(orig.channel(c)[i]) + 1e-15);
     QVERIFY(back->synthetic());
 
     // Deleted in the run list: gone from the store, the dock and the plot.
@@ -369,7 +377,8 @@ class TestRecordingFits : public QObject {
     const Mode& h = m.modes[static_cast<std::size_t>(m.hunting_mode)];
     const ui::FitRecord* fr = panel->fitOf({ui::FitSource::Run, run}, Channel::X);
     QVERIFY(fr);
-    QVERIFY2(std::abs(fr->fit.value.zeta - h.damping_ratio) < 1e-3, qPrintable(QString::number(fr->fit.value.zeta)));
+    QVERIFY2(std::abs(fr->fit.value.zeta - h.damping_ratio) < 1e-3,
+             qPrintable(QString::number(fr->fit.value.zeta)));
     // And the recording, its release to its end.
     panel->selectRecording(rec);
     QVERIFY(fit(panel));
@@ -394,7 +403,8 @@ class TestRecordingFits : public QObject {
     for (int p : {ui::RootLocusPlot::DampingPanel, ui::RootLocusPlot::FrequencyPanel}) {
       const int b0 = test::countColour(locusBefore, locusAreas[p], purple, 10);
       const int b1 = test::countColour(locusAfter, locusAreas[p], purple, 10);
-      QVERIFY2(b0 == 0 && b1 > 50, qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(b0).arg(b1)));
+      QVERIFY2(b0 == 0 && b1 > 50,
+               qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(b0).arg(b1)));
     }
     QVERIFY(w->saveScreenshot(test::artifactsDir() + "/recording-run-fit-window.png"));
     // The dock stays within its share of the right column (the run panel takes the rest).
@@ -465,8 +475,10 @@ class TestRecordingFits : public QObject {
     QVERIFY(shift && !shift->isVisible());
     tabs->setCurrentIndex(0);
     QVERIFY(shift->isVisible() && panel->residualPlot()->isVisible());
-    QVERIFY(shift->mapTo(panel, QPoint(0, shift->height())).y() <= panel->residualPlot()->mapTo(panel, QPoint(0, 0)).y());
-    QVERIFY2(panel->residualPlot()->height() >= 90, qPrintable(QString::number(panel->residualPlot()->height())));
+    QVERIFY(shift->mapTo(panel, QPoint(0, shift->height())).y() <=
+            panel->residualPlot()->mapTo(panel, QPoint(0, 0)).y());
+    QVERIFY2(panel->residualPlot()->height() >= 90,
+             qPrintable(QString::number(panel->residualPlot()->height())));
     panel->grab().save(test::artifactsDir() + "/recordings-dock-residual-tab.png");
   }
 };

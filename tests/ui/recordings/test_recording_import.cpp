@@ -16,11 +16,11 @@
 #include <fstream>
 
 #include "model/app_settings.hpp"
-#include "recordings/import_mapping_editor.hpp"
 #include "model/import_profiles.hpp"
-#include "plot/recording_preview_plot.hpp"
-#include "recordings/recording_import_dialog.hpp"
 #include "model/recording_loader.hpp"
+#include "plot/recording_preview_plot.hpp"
+#include "recordings/import_mapping_editor.hpp"
+#include "recordings/recording_import_dialog.hpp"
 #include "rrw/recording_readers.hpp"
 #include "rrw/resources.hpp"
 #include "ui_test_support.hpp"
@@ -354,13 +354,15 @@ class TestRecordingImport : public QObject {
     {
       std::ofstream out(file.toStdString());
       out << "time,a,b,c\n";  // no x/yaw/warp names: the columns are chosen by hand
-      for (int i = 0; i < 5000; ++i) out << i * 0.01 << ',' << i << ',' << 10 * i << ',' << 100 * i << '\n';
+      for (int i = 0; i < 5000; ++i)
+        out << i * 0.01 << ',' << i << ',' << 10 * i << ',' << 100 * i << '\n';
     }
     auto d = openDialog(file);
     QVERIFY(d);
     d->findChild<QComboBox*>("recordingKind")->setCurrentIndex(2);  // processed
     d->refreshNow();
-    QCOMPARE(d->validationMessage(), QStringLiteral("quick.csv:1: no column chosen for x, yaw or warp"));
+    QCOMPARE(d->validationMessage(),
+             QStringLiteral("quick.csv:1: no column chosen for x, yaw or warp"));
     ui::ProcessedMappingEditor* m = d->processedEditor();
     QComboBox* x = m->column(1);
     d->findChild<QComboBox*>("recordingLengthUnit")->setCurrentText("m");
@@ -408,7 +410,8 @@ class TestRecordingImport : public QObject {
     QCOMPARE(eVerdicts.count(), 1);
     QCOMPARE(eVerdicts.front().at(0).toBool(), false);
     QVERIFY(!e->importEnabled());
-    QCOMPARE(e->validationMessage(), QStringLiteral("quick.csv:1: no column chosen for x, yaw or warp"));
+    QCOMPARE(e->validationMessage(),
+             QStringLiteral("quick.csv:1: no column chosen for x, yaw or warp"));
     QVERIFY(e->findChild<QLabel*>("recordingValidation")->text().contains("no column chosen"));
   }
 
@@ -423,7 +426,8 @@ class TestRecordingImport : public QObject {
     auto* info = d->findChild<QLabel*>("recordingFileInfo");
     d->setPath(first);
     QVERIFY(d->checking() && !d->importEnabled());
-    QVERIFY2(info->text().startsWith("Reading the first lines of quick.csv"), qPrintable(info->text()));
+    QVERIFY2(info->text().startsWith("Reading the first lines of quick.csv"),
+             qPrintable(info->text()));
     d->setPath(example(kRaw));
     QTRY_VERIFY_WITH_TIMEOUT(!d->workersBusy() && !d->checking(), 10000);
     QTest::qWait(20);

@@ -104,7 +104,8 @@ class TestRecordings : public QObject {
     ui::RecordingsPanel* panel = w->recordingsPanel();
     QCOMPARE(panel->recordings().size(), std::size_t{1});
     // The dock fits the right column's 300 px of the default layout.
-    QVERIFY2(panel->minimumSizeHint().width() <= 300, qPrintable(QString::number(panel->minimumSizeHint().width())));
+    QVERIFY2(panel->minimumSizeHint().width() <= 300,
+             qPrintable(QString::number(panel->minimumSizeHint().width())));
     QCOMPARE(panel->list()->topLevelItemCount(), 1);
     const QTreeWidgetItem* row = panel->list()->topLevelItem(0);
     QCOMPARE(row->text(0), QStringLiteral("synthetic.csv"));
@@ -127,7 +128,8 @@ class TestRecordings : public QObject {
       // At the test window's 800x600 each panel is ~40 px high, the decaying x trace ~110 px.
       const int was = test::countColour(before, areas[p], kFirstRecordingColour, 30);
       const int now = test::countColour(after, areas[p], kFirstRecordingColour, 30);
-      QVERIFY2(now > was + 80, qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(was).arg(now)));
+      QVERIFY2(now > was + 80,
+               qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(was).arg(now)));
     }
     // Shift + drag slides the recording: 100 px to the right on a time axis of about 5 s
     // (-0.5 .. 4.5 s, the shifted recording's span) over the panel's width.
@@ -141,7 +143,10 @@ class TestRecordings : public QObject {
     QTest::mouseRelease(canvas, Qt::LeftButton, Qt::ShiftModifier, from + QPoint(100, 0));
     const double expected = 100.0 * 5.0 / areas[0].width();
     QVERIFY2(std::abs(panel->shift() - before0 - expected) < 0.1 * expected,
-             qPrintable(QStringLiteral("%1 -> %2, expected +%3").arg(before0).arg(panel->shift()).arg(expected)));
+             qPrintable(QStringLiteral("%1 -> %2, expected +%3")
+                            .arg(before0)
+                            .arg(panel->shift())
+                            .arg(expected)));
     // Hidden, its pixels go; removed, the list and the overlay are empty.
     panel->setRecordingVisible(id, false);
     const QImage hidden = test::grabPlot(plot);
@@ -168,7 +173,8 @@ class TestRecordings : public QObject {
     QVERIFY(estimated.front().at(0).toBool());
     // The synth held the truck until 0.5 s; the run starts released at 0: shift -0.5 s, within
     // one 5 ms sample.
-    QVERIFY2(std::abs(panel->shift() + kRelease) < 0.005, qPrintable(QString::number(panel->shift(), 'f', 5)));
+    QVERIFY2(std::abs(panel->shift() + kRelease) < 0.005,
+             qPrintable(QString::number(panel->shift(), 'f', 5)));
   }
 
   void residualRmsMatchesAHandSum() {
@@ -202,11 +208,13 @@ class TestRecordings : public QObject {
              qPrintable(QStringLiteral("%1 vs %2").arg(*panel->residualRms()).arg(rms)));
     // The residual of a model against its own noisy copy is the noise: 0.002 in per lateral
     // transducer, x their mean, so 0.0014 in = 1.2e-4 ft, within 30%.
-    QVERIFY2(rms / kFps > 0.7 * 1.18e-4 && rms / kFps < 1.3 * 1.18e-4, qPrintable(QString::number(rms / kFps)));
+    QVERIFY2(rms / kFps > 0.7 * 1.18e-4 && rms / kFps < 1.3 * 1.18e-4,
+             qPrintable(QString::number(rms / kFps)));
     QCOMPARE(panel->residualPlot()->pointCount(), 801);
     const QImage img = test::grabPlot(panel->residualPlot());
     img.save(test::artifactsDir() + "/recording-residual.png");
-    const int dark = test::countColour(img, panel->residualPlot()->plotArea(), kFirstRecordingColour, 30);
+    const int dark =
+        test::countColour(img, panel->residualPlot()->plotArea(), kFirstRecordingColour, 30);
     QVERIFY2(dark > 100, qPrintable(QString::number(dark)));
   }
 
@@ -218,12 +226,13 @@ class TestRecordings : public QObject {
     {
       QFile f(bad);
       QVERIFY(f.open(QIODevice::WriteOnly));
-      f.write("# a processed file with a typo\n"
-              "t,x,yaw,warp\n"
-              "0,0.001,0,0\n"
-              "0.01,0.002,0,0\n"
-              "0.02,oops,0,0\n"
-              "0.03,0.003,0,0\n");
+      f.write(
+          "# a processed file with a typo\n"
+          "t,x,yaw,warp\n"
+          "0,0.001,0,0\n"
+          "0.01,0.002,0,0\n"
+          "0.02,oops,0,0\n"
+          "0.03,0.003,0,0\n");
     }
     QSignalSpy done(panel, &ui::RecordingsPanel::importFinished);
     panel->importFile(bad);
@@ -266,9 +275,7 @@ class TestRecordings : public QObject {
     qint64 worstGap = 0;
     QTimer timer;
     timer.setInterval(10);
-    connect(&timer, &QTimer::timeout, [&] {
-      worstGap = std::max(worstGap, beat.restart());
-    });
+    connect(&timer, &QTimer::timeout, [&] { worstGap = std::max(worstGap, beat.restart()); });
     QSignalSpy done(panel, &ui::RecordingsPanel::importFinished);
     beat.start();
     timer.start();
@@ -324,7 +331,8 @@ class TestRecordings : public QObject {
     for (int p : {ui::RootLocusPlot::DampingPanel, ui::RootLocusPlot::FrequencyPanel}) {
       const int was = test::countColour(before, areas[p], purple, 10);
       const int now = test::countColour(after, areas[p], purple, 10);
-      QVERIFY2(was == 0 && now > 30, qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(was).arg(now)));
+      QVERIFY2(was == 0 && now > 30,
+               qPrintable(QStringLiteral("panel %1: %2 -> %3").arg(p).arg(was).arg(now)));
     }
     QVERIFY(w->saveScreenshot(test::artifactsDir() + "/recordings-window.png"));
   }

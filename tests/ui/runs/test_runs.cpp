@@ -5,12 +5,12 @@
 #include <QStatusBar>
 
 #include "model/parameter_document.hpp"
-#include "plot/time_history_plot.hpp"
-#include "rrw/parameter_file.hpp"
 #include "model/run_controller.hpp"
 #include "model/run_export.hpp"
-#include "runs/run_panel.hpp"
 #include "model/run_store.hpp"
+#include "plot/time_history_plot.hpp"
+#include "rrw/parameter_file.hpp"
+#include "runs/run_panel.hpp"
 #include "ui_test_support.hpp"
 
 using namespace rrw;
@@ -113,7 +113,8 @@ class TestRuns : public QObject {
     QVERIFY(test::waitForRun(*w, id, 60000));
     QCOMPARE(w->runSnapshot(id)->size(), std::size_t{100001});
     const int drawn = w->timeHistoryPlot()->pointCount(id);
-    QVERIFY2(drawn <= 2 * ui::TimeHistoryPlot::kEnvelopeBuckets + 2, qPrintable(QString::number(drawn)));
+    QVERIFY2(drawn <= 2 * ui::TimeHistoryPlot::kEnvelopeBuckets + 2,
+             qPrintable(QString::number(drawn)));
     QVERIFY(drawn >= ui::TimeHistoryPlot::kEnvelopeBuckets);
   }
 

@@ -4,9 +4,9 @@
 #include <QLabel>
 #include <QMenuBar>
 
+#include "model/run_store.hpp"
 #include "plot/time_history_plot.hpp"
 #include "runs/run_panel.hpp"
-#include "model/run_store.hpp"
 #include "shell/startup_run.hpp"
 #include "ui_test_support.hpp"
 

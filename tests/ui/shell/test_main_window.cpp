@@ -1,7 +1,7 @@
 #include <QtTest>
 
-#include "shell/main_window.hpp"
 #include "rrw/presets.hpp"
+#include "shell/main_window.hpp"
 
 class TestMainWindow : public QObject {
   Q_OBJECT

@@ -6,11 +6,11 @@
 #include <numbers>
 
 #include "model/palette.hpp"
+#include "parameters/whatif_panel.hpp"
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
 #include "runs/run_panel.hpp"
 #include "ui_test_support.hpp"
-#include "parameters/whatif_panel.hpp"
 
 using namespace rrw;
 
@@ -48,7 +48,8 @@ class TestScreenshots : public QObject {
     auto w = test::makeWindow(dir_.path());
     QVERIFY(w);
     w->resize(size);
-    const QImage shot = shoot(*w, QStringLiteral("locus-%1x%2.png").arg(size.width()).arg(size.height()));
+    const QImage shot =
+        shoot(*w, QStringLiteral("locus-%1x%2.png").arg(size.width()).arg(size.height()));
     QVERIFY(!shot.isNull());
     const ui::RootLocusPlot* locus = w->rootLocusPlot();
     const QRect plane = locus->panelAreas()[ui::RootLocusPlot::ComplexPlane];
@@ -56,10 +57,17 @@ class TestScreenshots : public QObject {
     QVERIFY(!label.isEmpty());
     QVERIFY2(plane.contains(label),
              qPrintable(QStringLiteral("label (%1,%2 %3x%4) outside the plane (%5,%6 %7x%8)")
-                            .arg(label.x()).arg(label.y()).arg(label.width()).arg(label.height())
-                            .arg(plane.x()).arg(plane.y()).arg(plane.width()).arg(plane.height())));
+                            .arg(label.x())
+                            .arg(label.y())
+                            .arg(label.width())
+                            .arg(label.height())
+                            .arg(plane.x())
+                            .arg(plane.y())
+                            .arg(plane.width())
+                            .arg(plane.height())));
     // ...and it is drawn there: the critical colour inside the label's box.
-    QVERIFY(test::countColour(shot, inWindow(w.get(), locus, label), ui::criticalColour(), 40) > 10);
+    QVERIFY(test::countColour(shot, inWindow(w.get(), locus, label), ui::criticalColour(), 40) >
+            10);
   }
 
   // A plot resized several times between two paints (one layout pass of a splitter) knows its

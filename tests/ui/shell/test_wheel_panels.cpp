@@ -9,12 +9,12 @@
 #include <QWheelEvent>
 #include <numbers>
 
+#include "model/run_controller.hpp"
+#include "model/run_export.hpp"
 #include "plot/time_history_plot.hpp"
 #include "plot/wheel_history_plot.hpp"
 #include "rrw/nonlinear_model.hpp"
 #include "rrw/nonlinear_setup.hpp"
-#include "model/run_controller.hpp"
-#include "model/run_export.hpp"
 #include "runs/run_panel.hpp"
 #include "ui_test_support.hpp"
 
@@ -80,14 +80,15 @@ class TestWheelPanels : public QObject {
     const auto values = w->runStore().wheelSnapshot(id);
     QCOMPARE(samples->size(), std::size_t{1501});
     QCOMPARE(values->size(), samples->size());
-    for (std::size_t i = 0; i < samples->size(); i += 100) QCOMPARE((*values)[i].t, (*samples)[i].t);
+    for (std::size_t i = 0; i < samples->size(); i += 100)
+      QCOMPARE((*values)[i].t, (*samples)[i].t);
     for (int p = 0; p < WheelHistoryPlot::PanelCount; ++p)
       for (int k = 0; k < 4; ++k) QCOMPARE(wheels->pointCount(id, p, k), 1501);
 
     // At t = 0 the values are the model's: core's derivatives at the thesis initial condition.
     const ParameterSet set = thesisParameterSet();
-    const Derivatives d0 = coreDerivatives(set, GeometryChoice{}, w->runStore().find(id)->request.speed,
-                                           thesisInitialState());
+    const Derivatives d0 = coreDerivatives(
+        set, GeometryChoice{}, w->runStore().find(id)->request.speed, thesisInitialState());
     const ui::WheelSample& v0 = values->front();
     for (std::size_t k = 0; k < 4; ++k) {
       QCOMPARE(v0.wheels[k].lateral_force, d0.wheels[k].forces.lateral);
@@ -119,7 +120,8 @@ class TestWheelPanels : public QObject {
     const ui::WheelValues& last = values->back().wheels[1];
     QCOMPARE(wheels->lastValue(id, WheelHistoryPlot::LateralForcePanel, 1),
              fromSi(last.lateral_force, Dimension::Force, UnitSystem::Imperial));
-    QCOMPARE(wheels->lastValue(id, WheelHistoryPlot::LateralCreepPanel, 1), last.creep_lateral * 1e3);
+    QCOMPARE(wheels->lastValue(id, WheelHistoryPlot::LateralCreepPanel, 1),
+             last.creep_lateral * 1e3);
     QCOMPARE(wheels->lastValue(id, WheelHistoryPlot::ContactAnglePanel, 1),
              last.contact_angle * 180 / std::numbers::pi);
 
@@ -132,7 +134,8 @@ class TestWheelPanels : public QObject {
     QCOMPARE(areas.size(), int{WheelHistoryPlot::PanelCount});
     for (int p = 0; p < WheelHistoryPlot::PanelCount; ++p) {
       const QRect r = inWindow(w.get(), wheels, areas[p]);
-      QVERIFY2(r.height() >= 20, qPrintable(QStringLiteral("panel %1 is %2 px high").arg(p).arg(r.height())));
+      QVERIFY2(r.height() >= 20,
+               qPrintable(QStringLiteral("panel %1 is %2 px high").arg(p).arg(r.height())));
       const int n = test::countColour(shot, r, colour, 40);
       QVERIFY2(n > 30, qPrintable(QStringLiteral("panel %1: %2 run-colour pixels").arg(p).arg(n)));
     }
@@ -217,7 +220,8 @@ class TestWheelPanels : public QObject {
     WheelHistoryPlot* wheels = w->wheelHistoryPlot();
     QVERIFY(wheels->isVisible());
     for (const QRect& r : truck->panelAreas())
-      QVERIFY2(r.height() >= 60, qPrintable(QStringLiteral("truck panel %1 px high").arg(r.height())));
+      QVERIFY2(r.height() >= 60,
+               qPrintable(QStringLiteral("truck panel %1 px high").arg(r.height())));
     const auto fitted = truck->timeRange();
     QCOMPARE(wheels->timeRange(), fitted);
 
@@ -268,7 +272,8 @@ class TestWheelPanels : public QObject {
     // differ from the cone's at the same state.
     auto w = test::makeWindow(dir_.filePath("autosave"));
     QVERIFY(w);
-    const GeometryChoice table{GeometryKind::ContactTable, kDefaultFlangeClearance, CreepKind::HertzKalker};
+    const GeometryChoice table{GeometryKind::ContactTable, kDefaultFlangeClearance,
+                               CreepKind::HertzKalker};
     const GeometryChoice cone{GeometryKind::Conical, kDefaultFlangeClearance, CreepKind::Constant};
     std::array<int, 2> ids{};
     for (std::size_t i = 0; i < 2; ++i) {
@@ -278,7 +283,8 @@ class TestWheelPanels : public QObject {
     }
     for (int id : ids) QVERIFY(test::waitForRun(*w, id));
     const double speed = nonlinearRequest(State::Zero(), 1).speed;
-    const Derivatives dt = coreDerivatives(thesisParameterSet(), table, speed, thesisInitialState());
+    const Derivatives dt =
+        coreDerivatives(thesisParameterSet(), table, speed, thesisInitialState());
     const Derivatives dc = coreDerivatives(thesisParameterSet(), cone, speed, thesisInitialState());
     const ui::WheelSample& vt = w->runStore().wheelSnapshot(ids[0])->front();
     const ui::WheelSample& vc = w->runStore().wheelSnapshot(ids[1])->front();
@@ -301,9 +307,8 @@ class TestWheelPanels : public QObject {
     const int id = w->runController().submit(nonlinearRequest(thesisInitialState(), 0.1));
     QVERIFY(test::waitForRun(*w, id));
     const auto values = w->runStore().wheelSnapshot(id);
-    const QStringList files =
-        ui::exportRun(*w->runStore().find(id), *w->runSnapshot(id), dir_.filePath("nl.csv"),
-                      UnitSystem::Imperial, *values);
+    const QStringList files = ui::exportRun(*w->runStore().find(id), *w->runSnapshot(id),
+                                            dir_.filePath("nl.csv"), UnitSystem::Imperial, *values);
     QFile csv(files[0]);
     QVERIFY(csv.open(QIODevice::ReadOnly));
     const QList<QByteArray> header = csv.readLine().trimmed().split(',');
@@ -315,11 +320,11 @@ class TestWheelPanels : public QObject {
     const QList<QByteArray> first = csv.readLine().trimmed().split(',');
     QCOMPARE(first.size(), header.size());
     // F_la_1 in lbf, gamma_sp_2 in 1/ft, to the file's 10 significant digits.
-    const double fla = fromSi(values->front().wheels[0].lateral_force, Dimension::Force,
-                              UnitSystem::Imperial);
+    const double fla =
+        fromSi(values->front().wheels[0].lateral_force, Dimension::Force, UnitSystem::Imperial);
     QVERIFY(std::abs(first[7].toDouble() - fla) <= 1e-9 * std::abs(fla));
-    const double spin = values->front().wheels[1].creep_spin * toSi(1, Dimension::Length,
-                                                                     UnitSystem::Imperial);
+    const double spin =
+        values->front().wheels[1].creep_spin * toSi(1, Dimension::Length, UnitSystem::Imperial);
     QVERIFY(std::abs(first[7 + 6 + 3].toDouble() - spin) <= 1e-9 * std::abs(spin));
     int rows = 1;
     while (!csv.readLine().isEmpty()) ++rows;

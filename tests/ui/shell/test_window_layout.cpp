@@ -6,11 +6,11 @@
 #include <QMenuBar>
 #include <QSplitter>
 
+#include "model/run_controller.hpp"
 #include "plot/root_locus_plot.hpp"
 #include "plot/time_history_plot.hpp"
 #include "plot/wheel_history_plot.hpp"
 #include "shell/plot_split.hpp"
-#include "model/run_controller.hpp"
 #include "ui_test_support.hpp"
 
 using namespace rrw;
@@ -44,8 +44,14 @@ void checkLegendInside(const ui::TimeHistoryPlot* truck, const QString& what) {
   const QRect panel = truck->panelAreas()[0];
   const QString text = QStringLiteral("%1: legend %2,%3 %4x%5 in panel %6,%7 %8x%9")
                            .arg(what)
-                           .arg(legend.x()).arg(legend.y()).arg(legend.width()).arg(legend.height())
-                           .arg(panel.x()).arg(panel.y()).arg(panel.width()).arg(panel.height());
+                           .arg(legend.x())
+                           .arg(legend.y())
+                           .arg(legend.width())
+                           .arg(legend.height())
+                           .arg(panel.x())
+                           .arg(panel.y())
+                           .arg(panel.width())
+                           .arg(panel.height());
   qInfo("%s", qPrintable(text));
   QVERIFY2(!legend.isEmpty(), qPrintable(text));
   QVERIFY2(panel.contains(legend), qPrintable(text));
@@ -93,7 +99,8 @@ class TestWindowLayout : public QObject {
     checkLinearSplit(column);
     // Each of the truck's three panels gets a plot area a trace can be read in.
     for (const QRect& r : w->timeHistoryPlot()->panelAreas())
-      QVERIFY2(r.height() >= 70, qPrintable(QStringLiteral("truck panel %1 px high").arg(r.height())));
+      QVERIFY2(r.height() >= 70,
+               qPrintable(QStringLiteral("truck panel %1 px high").arg(r.height())));
     // The locus's complex plane stays the taller for its detail.
     QVERIFY(column->sizes()[2] >= column->sizes()[0]);
     QVERIFY(w->saveScreenshot(QDir(test::artifactsDir()).filePath("layout-linear-default.png")));
@@ -159,7 +166,8 @@ class TestWindowLayout : public QObject {
     checkLegendInside(truck, QStringLiteral("five runs, 1000x640"));
     if (QTest::currentTestFailed()) return;
     QCOMPARE(truck->legendEntryCount(), 5);
-    QVERIFY(w->saveScreenshot(QDir(test::artifactsDir()).filePath("layout-legend-small-window.png")));
+    QVERIFY(
+        w->saveScreenshot(QDir(test::artifactsDir()).filePath("layout-legend-small-window.png")));
 
     // Fifteen entries fit no layout in a 60 px panel: the legend goes rather than spill (the
     // Runs list still shows each run's colour), and comes back when runs are deleted.

@@ -51,7 +51,8 @@ class TestHudPainter : public QObject {
   void statusLinesSayWhatIsShown() {
     const auto lines = hud::statusLines(sample());
     QCOMPARE(lines.size(), std::size_t{4});
-    QCOMPARE(lines[1], QStringLiteral("t = 1.250 s     V = 19.85 ft/s (6.05 m/s)     playing 2.0\u00d7"));
+    QCOMPARE(lines[1],
+             QStringLiteral("t = 1.250 s     V = 19.85 ft/s (6.05 m/s)     playing 2.0\u00d7"));
     QCOMPARE(lines[2], QStringLiteral("Displacements drawn \u00d710 (true values below)"));
     QCOMPARE(lines[3], QStringLiteral("x_T = +1.23 mm     yaw \u03b8_T = -4.50 mrad     warp "
                                       "\u03b8_w = +0.00 mrad"));

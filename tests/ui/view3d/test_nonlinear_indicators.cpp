@@ -109,8 +109,7 @@ class TestNonlinearIndicators : public QObject {
       QCOMPARE(rrw::ui::wheelLateralForces(p_, d), *shown.lateral_force);
       QCOMPARE(rrw::ui::flangeContacts(model.model(), q, d), shown.flange_contact);
       // ... though the anchors do change the motion (the bearing moment in 3.4.7).
-      const rrw::Derivatives relaxed =
-          rrw::derivatives(model.model(), kSpeed, q, {q[rrw::kWarp]});
+      const rrw::Derivatives relaxed = rrw::derivatives(model.model(), kSpeed, q, {q[rrw::kWarp]});
       QVERIFY(d.bearing_moment != 0);
       QVERIFY(d.dq[rrw::kWarpDot] != relaxed.dq[rrw::kWarpDot]);
     }
@@ -140,8 +139,7 @@ class TestNonlinearIndicators : public QObject {
     // The first lateral position, in 10 um steps, where the left wheel's contact angle reaches the
     // geometry's flange contact angle: the Appendix C table's flange jump near 0.685 in full size.
     double y = 0;
-    while (y < geo.maxLateral() &&
-           geo.at(y).contact.left.contact_angle < geo.flangeContactAngle())
+    while (y < geo.maxLateral() && geo.at(y).contact.left.contact_angle < geo.flangeContactAngle())
       y += 1e-5;
     QVERIFY(y < geo.maxLateral() - 2e-6);  // inside the range: the angle, not the range end
     QVERIFY2(std::abs(y / 0.0254 * 5 - 0.685) < 0.02, qPrintable(QString::number(y)));

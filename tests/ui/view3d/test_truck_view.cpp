@@ -1,29 +1,29 @@
 // The 3D view rendered for real (Mesa under Xvfb): bodies where the kinematics puts them, in
 // their own colours, moving when the state moves; playback and time synchronisation.
-#include <QDir>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QSlider>
 #include <QMainWindow>
 #include <QOpenGLWidget>
 #include <QOpenGLWindow>
-#include <QTemporaryDir>
 #include <QSignalSpy>
+#include <QSlider>
+#include <QTemporaryDir>
 #include <QVBoxLayout>
 #include <QtTest>
 #include <cmath>
 
-#include "shell/main_window.hpp"
+#include "model/run_store.hpp"
 #include "rrw/history_interpolation.hpp"
 #include "rrw/presets.hpp"
 #include "rrw/truck_kinematics.hpp"
-#include "model/run_store.hpp"
-#include "view3d/nonlinear_indicators.hpp"
+#include "shell/main_window.hpp"
 #include "shell/truck_view_dock.hpp"
+#include "ui_test_support.hpp"
+#include "view3d/nonlinear_indicators.hpp"
 #include "view3d/osg_widget.hpp"
 #include "view3d/truck_view.hpp"
-#include "ui_test_support.hpp"
 
 namespace {
 
@@ -34,20 +34,13 @@ enum class Hue { Yellow, Orange, Blue, LightGrey, Green, Magenta, Cyan };
 
 const char* hueName(Hue h) {
   switch (h) {
-    case Hue::Yellow:
-      return "yellow (bolster)";
-    case Hue::Orange:
-      return "orange-red (sideframe)";
-    case Hue::Blue:
-      return "blue (wheel)";
-    case Hue::LightGrey:
-      return "light grey (roller)";
-    case Hue::Green:
-      return "green (restraining bar)";
-    case Hue::Magenta:
-      return "magenta (flange contact)";
-    case Hue::Cyan:
-      return "cyan (force arrow)";
+    case Hue::Yellow: return "yellow (bolster)";
+    case Hue::Orange: return "orange-red (sideframe)";
+    case Hue::Blue: return "blue (wheel)";
+    case Hue::LightGrey: return "light grey (roller)";
+    case Hue::Green: return "green (restraining bar)";
+    case Hue::Magenta: return "magenta (flange contact)";
+    case Hue::Cyan: return "cyan (force arrow)";
   }
   return "?";
 }
@@ -56,20 +49,13 @@ const char* hueName(Hue h) {
 bool is(Hue h, QColor c) {
   const double r = c.redF(), g = c.greenF(), b = c.blueF();
   switch (h) {
-    case Hue::Yellow:
-      return r > 0.55 && g > 0.42 && b < 0.30 && r - b > 0.35;
-    case Hue::Orange:
-      return r > 0.45 && r - g > 0.25 && g > b - 0.02 && b < 0.25;
-    case Hue::Blue:
-      return b > 0.25 && b - r > 0.15 && b - g > 0.08;
-    case Hue::LightGrey:
-      return r > 0.40 && std::abs(r - g) < 0.05 && std::abs(b - r) < 0.06;
-    case Hue::Green:
-      return g > 0.3 && g - r > 0.15 && g - b > 0.05;
-    case Hue::Magenta:
-      return r > 0.5 && b > 0.4 && r - g > 0.35 && b - g > 0.3;
-    case Hue::Cyan:
-      return g > 0.45 && b > 0.5 && r < 0.3 && g - r > 0.3;
+    case Hue::Yellow: return r > 0.55 && g > 0.42 && b < 0.30 && r - b > 0.35;
+    case Hue::Orange: return r > 0.45 && r - g > 0.25 && g > b - 0.02 && b < 0.25;
+    case Hue::Blue: return b > 0.25 && b - r > 0.15 && b - g > 0.08;
+    case Hue::LightGrey: return r > 0.40 && std::abs(r - g) < 0.05 && std::abs(b - r) < 0.06;
+    case Hue::Green: return g > 0.3 && g - r > 0.15 && g - b > 0.05;
+    case Hue::Magenta: return r > 0.5 && b > 0.4 && r - g > 0.35 && b - g > 0.3;
+    case Hue::Cyan: return g > 0.45 && b > 0.5 && r < 0.3 && g - r > 0.3;
   }
   return false;
 }
@@ -586,8 +572,7 @@ class TestTruckView : public QObject {
       if (length < 0.02) continue;
       const double side = i % 2 == 0 ? 1.0 : -1.0, dir = f < 0 ? -1.0 : 1.0;
       const double tip = side * a - dir * 0.018;
-      const QPointF mid =
-          at(onBody(t.wheelsets[i / 2], 0, tip - dir * 0.5 * length, -Ro + 0.012));
+      const QPointF mid = at(onBody(t.wheelsets[i / 2], 0, tip - dir * 0.5 * length, -Ro + 0.012));
       const QRect box(mid.toPoint() - QPoint(6, 6), QSize(13, 13));
       QVERIFY2(count(front, box, Hue::Cyan) > 0,
                qPrintable(QStringLiteral("no arrow for %1 (%2 N) around (%3, %4)")
@@ -722,7 +707,8 @@ class TestTruckView : public QObject {
     // bare scene does not have there.
     for (Hue hue : {Hue::Yellow, Hue::Orange, Hue::Blue, Hue::Green}) {
       const int n = count(img, legendArea, hue) - count(bare, legendArea, hue);
-      QVERIFY2(n >= 60, qPrintable(QStringLiteral("%1: %2 legend pixels").arg(hueName(hue)).arg(n)));
+      QVERIFY2(n >= 60,
+               qPrintable(QStringLiteral("%1: %2 legend pixels").arg(hueName(hue)).arg(n)));
     }
   }
 
