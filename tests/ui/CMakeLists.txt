@@ -31,6 +31,8 @@ function(rrw_gl_test name)
 endfunction()
 
 rrw_gl_test(test_truck_view view3d/test_truck_view.cpp ui_test_support.hpp)
+# It looks inside the widget surface (a QOpenGLWidget), which ui/ links privately.
+target_link_libraries(test_truck_view PRIVATE Qt6::OpenGLWidgets)
 # The same tests on the QOpenGLWidget surface (the window container is the default).
 add_test(NAME test_truck_view_widget_backend COMMAND test_truck_view)
 set_tests_properties(test_truck_view_widget_backend PROPERTIES
