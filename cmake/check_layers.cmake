@@ -6,15 +6,18 @@
 #   ui/<folder>/                  includes only the ui/ folders the table below allows
 #   qcustomplot.h                 only in ui/plot/ (and its tests)
 #   OpenSceneGraph (<osg*/...>)   only in ui/view3d/ (and its tests)
+#   ui/model/                     no Qt widget module (its target does not link one either, so
+#                                 <QWidget> is not even on its include path)
 cmake_minimum_required(VERSION 3.25)
 
 set(ui_folders model plot view3d parameters runs recordings live shell)
+# What each folder may include: exactly what its CMake target links (ui/*/CMakeLists.txt).
 set(allowed_model model)
 set(allowed_plot model plot)
 set(allowed_view3d model view3d)
-set(allowed_parameters model plot view3d parameters)
-set(allowed_runs model plot view3d runs)
-set(allowed_recordings model plot view3d recordings)
+set(allowed_parameters model parameters)
+set(allowed_runs model runs)
+set(allowed_recordings model plot recordings)
 set(allowed_live model plot view3d live)
 set(allowed_shell ${ui_folders})
 
@@ -43,6 +46,9 @@ foreach(f IN LISTS files)
           list(APPEND violations "${f}: includes ${header}: core, the CLI and bench never see ui/")
         endif()
       endforeach()
+    endif()
+    if(f MATCHES "^ui/model/" AND header MATCHES "^Qt(Widgets|OpenGLWidgets|PrintSupport|OpenGL)/")
+      list(APPEND violations "${f}: includes ${header}: ui/model/ is Qt Core and Gui only")
     endif()
     if(f MATCHES "^ui/([a-z0-9]+)/")
       set(from "${CMAKE_MATCH_1}")

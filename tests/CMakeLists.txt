@@ -41,6 +41,12 @@ if(RRW_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 
+# The tree's formatting (.clang-format) and its layer rules (cmake/check_layers.cmake, which
+# every build runs too).
+add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layer_rules COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+
 # The user guide: links, pictures and the screenshot commands it shows agree with the tree.
 add_test(NAME docs_current
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs_current.sh ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,7 @@
 # below it and never one beside or above it (docs/architecture.md draws the graph):
 #
 #   shell        main window, start-up, the live rig window, dock glue       (everything below)
-#   parameters  runs  recordings  live   feature widgets                      (model, plot, view3d)
+#   parameters  runs  recordings  live   feature widgets        (model; recordings plot; live both)
 #   plot         the only folder that includes qcustomplot.h                  (model)
 #   view3d       the only folder that includes OpenSceneGraph                 (model)
 #   model        documents, stores, workers, settings, value types, palette   (Qt Core and Gui only)
