@@ -25,6 +25,9 @@ rrw_ui_library(rrw_ui_plot
   root_locus_plot.hpp
   shared_time_axis.cpp
   shared_time_axis.hpp
+  time_panels.cpp
+  time_panels.hpp
+  overlay_host.hpp
   time_history_plot.cpp
   time_history_plot.hpp
   wheel_history_plot.cpp

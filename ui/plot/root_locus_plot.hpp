@@ -10,14 +10,11 @@
 #include <memory>
 
 #include "model/locus_view.hpp"
-
-class QCPAxisRect;
-class QCPLegend;
-class QCustomPlot;
+#include "plot/overlay_host.hpp"
 
 namespace rrw::ui {
 
-class RootLocusPlot : public QWidget {
+class RootLocusPlot : public QWidget, public OverlayHost {
   Q_OBJECT
 
  public:
@@ -45,9 +42,9 @@ class RootLocusPlot : public QWidget {
 
   // For overlays in ui/plot (recording_fit_points.cpp): the canvas, a panel's axis rect and the
   // legend under the speed panels.
-  QCustomPlot* canvas() const;
-  QCPAxisRect* panelRect(int panel) const;
-  QCPLegend* legend() const;
+  QCustomPlot* canvas() const override;
+  QCPAxisRect* panelRect(int panel) const override;
+  QCPLegend* legend() const override;
 
  public:
   // Milliseconds the last redraw took (the responsiveness benchmark's trace names the slow one).

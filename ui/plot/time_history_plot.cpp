@@ -91,7 +91,6 @@ struct TimeHistoryPlot::Impl {
   double cursorT = 0;
   bool cursorSet = false;  // no cursor line until someone (user, playback) places it
   std::optional<SharedTimeAxis> time;  // the three panels' one time axis, once built
-  QPoint pressPos;
 
   QCPAxis* timeAxis(int panel) const {
     return rects[static_cast<std::size_t>(panel)]->axis(QCPAxis::atBottom);
@@ -294,7 +293,7 @@ void TimeHistoryPlot::Impl::fitLegend() {
 }
 
 TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
-    : QWidget(parent), d_(std::make_unique<Impl>()) {
+    : TimePanels(parent), d_(std::make_unique<Impl>()) {
   d_->owner = this;
   d_->units = units;
   d_->plot = new PlotCanvas(this);
@@ -309,28 +308,10 @@ TimeHistoryPlot::TimeHistoryPlot(UnitSystem units, QWidget* parent)
   d_->time.emplace(std::move(axes),
                    [this](double lo, double hi) { emit userTimeRangeChanged(lo, hi); });
 
-  QCustomPlot* plot = d_->plot;
-  connect(plot, &QCustomPlot::mousePress, this,
-          [this](QMouseEvent* e) { d_->pressPos = e->pos(); });
-  connect(plot, &QCustomPlot::mouseWheel, this,
-          [this](QWheelEvent*) { d_->time->setUserView(true); });
-  connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
-    if ((e->buttons() & Qt::LeftButton) && (e->pos() - d_->pressPos).manhattanLength() > 3)
-      d_->time->setUserView(true);  // a pan: live data stop refitting the view until Reset
+  handleMouse(d_->plot, *d_->time, d_->timeAxis(0), [this](QMouseEvent* e) {
     const bool inside = std::any_of(d_->rects.begin(), d_->rects.end(),
                                     [&](QCPAxisRect* r) { return r->rect().contains(e->pos()); });
     d_->updateHover(d_->timeAxis(0)->pixelToCoord(e->pos().x()), inside);
-  });
-  connect(plot, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
-    // A click (no drag) places the time cursor; a drag was a pan.
-    if ((e->pos() - d_->pressPos).manhattanLength() > 3 || e->button() != Qt::LeftButton) return;
-    const double t = d_->timeAxis(0)->pixelToCoord(e->pos().x());
-    setTimeCursor(t);
-    emit timeCursorMoved(t);
-  });
-  connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) {
-    resetView();
-    emit viewResetByUser();
   });
 }
 

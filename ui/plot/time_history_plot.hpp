@@ -7,20 +7,17 @@
 #include <QList>
 #include <QPair>
 #include <QRect>
-#include <QWidget>
 #include <array>
 #include <memory>
 
+#include "plot/overlay_host.hpp"
+#include "plot/time_panels.hpp"
 #include "rrw/state.hpp"
 #include "rrw/units.hpp"
 
-class QCPAxisRect;
-class QCPLegend;
-class QCustomPlot;
-
 namespace rrw::ui {
 
-class TimeHistoryPlot : public QWidget {
+class TimeHistoryPlot : public TimePanels, public OverlayHost {
   Q_OBJECT
 
  public:
@@ -45,8 +42,7 @@ class TimeHistoryPlot : public QWidget {
   void removeRun(int id);
   void setUnits(UnitSystem units);
 
-  // Back to the view that fits every visible run; also drops the user's zoom and pan.
-  void resetView();
+  void resetView() override;
   // Publication export: PNG at `dpi` for a `widthMm` x `heightMm` figure, or vector PDF.
   bool exportPng(const QString& path, double widthMm = 160, double heightMm = 120, int dpi = 300);
   bool exportPdf(const QString& path, double widthMm = 160, double heightMm = 120);
@@ -55,7 +51,7 @@ class TimeHistoryPlot : public QWidget {
   // this widget's coordinates.
   int pointCount(int id) const;
   QList<QRect> panelAreas() const;
-  QPair<double, double> timeRange() const;  // the time axis shown, s
+  QPair<double, double> timeRange() const override;
   QRect legendArea() const;  // in this widget's coordinates; empty when no legend is shown
   int legendEntryCount() const;  // entries the legend shows; 0 when it is hidden
   double timeCursor() const;
@@ -67,29 +63,17 @@ class TimeHistoryPlot : public QWidget {
     double t0 = 0, t1 = 0;
     std::array<double, PanelCount> lo{}, hi{};
   };
-  QCustomPlot* canvas() const;
-  QCPAxisRect* panelRect(int panel) const;
-  QCPLegend* legend() const;
+  QCustomPlot* canvas() const override;
+  QCPAxisRect* panelRect(int panel) const override;
+  QCPLegend* legend() const override;
   void setOverlayExtent(const OverlayExtent& extent);
 
  public slots:
-  // Shows times lo..hi (s) as a user zoom would, without emitting userTimeRangeChanged: the
-  // truck's and the wheels' panels follow each other's zoom (MainWindow links them).
-  void followTimeRange(double lo, double hi);
-  // Moves the time cursor (a playback position) without emitting timeCursorMoved.
-  void setTimeCursor(double t);
-
- signals:
-  // The user zoomed or panned the time axis (live data refitting the view do not count).
-  void userTimeRangeChanged(double lo, double hi);
-  // The user asked for the fitted view again (a double-click on a panel).
-  void viewResetByUser();
-  // The user put the time cursor somewhere (a click on a panel).
-  void timeCursorMoved(double t);
+  void followTimeRange(double lo, double hi) override;
+  void setTimeCursor(double t) override;
 
  public:
-  // Milliseconds the last redraw took (the responsiveness benchmark's trace names the slow one).
-  double lastReplotMs() const;
+  double lastReplotMs() const override;
 
  private:
   struct Impl;

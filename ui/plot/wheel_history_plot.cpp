@@ -120,7 +120,6 @@ struct WheelHistoryPlot::Impl {
   double cursorT = 0;
   bool cursorSet = false;
   std::optional<SharedTimeAxis> time;  // the six panels' one time axis, once built
-  QPoint pressPos;
   // Live data redraw the panels at most this often: six panels of 24 traces a run cost several
   // times the truck's three, and 10 redraws a second read as smooth growth.
   static constexpr int kLiveReplotMs = 100;
@@ -243,7 +242,7 @@ Qt::PenStyle WheelHistoryPlot::wheelPenStyle(int wheel) {
 }
 
 WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
-    : QWidget(parent), d_(std::make_unique<Impl>()) {
+    : TimePanels(parent), d_(std::make_unique<Impl>()) {
   d_->units = units;
   d_->plot = new PlotCanvas(this);
   d_->plot->setObjectName(QStringLiteral("wheelHistoryCanvas"));
@@ -264,25 +263,7 @@ WheelHistoryPlot::WheelHistoryPlot(UnitSystem units, QWidget* parent)
   connect(&d_->liveReplot, &QTimer::timeout, this,
           [this] { d_->plot->replot(QCustomPlot::rpQueuedReplot); });
 
-  QCustomPlot* plot = d_->plot;
-  connect(plot, &QCustomPlot::mousePress, this,
-          [this](QMouseEvent* e) { d_->pressPos = e->pos(); });
-  connect(plot, &QCustomPlot::mouseWheel, this,
-          [this](QWheelEvent*) { d_->time->setUserView(true); });
-  connect(plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
-    if ((e->buttons() & Qt::LeftButton) && (e->pos() - d_->pressPos).manhattanLength() > 3)
-      d_->time->setUserView(true);
-  });
-  connect(plot, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
-    if ((e->pos() - d_->pressPos).manhattanLength() > 3 || e->button() != Qt::LeftButton) return;
-    const double t = d_->timeAxis(0)->pixelToCoord(e->pos().x());
-    setTimeCursor(t);
-    emit timeCursorMoved(t);
-  });
-  connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) {
-    resetView();
-    emit viewResetByUser();
-  });
+  handleMouse(d_->plot, *d_->time, d_->timeAxis(0));
 }
 
 WheelHistoryPlot::~WheelHistoryPlot() = default;

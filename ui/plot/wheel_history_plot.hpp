@@ -8,15 +8,15 @@
 #include <QList>
 #include <QPair>
 #include <QRect>
-#include <QWidget>
 #include <memory>
 
 #include "model/wheel_sample.hpp"
+#include "plot/time_panels.hpp"
 #include "rrw/units.hpp"
 
 namespace rrw::ui {
 
-class WheelHistoryPlot : public QWidget {
+class WheelHistoryPlot : public TimePanels {
   Q_OBJECT
 
  public:
@@ -49,34 +49,24 @@ class WheelHistoryPlot : public QWidget {
   bool hasRun(int id) const;
   int runCount() const;
   void setUnits(UnitSystem units);
-  void resetView();
+  void resetView() override;
 
   // For tests: points drawn for a run's wheel `wheel` in `panel`, the last value drawn there (in
   // the panel's display unit), and each panel's plot area in this widget's coordinates.
   int pointCount(int id, int panel = LateralForcePanel, int wheel = 0) const;
   double lastValue(int id, int panel, int wheel) const;
   QList<QRect> panelAreas() const;
-  QPair<double, double> timeRange() const;  // the time axis shown, s
+  QPair<double, double> timeRange() const override;
   QString panelLabel(int panel) const;
   // Milliseconds of the last redraws, averaged (the responsiveness benchmark reports it).
   double averageReplotMs() const;
 
  public slots:
-  // Shows times lo..hi (s) as a user zoom would, without emitting userTimeRangeChanged: the
-  // truck's and the wheels' panels follow each other's zoom (MainWindow links them).
-  void followTimeRange(double lo, double hi);
-  void setTimeCursor(double t);
-
- signals:
-  // The user zoomed or panned the time axis (live data refitting the view do not count).
-  void userTimeRangeChanged(double lo, double hi);
-  // The user asked for the fitted view again (a double-click on a panel).
-  void viewResetByUser();
-  void timeCursorMoved(double t);
+  void followTimeRange(double lo, double hi) override;
+  void setTimeCursor(double t) override;
 
  public:
-  // Milliseconds the last redraw took (the responsiveness benchmark's trace names the slow one).
-  double lastReplotMs() const;
+  double lastReplotMs() const override;
 
  private:
   struct Impl;
