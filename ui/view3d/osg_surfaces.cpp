@@ -8,6 +8,8 @@
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <QWidget>
+#include <type_traits>
+#include <utility>
 
 #include "view3d/osg_render_thread.hpp"
 #include "view3d/osg_surface_input.hpp"
@@ -20,56 +22,59 @@ constexpr QSize kMinimumSize(160, 120);
 
 int devicePixels(int logical, double dpr) { return std::max(1, qRound(logical * dpr)); }
 
-// ---- Widget: QOpenGLWidget, drawn into Qt's FBO and composited by Qt. ----
-
-class GlWidget final : public ForwardsInput<QOpenGLWidget> {
+// What both GUI-thread surfaces do with the host: a viewer for each new context (a floated dock
+// can give a new one), released before the context goes, the host's size following the
+// surface's in device pixels, and each swapped frame reported.
+template <class Gl>
+class HostedGl : public ForwardsInput<Gl> {
  public:
-  GlWidget(OsgSurface& surface, OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
-      : ForwardsInput(parent), surface_(surface), host_(host), hooks_(std::move(hooks)) {
-    // The keyboard focus is OsgWidget's (it takes it on a click here).
-    setFocusPolicy(Qt::NoFocus);
-    setMinimumSize(kMinimumSize);
-    connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
+  template <class... GlArgs>
+  HostedGl(OsgSurface& surface, OsgViewerHost& host, SurfaceHooks hooks, GlArgs&&... glArgs)
+      : ForwardsInput<Gl>(std::forward<GlArgs>(glArgs)...),
+        surface_(surface),
+        host_(host),
+        hooks_(std::move(hooks)) {
+    QObject::connect(this, &Gl::frameSwapped, this, [this] {
       if (hooks_.frameSwapped) hooks_.frameSwapped(host_.msSinceFrameStart());
     });
   }
-  ~GlWidget() override {
+  ~HostedGl() override {
     release();
-    disconnect(contextGone_);
+    QObject::disconnect(contextGone_);
   }
 
-  void requestFrame() { update(); }
-  double devicePixelRatio() const { return devicePixelRatioF(); }
+  void requestFrame() { this->update(); }
 
  protected:
   void initializeGL() override {
-    // A floated dock gives a new context and calls this again: start from a clean viewer.
     release();
-    disconnect(contextGone_);
-    contextGone_ = connect(
-        context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { release(); },
+    QObject::disconnect(contextGone_);
+    contextGone_ = QObject::connect(
+        this->context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { release(); },
         Qt::DirectConnection);
-    host_.createViewer(devicePixels(width(), devicePixelRatioF()),
-                       devicePixels(height(), devicePixelRatioF()));
+    host_.createViewer(devicePixels(this->width(), this->devicePixelRatio()),
+                       devicePixels(this->height(), this->devicePixelRatio()));
     if (hooks_.resized) hooks_.resized(host_.pixelWidth(), host_.pixelHeight());
   }
   void resizeGL(int, int) override {
-    host_.resize(devicePixels(width(), devicePixelRatioF()),
-                 devicePixels(height(), devicePixelRatioF()));
+    host_.resize(devicePixels(this->width(), this->devicePixelRatio()),
+                 devicePixels(this->height(), this->devicePixelRatio()));
     if (hooks_.resized) hooks_.resized(host_.pixelWidth(), host_.pixelHeight());
   }
-  // Qt re-creates its framebuffer object on every resize: hand the current one over each frame.
-  void paintGL() override { host_.frame(defaultFramebufferObject()); }
+  OsgViewerHost& host() const { return host_; }
 
  private:
   SurfaceInput input() override { return {surface_, hooks_}; }
-  // The viewer releases the scene's GL objects: that needs this widget's context current, and
-  // must happen before Qt destroys it.
+  // The viewer releases the scene's GL objects: that needs the context current, and must happen
+  // before Qt destroys it. A window that never got a context has nothing to release.
   void release() {
     if (!host_.hasViewer()) return;
-    makeCurrent();
+    if constexpr (std::is_same_v<Gl, QOpenGLWindow>) {
+      if (!this->isValid()) return;
+    }
+    this->makeCurrent();
     host_.releaseViewer();
-    doneCurrent();
+    this->doneCurrent();
   }
 
   OsgSurface& surface_;
@@ -78,16 +83,42 @@ class GlWidget final : public ForwardsInput<QOpenGLWidget> {
   QMetaObject::Connection contextGone_;
 };
 
-class WidgetSurface final : public OsgSurface {
+// ---- Widget: QOpenGLWidget, drawn into Qt's FBO and composited by Qt. ----
+
+class GlWidget final : public HostedGl<QOpenGLWidget> {
+ public:
+  GlWidget(OsgSurface& surface, OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
+      : HostedGl(surface, host, std::move(hooks), parent) {
+    // The keyboard focus is OsgWidget's (it takes it on a click here).
+    setFocusPolicy(Qt::NoFocus);
+    setMinimumSize(kMinimumSize);
+  }
+
+ protected:
+  // Qt re-creates its framebuffer object on every resize: hand the current one over each frame.
+  void paintGL() override { host().frame(defaultFramebufferObject()); }
+};
+
+// The part both GUI-thread surfaces share: the host lives on this thread, so a job runs at once
+// and the view is the host's own.
+class GuiThreadSurface : public OsgSurface {
+ public:
+  explicit GuiThreadSurface(OsgViewerHost& host) : host_(host) {}
+  void post(HostJob job) override { job(host_); }
+  ViewSnapshot view() const override { return host_.snapshot(); }
+
+ private:
+  OsgViewerHost& host_;
+};
+
+class WidgetSurface final : public GuiThreadSurface {
  public:
   WidgetSurface(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
-      : host_(host), gl_(new GlWidget(*this, host, std::move(hooks), parent)) {}
+      : GuiThreadSurface(host), gl_(new GlWidget(*this, host, std::move(hooks), parent)) {}
   ~WidgetSurface() override { delete gl_; }
 
   OsgBackend kind() const override { return OsgBackend::Widget; }
   QWidget* widget() override { return gl_; }
-  void post(HostJob job) override { job(host_); }
-  ViewSnapshot view() const override { return host_.snapshot(); }
   void requestFrame() override { gl_->requestFrame(); }
   // Renders one extra frame into Qt's FBO and reads it back.
   QImage grabFrame() override { return gl_->grabFramebuffer(); }
@@ -97,19 +128,15 @@ class WidgetSurface final : public OsgSurface {
   }
 
  private:
-  OsgViewerHost& host_;
   GlWidget* gl_;
 };
 
 // ---- Window: QOpenGLWindow in a window container, drawn straight to its window. ----
 
-class GlWindow final : public ForwardsInput<QOpenGLWindow> {
+class GlWindow final : public HostedGl<QOpenGLWindow> {
  public:
   GlWindow(OsgSurface& surface, OsgViewerHost& host, SurfaceHooks hooks)
-      : ForwardsInput(QOpenGLWindow::NoPartialUpdate),
-        surface_(surface),
-        host_(host),
-        hooks_(std::move(hooks)) {
+      : HostedGl(surface, host, std::move(hooks), QOpenGLWindow::NoPartialUpdate) {
     setFormat(windowSurfaceFormat());
     // The native window never takes the keyboard focus: keys go to the focus widget (OsgWidget)
     // in the widget tree, so the shortcuts of the view's parents (the main window's F11 and
@@ -117,69 +144,28 @@ class GlWindow final : public ForwardsInput<QOpenGLWindow> {
     // use reach its parents. A focused native child window would hold them (QWindowContainer
     // clears the focus widget when its window is activated).
     setFlag(Qt::WindowDoesNotAcceptFocus);
-    connect(this, &QOpenGLWindow::frameSwapped, this, [this] {
-      if (hooks_.frameSwapped) hooks_.frameSwapped(host_.msSinceFrameStart());
-    });
   }
-  ~GlWindow() override {
-    release();
-    disconnect(contextGone_);
-  }
-
-  void requestFrame() { update(); }
-  double devicePixelRatio() const { return QOpenGLWindow::devicePixelRatio(); }
 
   QImage grabFrame() {
     // Not QOpenGLWindow::grabFramebuffer, which reads the back buffer (OsgViewerHost::grabFrame).
-    if (!isValid() || !host_.hasViewer()) return {};
+    if (!isValid() || !host().hasViewer()) return {};
     makeCurrent();
-    QImage img = host_.grabFrame();
+    QImage img = host().grabFrame();
     doneCurrent();
     return img;
   }
 
  protected:
-  // Called once per context; QOpenGLWindow keeps its context when the window is re-parented
-  // (a floated dock), so this normally runs once.
-  void initializeGL() override {
-    release();
-    disconnect(contextGone_);
-    contextGone_ = connect(
-        context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { release(); },
-        Qt::DirectConnection);
-    host_.createViewer(devicePixels(width(), devicePixelRatio()),
-                       devicePixels(height(), devicePixelRatio()));
-    if (hooks_.resized) hooks_.resized(host_.pixelWidth(), host_.pixelHeight());
-  }
-  void resizeGL(int, int) override {
-    host_.resize(devicePixels(width(), devicePixelRatio()),
-                 devicePixels(height(), devicePixelRatio()));
-    if (hooks_.resized) hooks_.resized(host_.pixelWidth(), host_.pixelHeight());
-  }
   // The window's own buffer: its alpha matters only if it has one (a translucent visual).
   void paintGL() override {
-    host_.frame(defaultFramebufferObject(), format().alphaBufferSize() > 0);
+    host().frame(defaultFramebufferObject(), format().alphaBufferSize() > 0);
   }
-
- private:
-  SurfaceInput input() override { return {surface_, hooks_}; }
-  void release() {
-    if (!host_.hasViewer() || !isValid()) return;
-    makeCurrent();
-    host_.releaseViewer();
-    doneCurrent();
-  }
-
-  OsgSurface& surface_;
-  OsgViewerHost& host_;
-  SurfaceHooks hooks_;
-  QMetaObject::Connection contextGone_;
 };
 
-class WindowSurface final : public OsgSurface {
+class WindowSurface final : public GuiThreadSurface {
  public:
   WindowSurface(OsgViewerHost& host, SurfaceHooks hooks, QWidget* parent)
-      : host_(host),
+      : GuiThreadSurface(host),
         window_(new GlWindow(*this, host, std::move(hooks))),
         container_(QWidget::createWindowContainer(window_, parent)) {
     // Focus stays with OsgWidget (a focused container would activate the native window).
@@ -191,8 +177,6 @@ class WindowSurface final : public OsgSurface {
 
   OsgBackend kind() const override { return OsgBackend::Window; }
   QWidget* widget() override { return container_; }
-  void post(HostJob job) override { job(host_); }
-  ViewSnapshot view() const override { return host_.snapshot(); }
   void requestFrame() override { window_->requestFrame(); }
   QImage grabFrame() override { return window_->grabFrame(); }
   double devicePixelRatio() const override { return window_->devicePixelRatio(); }
@@ -201,7 +185,6 @@ class WindowSurface final : public OsgSurface {
   }
 
  private:
-  OsgViewerHost& host_;
   GlWindow* window_;
   QWidget* container_;
 };
