@@ -87,11 +87,11 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
   setCentralWidget(central_);
 
   buildDocks();
-  // Recordings (issue 6): a dock beside the run list, File menu entries, drops on the window.
+  // Recordings: a dock beside the run list, File menu entries, drops on the window.
   recordings_ = new RecordingsPanel(*runs_, *recordingStore_, *timePlot_, *locusPlot_, units_);
   recordingsDock_ = addViewDock(recordings_, tr("Recordings"));
   recordings_->acceptDropsOn(this);
-  docks_[3]->raise();  // the run list stays in front until a recording is imported
+  runListDock_->raise();  // the run list stays in front until a recording is imported
   connect(recordings_, &RecordingsPanel::statusMessage, statusBar(), &QStatusBar::showMessage);
   buildActions();
   buildMenus();
@@ -153,15 +153,13 @@ void MainWindow::buildDocks() {
     return d;
   };
   // Left: what the truck is (editor above, what-if sliders below); right: what it does.
-  QDockWidget* params =
+  parametersDock_ =
       dock(editor_, tr("Parameters"), QStringLiteral("parametersDock"), Qt::LeftDockWidgetArea);
-  QDockWidget* what =
-      dock(whatIf_, tr("What-if"), QStringLiteral("whatIfDock"), Qt::LeftDockWidgetArea);
-  QDockWidget* run = dock(runPanel_, tr("Run"), QStringLiteral("runDock"), Qt::RightDockWidgetArea);
-  QDockWidget* list =
-      dock(runList_, tr("Runs"), QStringLiteral("runListDock"), Qt::RightDockWidgetArea);
-  splitDockWidget(params, what, Qt::Vertical);
-  splitDockWidget(run, list, Qt::Vertical);
+  whatIfDock_ = dock(whatIf_, tr("What-if"), QStringLiteral("whatIfDock"), Qt::LeftDockWidgetArea);
+  runDock_ = dock(runPanel_, tr("Run"), QStringLiteral("runDock"), Qt::RightDockWidgetArea);
+  runListDock_ = dock(runList_, tr("Runs"), QStringLiteral("runListDock"), Qt::RightDockWidgetArea);
+  splitDockWidget(parametersDock_, whatIfDock_, Qt::Vertical);
+  splitDockWidget(runDock_, runListDock_, Qt::Vertical);
 }
 
 QDockWidget* MainWindow::addViewDock(QWidget* view, const QString& title, Qt::DockWidgetArea area) {
@@ -174,8 +172,7 @@ QDockWidget* MainWindow::addViewDock(QWidget* view, const QString& title, Qt::Do
   // In the default layout a view on the right shares the run list's place, in front: the truck
   // is what a class watches, and the list is one tab away.
   if (area == Qt::RightDockWidgetArea) {
-    for (QDockWidget* other : docks_)
-      if (other->objectName() == QLatin1String("runListDock")) tabifyDockWidget(other, d);
+    tabifyDockWidget(runListDock_, d);
     d->raise();
   }
   docks_ << d;
@@ -743,9 +740,9 @@ void MainWindow::applyDefaultSizes() {
   // Docks: the editor's names fit on one or two lines; the run panel's fields fit whole.
   // The left column as narrow as the editor reads well (long names wrap), so the central plots
   // get the width; the right column is held at its content's minimum (the 3D view's buttons).
-  resizeDocks({docks_[0], docks_[2]}, {340, 300}, Qt::Horizontal);
-  resizeDocks({docks_[0], docks_[1]}, {height() - 300, 250}, Qt::Vertical);
-  resizeDocks({docks_[2], docks_[3]}, {360, height() - 360}, Qt::Vertical);
+  resizeDocks({parametersDock_, runDock_}, {340, 300}, Qt::Horizontal);
+  resizeDocks({parametersDock_, whatIfDock_}, {height() - 300, 250}, Qt::Vertical);
+  resizeDocks({runDock_, runListDock_}, {360, height() - 360}, Qt::Vertical);
   // The plot column in pixels of its real height (see plot_split.hpp): lay the window out first,
   // which before the first show has not happened yet.
   layout()->activate();

@@ -154,7 +154,11 @@ class MainWindow : public QMainWindow {
   RunListWidget* runList_ = nullptr;
   RecordingsPanel* recordings_ = nullptr;
   QDockWidget* recordingsDock_ = nullptr;
-  QList<QDockWidget*> docks_;
+  QList<QDockWidget*> docks_;  // every dock, for the View menu and the default layout
+  QDockWidget* parametersDock_ = nullptr;
+  QDockWidget* whatIfDock_ = nullptr;
+  QDockWidget* runDock_ = nullptr;
+  QDockWidget* runListDock_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QLabel* modeLabel_ = nullptr;
