@@ -101,7 +101,6 @@ class ProcessedMappingEditor : public QWidget {
   QComboBox* column(int role) const { return combos_[static_cast<std::size_t>(role)]; }
   // Hz when there is no time column, or the reason it is not a number; 0 with a time column.
   double sampleRate(QString* error = nullptr) const;
-  QLineEdit* sampleRateEdit() const { return sampleRate_; }
 
  signals:
   void changed();

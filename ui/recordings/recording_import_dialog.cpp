@@ -93,7 +93,40 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   setObjectName(QStringLiteral("recordingImportDialog"));
   setWindowTitle(tr("Import Recording"));
 
-  // ---- the file
+  QLayout* fileRow = buildFileRow();
+  QWidget* left = buildSettingsColumn();
+  QSplitter* preview = buildPreviewColumn();
+  QSplitter* split = joinColumns(left, preview);
+  QLayout* bottom = buildMessageAndButtons();
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(fileRow);
+  layout->addWidget(fileInfo_);
+  layout->addWidget(split, 1);
+  layout->addLayout(bottom);
+
+  // Room for the mapping grid beside a readable table and plot, inside a 1280 x 800 screen.
+  QSize size(1180, 740);
+  if (const QScreen* s = screen()) size = size.boundedTo(s->availableSize() - QSize(40, 60));
+  resize(size);
+  split->setSizes({480, size.width() - 480});
+  preview->setSizes({250, 400});  // more of the height for the plot than the table
+
+  jobs_ = new BackgroundJobs(this);
+  previewTimer_ = new QTimer(this);
+  previewTimer_->setSingleShot(true);
+  previewTimer_->setInterval(kPreviewDelayMs);
+  connect(previewTimer_, &QTimer::timeout, this, &RecordingImportDialog::refreshPreview);
+  connectSettings();
+
+  rebuildProfileList({});
+  if (!path.isEmpty())
+    setPath(path);
+  else
+    startCheck();
+}
+
+// The file's path, Browse..., and the line describing the file.
+QLayout* RecordingImportDialog::buildFileRow() {
   path_ = new QLineEdit;
   path_->setObjectName(QStringLiteral("recordingPath"));
   auto* browse = new QPushButton(tr("Browse..."));
@@ -104,8 +137,30 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   fileRow->addWidget(new QLabel(tr("File:")));
   fileRow->addWidget(path_, 1);
   fileRow->addWidget(browse);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(
+        this, tr("Import recording"), path_->text(),
+        tr("Recordings (*.csv *.txt *.dat *.tsv LAT* YAW* WARP*);;All files (*)"));
+    if (!p.isEmpty()) setPath(p);
+  });
+  return fileRow;
+}
 
-  // ---- text layout
+// Left column: the text layout, the import profile and the column mapping.
+QWidget* RecordingImportDialog::buildSettingsColumn() {
+  QFormLayout* textForm = buildTextForm();
+  buildProfileRow();
+  QLayout* mappingBox = buildMappingBox();
+  auto* left = new QWidget;
+  auto* leftLayout = new QVBoxLayout(left);
+  leftLayout->setContentsMargins(0, 0, 6, 0);
+  leftLayout->addWidget(group(tr("Text"), textForm));
+  leftLayout->addWidget(profileRow_);
+  leftLayout->addWidget(group(tr("Column mapping"), mappingBox), 1);
+  return left;
+}
+
+QFormLayout* RecordingImportDialog::buildTextForm() {
   kind_ = new QComboBox;
   kind_->setObjectName(QStringLiteral("recordingKind"));
   for (auto k : {RecordingFileKind::Auto, RecordingFileKind::Raw, RecordingFileKind::Processed,
@@ -128,8 +183,10 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   textForm->addRow(tr("Delimiter:"), delimiter_);
   textForm->addRow(tr("Header row:"), header_);
   textForm->addRow(QString(), skipBad_);
+  return textForm;
+}
 
-  // ---- profile
+void RecordingImportDialog::buildProfileRow() {
   profileCombo_ = new QComboBox;
   profileCombo_->setObjectName(QStringLiteral("profileCombo"));
   profileCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
@@ -152,8 +209,29 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   profileBox->addLayout(profileRow);
   profileBox->addWidget(profileState_);
   profileRow_ = group(tr("Import profile"), profileBox);
+  connect(openProfile, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Import profile"), appliedPath_,
+                                                   tr("Import profiles (*.json);;All files (*)"));
+    if (!p.isEmpty()) applyProfileFile(p);
+  });
+  connect(saveProfile_, &QPushButton::clicked, this, [this] {
+    QDir().mkpath(userProfilesDir());
+    const QString start = userProfilePath(
+        applied_ && !appliedPath_.isEmpty() && !appliedPath_.startsWith(userProfilesDir())
+            ? profileStem(appliedPath_)
+            : (appliedPath_.isEmpty() ? QFileInfo(path_->text()).completeBaseName()
+                                      : profileStem(appliedPath_)));
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save import profile"), start,
+                                                   tr("Import profiles (*.profile.json *.json)"));
+    if (p.isEmpty()) return;
+    const QString error = saveProfileTo(p);
+    if (!error.isEmpty()) QMessageBox::warning(this, tr("Save import profile"), error);
+  });
+}
 
-  // ---- mapping
+// The editors of the three kinds of file (one shows at a time) and the units of unlabelled
+// columns.
+QLayout* RecordingImportDialog::buildMappingBox() {
   raw_ = new RawMappingEditor;
   processed_ = new ProcessedMappingEditor;
   auto* thesis =
@@ -191,15 +269,11 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   mappingBox->addWidget(thesis);
   mappingBox->addWidget(unitsBox_);
   mappingBox->addStretch(1);
+  return mappingBox;
+}
 
-  auto* left = new QWidget;
-  auto* leftLayout = new QVBoxLayout(left);
-  leftLayout->setContentsMargins(0, 0, 6, 0);
-  leftLayout->addWidget(group(tr("Text"), textForm));
-  leftLayout->addWidget(profileRow_);
-  leftLayout->addWidget(group(tr("Column mapping"), mappingBox), 1);
-
-  // ---- preview
+// Right column: the first rows as the reader splits them, above the computed coordinates.
+QSplitter* RecordingImportDialog::buildPreviewColumn() {
   layoutInfo_ = new QLabel;
   layoutInfo_->setObjectName(QStringLiteral("recordingLayoutInfo"));
   layoutInfo_->setWordWrap(true);
@@ -236,7 +310,10 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   right->setStretchFactor(0, 2);
   right->setStretchFactor(1, 3);
   right->setChildrenCollapsible(false);
+  return right;
+}
 
+QSplitter* RecordingImportDialog::joinColumns(QWidget* left, QWidget* right) {
   auto* split = new QSplitter(Qt::Horizontal);
   // In a scroll area: a short screen scrolls the settings rather than squeezing them, and the
   // wrapping labels' height-for-width stops here instead of growing the window on show.
@@ -252,7 +329,11 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   split->setStretchFactor(0, 0);
   split->setStretchFactor(1, 1);
   split->setChildrenCollapsible(false);
+  return split;
+}
 
+// The verdict on the current settings beside Import and Cancel.
+QLayout* RecordingImportDialog::buildMessageAndButtons() {
   message_ = new QLabel;
   message_->setObjectName(QStringLiteral("recordingValidation"));
   message_->setWordWrap(true);
@@ -267,52 +348,13 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
   auto* bottom = new QHBoxLayout;
   bottom->addWidget(message_, 1);
   bottom->addWidget(buttons, 0, Qt::AlignBottom);
-
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(fileRow);
-  layout->addWidget(fileInfo_);
-  layout->addWidget(split, 1);
-  layout->addLayout(bottom);
-
-  // Room for the mapping grid beside a readable table and plot, inside a 1280 x 800 screen.
-  QSize size(1180, 740);
-  if (const QScreen* s = screen()) size = size.boundedTo(s->availableSize() - QSize(40, 60));
-  resize(size);
-  split->setSizes({480, size.width() - 480});
-  right->setSizes({250, 400});  // more of the height for the plot than the table
-
-  jobs_ = new BackgroundJobs(this);
-  previewTimer_ = new QTimer(this);
-  previewTimer_->setSingleShot(true);
-  previewTimer_->setInterval(kPreviewDelayMs);
-  connect(previewTimer_, &QTimer::timeout, this, &RecordingImportDialog::refreshPreview);
-
   connect(buttons, &QDialogButtonBox::accepted, this, &RecordingImportDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-  connect(browse, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(
-        this, tr("Import recording"), path_->text(),
-        tr("Recordings (*.csv *.txt *.dat *.tsv LAT* YAW* WARP*);;All files (*)"));
-    if (!p.isEmpty()) setPath(p);
-  });
-  connect(openProfile, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Import profile"), appliedPath_,
-                                                   tr("Import profiles (*.json);;All files (*)"));
-    if (!p.isEmpty()) applyProfileFile(p);
-  });
-  connect(saveProfile_, &QPushButton::clicked, this, [this] {
-    QDir().mkpath(userProfilesDir());
-    const QString start = userProfilePath(
-        applied_ && !appliedPath_.isEmpty() && !appliedPath_.startsWith(userProfilesDir())
-            ? profileStem(appliedPath_)
-            : (appliedPath_.isEmpty() ? QFileInfo(path_->text()).completeBaseName()
-                                      : profileStem(appliedPath_)));
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save import profile"), start,
-                                                   tr("Import profiles (*.profile.json *.json)"));
-    if (p.isEmpty()) return;
-    const QString error = saveProfileTo(p);
-    if (!error.isEmpty()) QMessageBox::warning(this, tr("Save import profile"), error);
-  });
+  return bottom;
+}
+
+// Every setting re-reads the preview (soon, coalesced) or re-splits the table.
+void RecordingImportDialog::connectSettings() {
   connect(path_, &QLineEdit::editingFinished, this, [this] {
     if (path_->text() != source_.path) setPath(path_->text());
   });
@@ -335,12 +377,6 @@ RecordingImportDialog::RecordingImportDialog(const QString& path, QWidget* paren
           &RecordingImportDialog::schedulePreview);
   for (QComboBox* c : {lengthUnit_, angleUnit_, timeUnit_})
     connect(c, &QComboBox::currentIndexChanged, this, &RecordingImportDialog::schedulePreview);
-
-  rebuildProfileList({});
-  if (!path.isEmpty())
-    setPath(path);
-  else
-    startCheck();
 }
 
 RecordingImportDialog::~RecordingImportDialog() {

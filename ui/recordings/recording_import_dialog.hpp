@@ -22,9 +22,12 @@
 
 class QCheckBox;
 class QComboBox;
+class QFormLayout;
 class QLabel;
+class QLayout;
 class QLineEdit;
 class QPushButton;
+class QSplitter;
 class QTableWidget;
 class QTimer;
 
@@ -90,6 +93,17 @@ class RecordingImportDialog : public QDialog {
   void checkFinished(bool ok);
 
  private:
+  // The constructor's steps.
+  QLayout* buildFileRow();
+  QWidget* buildSettingsColumn();
+  QFormLayout* buildTextForm();
+  void buildProfileRow();
+  QLayout* buildMappingBox();
+  QSplitter* buildPreviewColumn();
+  QSplitter* joinColumns(QWidget* left, QWidget* right);
+  QLayout* buildMessageAndButtons();
+  void connectSettings();
+
   void applySource(const QString& path, PreviewSource source);
   void refreshTable();
   void refreshMappingPage();

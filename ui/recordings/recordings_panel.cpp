@@ -86,25 +86,42 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   recentMenu_ = new QMenu(tr("Recent Recor&dings"), this);
   rebuildRecentMenu();
 
-  auto* importBtn = new QPushButton(tr("Import..."));
-  connect(importBtn, &QPushButton::clicked, this, [this] { showImportDialog(); });
-  removeBtn_ = new QPushButton(tr("Remove"));
-  connect(removeBtn_, &QPushButton::clicked, this, [this] {
-    if (selected_) removeRecording(selected_);
-  });
+  QLayout* loadRow = buildLoadRow();
+  buildList();
+  QLayout* compareRow = buildCompareRow();
+  buildTabs({[this] { return selected_; }, [this] { return comparedRun(); },
+             [this] { return channel(); }},
+            locusPlot);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->setSpacing(4);
+  layout->addLayout(loadRow);
+  layout->addWidget(loadLabel_);
+  layout->addWidget(tree_);
+  layout->addLayout(compareRow);
+  layout->addWidget(tabs_, 1);
+
+  connectTools();
+  connectStores();
+  overlay_->enableShiftDrag([this] { return selected_; },
+                            [this](int id, double s) {
+                              if (id == selected_) setShift(s);
+                            });
+  progress_->hide();
+  cancelBtn_->hide();
+  refillRuns();
+  // Recordings already in the store (the panel may come after them).
+  for (const RecordingEntry& e : store_.recordings()) recordingAdded(e.id);
+  refreshSelection();
+}
+
+// The progress of a file being read, with its Cancel (shown only while one loads).
+QLayout* RecordingsPanel::buildLoadRow() {
   progress_ = new QProgressBar;
   progress_->setObjectName(QStringLiteral("recordingProgress"));
   progress_->setTextVisible(true);
   cancelBtn_ = new QPushButton(tr("Cancel"));
   connect(cancelBtn_, &QPushButton::clicked, this, &RecordingsPanel::cancelImport);
-  // Import and Remove sit in the tab bar's empty right end: a row of their own above the list
-  // took the height the fit table needs in the default layout.
-  auto* listButtons = new QWidget;
-  auto* listButtonRow = new QHBoxLayout(listButtons);
-  listButtonRow->setContentsMargins(0, 0, 0, 2);
-  listButtonRow->setSpacing(4);
-  listButtonRow->addWidget(importBtn);
-  listButtonRow->addWidget(removeBtn_);
   auto* loadRow = new QHBoxLayout;  // shown while a file loads
   loadRow->addWidget(progress_, 1);
   loadRow->addWidget(cancelBtn_);
@@ -112,7 +129,11 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   loadLabel_->setWordWrap(true);
   loadLabel_->setObjectName(QStringLiteral("recordingLoadLabel"));
   loadLabel_->hide();
+  return loadRow;
+}
 
+// The recordings, one row each: check to show, double-click or F2 to rename.
+void RecordingsPanel::buildList() {
   tree_ = new QTreeWidget;
   tree_->setObjectName(QStringLiteral("recordingList"));
   tree_->setRootIsDecorated(false);
@@ -142,7 +163,10 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
     store_.setName(id, it->text(kName).trimmed());
     if (const RecordingEntry* e = find(id)) refreshRow(*e);  // an emptied name comes back
   });
+}
 
+// The run and the channel every tab compares the selected recording with.
+QLayout* RecordingsPanel::buildCompareRow() {
   runCombo_ = new QComboBox;
   runCombo_->setObjectName(QStringLiteral("recordingRunCombo"));
   runCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
@@ -157,10 +181,31 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   runRow->addWidget(new QLabel(tr("Run:")));
   runRow->addWidget(runCombo_, 3);
   runRow->addWidget(channelCombo_, 2);
-  const ComparisonChoice choice{[this] { return selected_; }, [this] { return comparedRun(); },
-                                [this] { return channel(); }};
-  alignTools_ = new RecordingAlignTools(runs_, store_, *jobs_, choice);
+  return runRow;
+}
 
+// Import and Remove, in the tab bar's right end.
+QWidget* RecordingsPanel::buildListButtons() {
+  auto* importBtn = new QPushButton(tr("Import..."));
+  connect(importBtn, &QPushButton::clicked, this, [this] { showImportDialog(); });
+  removeBtn_ = new QPushButton(tr("Remove"));
+  connect(removeBtn_, &QPushButton::clicked, this, [this] {
+    if (selected_) removeRecording(selected_);
+  });
+  // Import and Remove sit in the tab bar's empty right end: a row of their own above the list
+  // took the height the fit table needs in the default layout.
+  auto* listButtons = new QWidget;
+  auto* listButtonRow = new QHBoxLayout(listButtons);
+  listButtonRow->setContentsMargins(0, 0, 0, 2);
+  listButtonRow->setSpacing(4);
+  listButtonRow->addWidget(importBtn);
+  listButtonRow->addWidget(removeBtn_);
+  return listButtons;
+}
+
+// The Residual and Fit tabs.
+void RecordingsPanel::buildTabs(const ComparisonChoice& choice, RootLocusPlot& locusPlot) {
+  alignTools_ = new RecordingAlignTools(runs_, store_, *jobs_, choice);
   residual_ = new ResidualPlot;
   residual_->setMinimumHeight(90);
   fitTab_ = new RecordingFitTab(runs_, store_, timePlot_, locusPlot, *jobs_, units_, choice);
@@ -180,17 +225,11 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   tabs_->setDocumentMode(true);
   tabs_->addTab(residualPage, tr("Residual"));
   tabs_->addTab(fitTab_, tr("Fit"));
-  tabs_->setCornerWidget(listButtons, Qt::TopRightCorner);
+  tabs_->setCornerWidget(buildListButtons(), Qt::TopRightCorner);
+}
 
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(4, 4, 4, 4);
-  layout->setSpacing(4);
-  layout->addLayout(loadRow);
-  layout->addWidget(loadLabel_);
-  layout->addWidget(tree_);
-  layout->addLayout(runRow);
-  layout->addWidget(tabs_, 1);
-
+// What the alignment tools, the fit tab and the two combo boxes tell each other.
+void RecordingsPanel::connectTools() {
   connect(runCombo_, &QComboBox::currentIndexChanged, this, [this] {
     updateResidual();
     fitTab_->updateText();
@@ -212,7 +251,10 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
   connect(fitTab_, &RecordingFitTab::fitFailed, this, [this](const QString& m) { lastError_ = m; });
   connect(fitTab_, &RecordingFitTab::channelRequested, this, &RecordingsPanel::setChannel);
   connect(fitTab_, &RecordingFitTab::statusMessage, this, &RecordingsPanel::statusMessage);
+}
 
+// Runs and recordings added, changed or removed elsewhere.
+void RecordingsPanel::connectStores() {
   connect(&runs_, &RunStore::runAdded, this, [this] { refillRuns(); });
   connect(&runs_, &RunStore::runRemoved, this, [this](int id) {
     fitTab_->removeFitsOf({FitSource::Run, id});
@@ -239,17 +281,6 @@ RecordingsPanel::RecordingsPanel(RunStore& runs, RecordingStore& recordings,
       updateResidual();
     }
   });
-
-  overlay_->enableShiftDrag([this] { return selected_; },
-                            [this](int id, double s) {
-                              if (id == selected_) setShift(s);
-                            });
-  progress_->hide();
-  cancelBtn_->hide();
-  refillRuns();
-  // Recordings already in the store (the panel may come after them).
-  for (const RecordingEntry& e : store_.recordings()) recordingAdded(e.id);
-  refreshSelection();
 }
 
 RecordingsPanel::~RecordingsPanel() {
@@ -535,11 +566,6 @@ void RecordingsPanel::refillRuns() {
 
 int RecordingsPanel::comparedRun() const {
   return runCombo_->currentIndex() < 0 ? 0 : runCombo_->currentData().toInt();
-}
-
-void RecordingsPanel::setComparedRun(int runId) {
-  const int index = runCombo_->findData(runId);
-  if (index >= 0) runCombo_->setCurrentIndex(index);
 }
 
 Channel RecordingsPanel::channel() const {

@@ -34,6 +34,7 @@
 class QAction;
 class QComboBox;
 class QLabel;
+class QLayout;
 class QMenu;
 class QProgressBar;
 class QPushButton;
@@ -77,7 +78,6 @@ class RecordingsPanel : public QWidget {
   void removeRecording(int id);
   void setRecordingVisible(int id, bool visible);
   void selectRecording(int id);
-  void setComparedRun(int runId);
   void setChannel(Channel c);
   // The shift row's (RecordingAlignTools).
   void setShift(double shift);  // of the selected recording
@@ -86,7 +86,6 @@ class RecordingsPanel : public QWidget {
   // The Fit tab's (RecordingFitTab). Selecting a recording makes it the fit source.
   void setFitSource(FitSource source) { fitTab_->setSource(source); }
   void fitSelected() { fitTab_->fit(); }  // fitFinished() follows
-  void cancelFit() { fitTab_->cancel(); }
   void setFitWindow(double from, double to) { fitTab_->setWindow(from, to); }
   void removeFit(FitSource source, Channel channel) { fitTab_->removeFit(source, channel); }
   void focusFitWindow();  // the Fit tab up, the keyboard to the window's first field
@@ -111,7 +110,6 @@ class RecordingsPanel : public QWidget {
   const FitRecord* fitOf(FitSource source, Channel channel) const {
     return fitTab_->fitOf(source, channel);
   }
-  RecordingFitTab* fitTab() const { return fitTab_; }
   FitTable* fitTable() const { return fitTab_->table(); }
   FitCurves& fitCurves() const { return fitTab_->curves(); }
   QPushButton* fitButton() const { return fitTab_->fitButton(); }
@@ -133,6 +131,15 @@ class RecordingsPanel : public QWidget {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  // The constructor's steps.
+  QLayout* buildLoadRow();
+  void buildList();
+  QLayout* buildCompareRow();
+  QWidget* buildListButtons();
+  void buildTabs(const ComparisonChoice& choice, RootLocusPlot& locusPlot);
+  void connectTools();
+  void connectStores();
+
   void startNextImport();
   void finishImport(const RecordingImportRequest& request, LoadOutcome outcome);
   void recordingAdded(int id);
