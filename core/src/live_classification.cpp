@@ -9,16 +9,6 @@
 
 namespace rrw {
 
-std::string_view liveClassName(LiveClass c) {
-  switch (c) {
-    case LiveClass::Stable: return "stable";
-    case LiveClass::SmallAmplitudeHunting: return "small-amplitude hunting";
-    case LiveClass::FlangeContact: return "flange contact";
-    case LiveClass::Derailed: return "derailed";
-  }
-  return "unknown";
-}
-
 namespace {
 
 // Half peak-to-peak of x over indices [first, last).

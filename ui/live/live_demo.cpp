@@ -170,7 +170,6 @@ void LiveDemo::goTo(int step) {
   if (step < 0 || step >= stepCount()) return;
   step_ = step;
   enter(step);
-  emit stepChanged(step);
   emit textChanged();
 }
 

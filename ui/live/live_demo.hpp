@@ -50,7 +50,6 @@ class LiveDemo : public QObject {
   void stopDemo();
 
  signals:
-  void stepChanged(int step);
   void textChanged();
 
  private:

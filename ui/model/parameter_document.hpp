@@ -41,7 +41,6 @@ class ParameterDocument : public QObject {
   void reset(const ParameterSet& set);
   // Back to the last saved (or opened) state, as one undoable step.
   void revert();
-  const ParameterSet& savedSet() const { return saved_; }
 
   // Used by the undo commands only.
   void applyValue(const ParameterInfo& info, double value_si);

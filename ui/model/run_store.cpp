@@ -62,10 +62,6 @@ std::shared_ptr<const WheelHistory> RunStore::wheelSnapshot(int id) const {
   return r->wheelSnapshot;
 }
 
-bool RunStore::anyWheelValues() const {
-  return std::any_of(runs_.begin(), runs_.end(), [](const auto& r) { return r.hasWheelValues(); });
-}
-
 void RunStore::setName(int id, const QString& name) {
   RunRecord* r = findMutable(id);
   if (!r || name.isEmpty() || r->request.name == name) return;

@@ -61,8 +61,6 @@ class RunStore : public QObject {
   ChunkedHistory chunks(int id) const;
   // The run's wheel values (empty for a run without them), joined and cached as snapshot().
   std::shared_ptr<const WheelHistory> wheelSnapshot(int id) const;
-  // Some run in the list has (or is streaming) wheel values.
-  bool anyWheelValues() const;
 
   void setName(int id, const QString& name);
   void setVisible(int id, bool visible);

@@ -42,7 +42,6 @@ class FrameRecorder : public QObject {
   // Starts a window (dropping any earlier one); frames swapped from now on count.
   void start();
   FrameFigures stop();
-  std::size_t framesSoFar() const { return draws_.size(); }
 
  private:
   OsgWidget& view_;

@@ -292,8 +292,6 @@ void TruckView::setLooping(bool loop) {
   d_->loopBox->setChecked(loop);
 }
 
-bool TruckView::isLooping() const { return d_->loop; }
-
 void TruckView::setWheelIndicatorSource(WheelIndicatorSource source, double metresPerNewton) {
   d_->indicators = std::move(source);
   d_->metresPerNewton = metresPerNewton;
@@ -403,7 +401,6 @@ void TruckView::setPlaying(bool playing) {
   }
   updateControls();
   refresh();
-  emit playingChanged(playing);
 }
 
 void TruckView::advance() {

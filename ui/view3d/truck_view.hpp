@@ -76,7 +76,6 @@ class TruckView : public QWidget {
   void setPlaybackRate(double rate);
   double playbackRate() const;
   void setLooping(bool loop);
-  bool isLooping() const;
 
   void setWheelIndicatorSource(WheelIndicatorSource source, double metresPerNewton = 1e-3);
 
@@ -107,7 +106,6 @@ class TruckView : public QWidget {
 
  signals:
   void timeChanged(double t);
-  void playingChanged(bool playing);
 
  private:
   void buildControls();

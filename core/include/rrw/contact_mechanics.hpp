@@ -93,8 +93,6 @@ class HertzKalkerCreep final : public CreepCoefficientSource {
   CreepCoefficients at(const WheelContact& contact, double normal_load) const override;
   // The same from the principal curvature sums directly (what at() computes them into).
   CreepCoefficients atCurvatures(const PrincipalCurvatures& k, double normal_load) const;
-  double wheelProfileCurvature() const { return wheel_profile_curvature_; }
-  double crownRadius() const { return crown_radius_; }
 
  private:
   double youngs_modulus_, poisson_ratio_, crown_radius_, wheel_profile_curvature_;

@@ -14,7 +14,6 @@ enum class LiveClass {
   FlangeContact,  // a wheel reached its flange in the window
   Derailed,  // a wheelset left the geometry's range: the rig stops until re-centred
 };
-std::string_view liveClassName(LiveClass c);
 
 struct LiveClassification {
   LiveClass cls = LiveClass::Stable;
