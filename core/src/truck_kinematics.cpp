@@ -3,45 +3,11 @@
 #include <cmath>
 #include <numbers>
 
-// Which body moves how, read off the inertia terms of 3.4.5-3.4.7.
-//
-// The kinetic energy of the model is T = 1/2 q'^T M q' with q = (x_T, theta_T, theta_w) and
-//   M_xx = 2 M_w + M_b + M_rr/3 + 2 M_f                      (3.4.5)
-//   M_TT = 2 I_w + 2 I_f + 2 M_w l1^2 + 2 M_f d^2 + I_b      (3.4.6, theta_T'')
-//   M_Tw = M_wT = M_ww = 2 I_w + 2 M_f d^2 + I_b             (3.4.6 theta_w'', 3.4.7)
-// and no x-yaw coupling. Term by term:
-//
-// Lateral, x_T: every body translates sideways with x_T (M_xx holds every mass), except that the
-//   restraining bar contributes M_rr/3: a uniform bar pinned to the stand at its far end whose
-//   near end follows the bolster, 1/2 (M_rr L^2/3) (x_T'/L)^2 = 1/2 (M_rr/3) x_T'^2.
-//
-// Truck yaw, theta_T: the whole truck turns as one rigid body about its centre.
-//   2 M_w l1^2: the wheelset centres, at x = +-l1, translate laterally by +-l1 theta_T.
-//   2 M_f d^2:  the sideframe centres, at y = +-d, translate longitudinally by -+d theta_T.
-//   2 I_w, 2 I_f, I_b: wheelsets, sideframes and bolster all yaw by theta_T.
-//   No bar term: the bar is attached at the truck centre, which yaw does not move.
-//
-// Warp, theta_w: the truck shears as a parallelogram (sideframes pinned to the axle ends).
-//   2 I_w: the wheelsets yaw by theta_w about their own centres (no M_w l1^2: they do not
-//          translate, so a warped wheelset stays centred on its roller).
-//   2 M_f d^2 with no I_f: the sideframes do not yaw in warp; they slide longitudinally, the
-//          +y one by -d theta_w and the -y one by +d theta_w, following the axle ends.
-//   I_b: the bolster yaws with the wheelsets; the yaw spring K_theta, which acts on theta_T +
-//          theta_w in 3.4.6-3.4.7, is the bolster's restraint against the stand.
-//
-// The cross terms M_Tw = M_ww follow exactly when the yaw angles add: a wheelset and the bolster
-// yaw by theta_T + theta_w, a sideframe by theta_T alone, and a sideframe's longitudinal motion is
-// -+d (theta_T + theta_w). Summed over the bodies,
-//   T = 1/2 M_xx x_T'^2 + 1/2 (2 I_f + 2 M_w l1^2) theta_T'^2
-//       + 1/2 (2 I_w + 2 M_f d^2 + I_b) (theta_T' + theta_w')^2,
-// which is 1/2 q'^T M q' with the M above (tests/core/test_truck_kinematics.cpp checks it).
-//
-// Finite-angle form, used for display (it reduces to the above to first order): a truck frame at
-// (0, x_T) yawed by theta_T carries the wheelset centres at (+-l1, 0) and the bolster at its
-// origin; a wheelset yawed by theta_w in that frame carries its bearing at lateral offset e d
-// (e = +-1) to (s - e d sin theta_w, e d cos theta_w), the same offset at both axles, so each
-// sideframe stays parallel to the truck frame with its centre at (-e d sin theta_w, e d cos
-// theta_w), which is also where the yawed bolster's end lies.
+// Which body moves how for (x_T, theta_T, theta_w), read off the inertia terms of the equations
+// of motion 3.4.5-3.4.7 (thesis 3.4). posesAt() uses finite angles, reducing to that mapping to
+// first order; truckVelocities() is the first-order map whose kinetic energy is 1/2 q'^T M q'
+// (tests/core/test_truck_kinematics.cpp checks it).
+// Derivation: docs/kinematics.md#body-poses
 
 namespace rrw {
 namespace {

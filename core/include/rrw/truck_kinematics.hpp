@@ -52,7 +52,7 @@ std::array<double, 2> rollerShaftPositions(const Parameters& p);
 
 // The poses for a state q (only x_T, theta_T and theta_w are read). Finite rotations are used so
 // that an exaggerated state still shows rigid, connected bodies; to first order the mapping is
-// exactly the one the mass matrix encodes (see the derivation in truck_kinematics.cpp).
+// exactly the one the mass matrix encodes (derivation: docs/kinematics.md#body-poses).
 TruckPoses truckPoses(const Parameters& p, const State& q);
 
 // The same poses with x_T, theta_T and theta_w multiplied by `exaggeration`: the motions are
