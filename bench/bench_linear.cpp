@@ -1,4 +1,4 @@
-// Linear model benchmarks. Goal (issue 2): the 1000-speed root locus in under 5 ms on one core.
+// Linear model benchmarks. Goal: the 1000-speed root locus in under 5 ms on one core.
 #include <benchmark/benchmark.h>
 
 #include "rrw/modal_analysis.hpp"

@@ -1,4 +1,4 @@
-// Nonlinear model benchmarks (issue 3 item 12). Goals: >= 1000x real time on one core at the
+// Nonlinear model benchmarks. Goals: >= 1000x real time on one core at the
 // accuracy of RK4 with h = 1e-4 s; the seven-setup hunting-speed table (10-55 ft/s in 1 ft/s
 // steps, 20 s runs) in under 2 s on two cores.
 //
@@ -151,8 +151,8 @@ void BM_AccuracyAgainstReference(benchmark::State& state) {
 }
 BENCHMARK(BM_AccuracyAgainstReference)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// The issue's goal, literally: the adaptive solver at the accuracy of RK4 with h = 1e-4, i.e. at
-// the loosest tolerance of a ladder whose error (ErrorMeter) is still at most RK4's.
+// The accuracy goal above, literally: the adaptive solver at the accuracy of RK4 with h = 1e-4,
+// i.e. at the loosest tolerance of a ladder whose error (ErrorMeter) is still at most RK4's.
 double rk4MatchedRtol() {
   static const double rtol = [] {
     double best = 1e-7;

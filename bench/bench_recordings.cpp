@@ -1,4 +1,4 @@
-// Recording reader and decay fit benchmarks. Goal (issue 6): a 10-million-row file loads in a
+// Recording reader and decay fit benchmarks. Goal: a 10-million-row file loads in a
 // worker without freezing the window; here, rows per second of the processed and raw readers on
 // an in-memory file of 1 million rows (a 10-million-row file takes ten times as long), and one
 // fit of a 5 s, 200 Hz window.

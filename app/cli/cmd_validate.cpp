@@ -14,10 +14,10 @@
 namespace rrw::cli {
 namespace {
 
-constexpr double kZetaTolerance = 0.002;  // Table 6 rows (issue 2)
+constexpr double kZetaTolerance = 0.002;  // Table 6 rows, damping ratio
 constexpr double kFrequencyTolerance = 0.01;
 constexpr double kLinmodSpeedTolerance = 1.0;  // ft/s, Table 8 LINMOD column
-// ft/s, Table 8 NLINMOD column (issue 3): 3 for the corrected model, which sits 1-3 ft/s below
+// ft/s, Table 8 NLINMOD column: 3 for the corrected model, which sits 1-3 ft/s below
 // it, 2 for the thesis-listing mode (see docs/nonlinear-model.md).
 double nlinmodSpeedTolerance(bool listing_mode) { return listing_mode ? 2.0 : 3.0; }
 

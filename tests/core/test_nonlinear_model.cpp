@@ -97,9 +97,9 @@ TEST(NonlinearModel, JacobianUnderConicalGeometryMatchesTheLinearModel) {
 }
 
 TEST(NonlinearModel, TheModelsAgreeOnTheHuntingModeAt19_85FtPerS) {
-  // Issue 3 item 6: saturation and bearing friction off, constant creep coefficients, conical
-  // geometry, x0 = -0.001 ft. A decaying sinusoid fitted to the nonlinear x(t) against the linear
-  // model's hunting eigenvalue (Table 6: 0.077, 11.38 rad/s).
+  // The nonlinear model in its linear limit: saturation and bearing friction off, constant creep
+  // coefficients, conical geometry, x0 = -0.001 ft. A decaying sinusoid fitted to the nonlinear
+  // x(t) against the linear model's hunting eigenvalue (Table 6: 0.077, 11.38 rad/s).
   const Parameters p = thesis();
   const double V = 19.85 * kFt;
   const ModalAnalysis modes = analyseModes(p, V);

@@ -38,9 +38,9 @@ TEST(Table8Nonlinear, DefaultsAreNlinmodsGeometryAndCreep) {
 class Table8Row : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(Table8Row, FlangeContactHuntingSpeedAgainstNlinmod) {
-  // Tolerance 3 ft/s, the for the corrected model, and what it can defend: the thesis
-  // stepped the speed by whole ft/s (a reading is +-1 ft/s of quantisation on each side), and
-  // the corrected model sits systematically lower than NLINMOD (by 1-3 ft/s, mean 1.9; see
+  // Tolerance 3 ft/s, rollerrig-cli validate's for the corrected model, and what it can defend: the
+  // thesis stepped the speed by whole ft/s (a reading is +-1 ft/s of quantisation on each side),
+  // and the corrected model sits systematically lower than NLINMOD (by 1-3 ft/s, mean 1.9; see
   // docs/nonlinear-model.md for the investigation): its large-amplitude cycle from x0 = -0.011
   // ft, which starts 0.02 in full size from the flange, exists a little below the linear
   // critical speed where NLINMOD's sat a little above it. The search scans from 10 ft/s up to 4

@@ -87,7 +87,7 @@ MainWindow::MainWindow(ParameterSet set, Options options, QWidget* parent)
   setCentralWidget(central_);
 
   buildDocks();
-  // Recordings (issue 6): a dock beside the run list, File menu entries, drops on the window.
+  // Recordings: a dock beside the run list, File menu entries, drops on the window.
   recordings_ = new RecordingsPanel(*runs_, *recordingStore_, *timePlot_, *locusPlot_, units_);
   recordingsDock_ = addViewDock(recordings_, tr("Recordings"));
   recordings_->acceptDropsOn(this);

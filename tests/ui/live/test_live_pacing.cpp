@@ -1,5 +1,5 @@
 // The one long test (label "long"): the live rig paces itself to real time. 10 s of wall time
-// at 1x must give 10 s of simulated time within 5% (the requirement), and 4 s at 0.25x
+// at 1x must give 10 s of simulated time within 5% (the live rig's pacing goal), and 4 s at 0.25x
 // must give 1 s within 5%, with the real steady clock and the real worker thread.
 #include <QElapsedTimer>
 #include <QtTest>

@@ -1,5 +1,5 @@
 // The decaying-sinusoid fit of simulated runs and recordings in the window, its cancel, and the
-// recordings' rows in the run list (issue 6, items 3 and 4):
+// recordings' rows in the run list:
 // - a linear run started on its hunting mode, fitted from the run list's "Fit decaying
 //   sinusoid...", gives the hunting eigenvalue of core's modal analysis to round-off; the fit
 //   table, the fitted curve and the open diamond on the speed plots follow;

@@ -1,4 +1,4 @@
-// The import dialog's preview (issue 6, item 2): the first rows of the bundled example as core
+// The import dialog's preview: the first rows of the bundled example as core
 // splits them; the column mapping's effect on the computed x/yaw/warp plot (pixels of the curve
 // inside the panels, before and after); core's message and a disabled Import for a bad mapping;
 // a saved profile chosen in a fresh dialog restores every field; processed files' column choice;

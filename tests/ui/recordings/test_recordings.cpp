@@ -1,4 +1,4 @@
-// The Recordings dock (issue 6): a synthetic recording written by core's synth is dropped on the
+// The Recordings dock: a synthetic recording written by core's synth is dropped on the
 // window, listed and drawn inside the time-history panels; cross-correlation with a linear run at
 // the same speed recovers the release shift within one sample; the residual RMS matches a sum
 // computed here with stateAt(); a malformed file names its line and changes nothing; a long load

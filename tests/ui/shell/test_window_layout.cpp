@@ -1,4 +1,4 @@
-// The workbench window's default layout (issue 4): the central column's split between the
+// The workbench window's default layout: the central column's split between the
 // truck's time panels and the root locus at 1280x800, with and without the wheel panels, the
 // same split back from View > Restore Default Layout, the rule itself in pixels, and the truck
 // panels' legend staying inside its panel when the panels are short.
