@@ -191,3 +191,28 @@ TEST(RecordingSpeed, FromTheExampleHeaderAndOtherForms) {
   EXPECT_FALSE(recordingSpeedFromComments({"speed 0 ft/s"}));
   EXPECT_FALSE(recordingSpeedFromComments({}));
 }
+
+TEST(RecordingSpeed, HostileCommentsGiveAMessageNeverACrash) {
+  // 1e999 made std::stod throw out_of_range through the GUI's event loop (an abort).
+  const CommentSpeed huge = speedFromComments({"rig run 7", "speed 1e999 ft/s"});
+  EXPECT_FALSE(huge.speed);
+  EXPECT_NE(huge.problem.find("comment 2"), std::string::npos) << huge.problem;
+  EXPECT_NE(huge.problem.find("1e999"), std::string::npos) << huge.problem;
+  EXPECT_NE(huge.problem.find("out of range"), std::string::npos) << huge.problem;
+  // 200 000 blanks after "speed": std::regex recursed once per character and overflowed the
+  // stack (SIGSEGV). The scan is linear in the line's length.
+  const std::string blanks = "speed" + std::string(200000, ' ');
+  EXPECT_NEAR(*recordingSpeedFromComments({blanks + "19.85 ft/s"}), 19.85 * 0.3048, 1e-12);
+  EXPECT_FALSE(recordingSpeedFromComments({blanks}));
+  // A refused comment does not hide a good one after it, and is still reported.
+  const CommentSpeed later = speedFromComments({"speed -3 ft/s", "speed 4 m/s"});
+  ASSERT_TRUE(later.speed);
+  EXPECT_DOUBLE_EQ(*later.speed, 4.0);
+  EXPECT_NE(later.problem.find("comment 1: speed -3 is not a positive speed"), std::string::npos)
+      << later.problem;
+  EXPECT_FALSE(recordingSpeedFromComments({"speed inf ft/s", "speed nan m/s", "speed . mph"}));
+  EXPECT_NEAR(*recordingSpeedFromComments({"SPEED = +20 FPS"}), 20 * 0.3048, 1e-12);
+  EXPECT_NEAR(*recordingSpeedFromComments({"speed 3.6e1 KM/H"}), 10.0, 1e-12);
+  EXPECT_FALSE(recordingSpeedFromComments({"speed 20 fpsx"}));  // a unit is a whole word
+  EXPECT_FALSE(recordingSpeedFromComments({"speedo 20"}));
+}

@@ -391,7 +391,8 @@ void RecordingsPanel::finishImport(const RecordingImportRequest& request, LoadOu
     e.name = file;
     e.path = request.path;
     e.data = std::move(outcome.recording);
-    e.speed = recordingSpeedFromComments(e.data->comments);
+    const CommentSpeed commentSpeed = speedFromComments(e.data->comments);
+    e.speed = commentSpeed.speed;
     if (auto c = releaseChannel(*e.data))
       e.release = detectReleaseTime(e.data->t, e.data->channel(*c));
     // Simulated runs start at their release (t = 0): line the release up with that.
@@ -415,6 +416,8 @@ void RecordingsPanel::finishImport(const RecordingImportRequest& request, LoadOu
     } else {
       loadLabel_->hide();
     }
+    if (!commentSpeed.problem.empty())
+      msg += tr("; speed comment ignored (%1)").arg(QString::fromStdString(commentSpeed.problem));
     emit statusMessage(msg, 6000);
     selectRecording(e.id);
     if (auto* dock = qobject_cast<QDockWidget*>(parentWidget())) dock->raise();

@@ -9,9 +9,19 @@
 
 namespace rrw {
 
+struct CommentSpeed {
+  std::optional<double> speed;  // m/s
+  // Why a "speed <number> <unit>" comment was not taken (a number out of range, not finite or
+  // not positive), naming the comment; empty when none was refused.
+  std::string problem;
+};
+
 // The first "speed <number> <unit>" in the comment lines (any case; an optional '=' or ':'
-// after "speed"; units ft/s, fps, m/s, km/h, mph), in m/s. Nothing when no comment says it or
-// the number is not finite and positive.
+// after "speed"; units ft/s, fps, m/s, km/h, mph), in m/s. A linear scan of each line (no
+// regex, no recursion): any line length is safe, and nothing throws.
+CommentSpeed speedFromComments(const std::vector<std::string>& comments);
+
+// The speed alone: nothing when no comment gives a finite, positive one.
 std::optional<double> recordingSpeedFromComments(const std::vector<std::string>& comments);
 
 }  // namespace rrw
