@@ -10,6 +10,7 @@
 
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
+#include "shell/guarded_application.hpp"
 #include "shell/live_rig_window.hpp"
 #include "shell/main_window.hpp"
 #include "shell/startup_run.hpp"
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
   QElapsedTimer startup;
   startup.start();
   rrw::ui::OsgWidget::prepareProcess();  // before the QApplication
-  QApplication app(argc, argv);
+  rrw::ui::GuardedApplication app(argc, argv);
   QApplication::setApplicationName("Roller Rig Workbench");
   QApplication::setOrganizationName("rollerrig");
   QApplication::setApplicationVersion(RRW_VERSION);

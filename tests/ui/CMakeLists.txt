@@ -12,6 +12,7 @@ function(rrw_ui_test name)
 endfunction()
 
 rrw_ui_test(test_main_window shell/test_main_window.cpp)
+rrw_ui_test(test_guarded_application shell/test_guarded_application.cpp)
 
 # GL tests: a QOpenGLWidget cannot run on the offscreen platform (Qt crashes inside), so these
 # leave QT_QPA_PLATFORM alone and need an X server: CI runs ctest under xvfb-run (scripts/setup.sh),

@@ -1,6 +1,8 @@
 # ui/shell: the main window and what joins the features into it: docks, the plot column's split,
 # the wheel panels' link, the 3D view's dock, start-up runs and the live rig window.
 rrw_ui_library(rrw_ui_shell
+  guarded_application.cpp
+  guarded_application.hpp
   live_rig_window.cpp
   live_rig_window.hpp
   main_window.cpp
