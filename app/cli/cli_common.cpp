@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "rrw/atomic_file.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
 

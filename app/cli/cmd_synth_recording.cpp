@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "rrw/atomic_file.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/recording_synth.hpp"
 

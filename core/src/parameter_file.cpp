@@ -1,9 +1,5 @@
 #include "rrw/parameter_file.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -11,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+
+#include "rrw/atomic_file.hpp"
 
 namespace rrw {
 namespace {
@@ -120,37 +118,6 @@ ParameterSet loadParameterFile(const std::filesystem::path& path, UnitSystem* wr
   std::ostringstream text;
   text << in.rdbuf();
   return parseParameterJson(text.str(), path.string(), written_in);
-}
-
-void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string tmpl = (dir / ("." + path.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0)
-    throw InputError(path.string() + ": cannot create a temporary file in " + dir.string() + " (" +
-                     std::strerror(errno) + ")");
-  const char* data = contents.data();
-  std::size_t left = contents.size();
-  bool ok = true;
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ok = false;
-      break;
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  const int writeErrno = errno;
-  ok = ok && ::fsync(fd) == 0;
-  ::fchmod(fd, 0644);
-  ::close(fd);
-  if (!ok || ::rename(tmpl.c_str(), path.c_str()) != 0) {
-    const int err = ok ? errno : writeErrno;
-    ::unlink(tmpl.c_str());
-    throw InputError(path.string() + ": cannot write (" + std::strerror(err) + ")");
-  }
 }
 
 void saveParameterFile(const std::filesystem::path& path, const ParameterSet& set,

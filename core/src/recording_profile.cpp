@@ -1,4 +1,5 @@
 #include "rrw/recording_profile.hpp"
+#include "rrw/atomic_file.hpp"
 
 #include <cerrno>
 #include <cmath>

@@ -10,6 +10,7 @@
 #include <QUuid>
 #include <algorithm>
 
+#include "rrw/atomic_file.hpp"
 #include "rrw/parameter_file.hpp"
 
 namespace rrw::ui {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "model/run_store.hpp"
+#include "rrw/atomic_file.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/time_history_csv.hpp"
 

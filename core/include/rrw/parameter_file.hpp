@@ -33,7 +33,4 @@ ParameterSet loadParameterFile(const std::filesystem::path& path, UnitSystem* wr
 void saveParameterFile(const std::filesystem::path& path, const ParameterSet& set,
                        UnitSystem units);
 
-// Atomic text write used by every saver in core (parameters, CSV exports, autosaves).
-void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
-
 }  // namespace rrw
