@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "rrw/atomic_file.hpp"
 
@@ -35,6 +37,45 @@ std::string stringMember(const Json& obj, const char* key, std::string_view orig
   return it->get<std::string>();
 }
 
+// JSON allows a key twice in an object and nlohmann keeps the last; in a parameter file that
+// silently drops one of two values the user typed. One pass over the (already parsed, so valid)
+// text: each object's keys with the line they start on. Keys are compared as written (an escaped
+// spelling of the same name is not caught).
+void rejectDuplicateKeys(std::string_view text, std::string_view origin) {
+  struct Container {
+    bool object = false;
+    bool expectKey = false;
+    std::vector<std::pair<std::string_view, int>> keys;
+  };
+  std::vector<Container> stack;
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == '{' || c == '[') {
+      stack.push_back({c == '{', c == '{', {}});
+    } else if ((c == '}' || c == ']') && !stack.empty()) {
+      stack.pop_back();
+    } else if (c == ',' && !stack.empty() && stack.back().object) {
+      stack.back().expectKey = true;
+    } else if (c == '"') {
+      const std::size_t start = i + 1;
+      for (++i; i < text.size() && text[i] != '"'; ++i)
+        if (text[i] == '\\') ++i;
+      if (stack.empty() || !stack.back().object || !stack.back().expectKey) continue;
+      Container& obj = stack.back();
+      obj.expectKey = false;
+      const std::string_view key = text.substr(start, i - start);
+      for (const auto& [seen, seenLine] : obj.keys)
+        if (seen == key)
+          fail(origin, "line " + std::to_string(line) + ": duplicate key '" + std::string(key) +
+                           "' (first at line " + std::to_string(seenLine) + ")");
+      obj.keys.emplace_back(key, line);
+    }
+  }
+}
+
 }  // namespace
 
 ParameterSet parseParameterJson(std::string_view text, std::string_view origin,
@@ -49,6 +90,7 @@ ParameterSet parseParameterJson(std::string_view text, std::string_view origin,
     fail(origin, "malformed JSON: " + (tag == std::string::npos ? msg : msg.substr(tag + 2)));
   }
   if (!doc.is_object()) fail(origin, "the document must be a JSON object");
+  rejectDuplicateKeys(text, origin);
 
   static const std::set<std::string> kTopKeys{"format", "format_version", "name",
                                               "notes",  "units",          "values"};

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -111,6 +112,33 @@ TEST(ParameterFile, RejectsWrongStructureNamingTheKey) {
   EXPECT_NE(with([](auto& d) { d.erase("units"); }).find("missing key 'units'"), std::string::npos);
   EXPECT_NE(errorOf("[1, 2]").find("must be a JSON object"), std::string::npos);
   EXPECT_NE(errorOf("").find("case.json"), std::string::npos);
+}
+
+TEST(ParameterFile, ADuplicateKeyIsRefusedNamingBothLines) {
+  // The file as saved, with one value typed a second time further down: JSON keeps the last of
+  // two, so one of the user's numbers was silently dropped.
+  std::string text = toParameterJson(thesisParameterSet(), UnitSystem::Imperial);
+  const auto at = text.find("    \"conicity\"");
+  ASSERT_NE(at, std::string::npos);
+  const int firstLine = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  const auto end = text.rfind("\n  }");
+  text.insert(end, ",\n    \"conicity\": 0.1");
+  const int secondLine =
+      1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n')) + 1;
+  const std::string msg = errorOf(text);
+  EXPECT_NE(
+      msg.find("case.json: line " + std::to_string(secondLine) + ": duplicate key 'conicity'"),
+      std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("first at line " + std::to_string(firstLine)), std::string::npos) << msg;
+  // The same name in two different objects, or inside a string, is fine.
+  EXPECT_EQ(errorOf(toParameterJson(thesisParameterSet(), UnitSystem::Imperial)), "no error");
+  auto d = thesisDoc();
+  d["notes"] = "\"name\": twice, \"name\": in a note";
+  d["name"] = "values";
+  EXPECT_EQ(errorOf(d.dump(2)), "no error");
+  EXPECT_NE(errorOf(R"({"format": 1, "format": 2})").find("line 1: duplicate key 'format'"),
+            std::string::npos);
 }
 
 TEST(ParameterFile, NonFiniteNumbersAreRejected) {
