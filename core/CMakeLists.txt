@@ -5,6 +5,7 @@ add_library(rrw_core STATIC
   src/presets.cpp
   src/parameter_file.cpp
   src/atomic_file.cpp
+  src/file_input.cpp
   src/linear_model.cpp
   src/modal_analysis.cpp
   src/linear_response.cpp

@@ -5,6 +5,7 @@ add_executable(rrw_core_tests
   core/test_units_parameters.cpp
   core/test_parameter_file.cpp
   core/test_atomic_file.cpp
+  core/test_file_input.cpp
   core/test_linear_model.cpp
   core/test_thesis_linear_tables.cpp
   core/test_decay_fit.cpp

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "rrw/file_input.hpp"
 #include "rrw/parameters.hpp"  // InputError
 #include "rrw/resources.hpp"
 
@@ -114,12 +115,9 @@ ContactTable parseContactTable(std::string_view text, std::string source) {
 }
 
 ContactTable readContactTable(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("contact table " + path.string() + ": cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError("contact table " + path.string() + ": read error");
-  return parseContactTable(text.str(), path.string());
+  // The thesis's table is 20 kB; a table of 10^5 rows is under 8 MiB.
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  return parseContactTable(readBoundedFile(path, kMaxBytes, "a contact table"), path.string());
 }
 
 ContactTable bundledContactTable() { return readContactTable(resourcePath(kBundledContactTable)); }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rrw/atomic_file.hpp"
+#include "rrw/file_input.hpp"
 
 namespace rrw {
 namespace {
@@ -148,18 +149,10 @@ std::string toParameterJson(const ParameterSet& set, UnitSystem units) {
 }
 
 ParameterSet loadParameterFile(const std::filesystem::path& path, UnitSystem* written_in) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open (" + std::strerror(errno) + ")");
   // Parameter files are a few kB; refuse anything absurd instead of reading it into memory.
   constexpr std::uintmax_t kMaxBytes = 4u << 20;
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxBytes)
-    throw InputError(path.string() + ": " + std::to_string(size) +
-                     " bytes is too large for a parameter file (limit 4 MiB)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseParameterJson(text.str(), path.string(), written_in);
+  return parseParameterJson(readBoundedFile(path, kMaxBytes, "a parameter file"), path.string(),
+                            written_in);
 }
 
 void saveParameterFile(const std::filesystem::path& path, const ParameterSet& set,

@@ -1,5 +1,6 @@
 #include "rrw/recording_profile.hpp"
 #include "rrw/atomic_file.hpp"
+#include "rrw/file_input.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -205,16 +206,9 @@ std::string toImportProfileJson(const ImportProfile& p) {
 }
 
 ImportProfile loadImportProfile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open (" + std::strerror(errno) + ")");
   constexpr std::uintmax_t kMaxBytes = 1u << 20;  // a profile is well under 1 kB
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxBytes)
-    throw InputError(path.string() + ": too large for an import profile (limit 1 MiB)");
-  std::ostringstream body;
-  body << in.rdbuf();
-  return parseImportProfileJson(body.str(), path.string());
+  return parseImportProfileJson(readBoundedFile(path, kMaxBytes, "an import profile"),
+                                path.string());
 }
 
 void saveImportProfile(const std::filesystem::path& path, const ImportProfile& p) {

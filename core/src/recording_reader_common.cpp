@@ -1,5 +1,7 @@
 #include "recording_reader_common.hpp"
 
+#include "rrw/file_input.hpp"
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -54,9 +56,8 @@ int resolveColumn(const ColumnRef& ref, const TextLayout& layout, const std::str
 }
 
 OpenFile openRecordingFile(const std::filesystem::path& path) {
+  requireRegularFile(path, "a recording file");
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path.string() + ": is a directory, not a recording file");
   OpenFile f;
   f.stream.open(path, std::ios::binary);
   if (!f.stream) throw InputError(path.string() + ": cannot open (" + std::strerror(errno) + ")");
