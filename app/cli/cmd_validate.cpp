@@ -14,12 +14,14 @@
 namespace rrw::cli {
 namespace {
 
-constexpr double kZetaTolerance = 0.002;  // Table 6 rows (issue 2)
-constexpr double kFrequencyTolerance = 0.01;
-constexpr double kLinmodSpeedTolerance = 1.0;  // ft/s, Table 8 LINMOD column
-// ft/s, Table 8 NLINMOD column (issue 3): 3 for the corrected model, which sits 1-3 ft/s below
-// it, 2 for the thesis-listing mode (see docs/nonlinear-model.md).
-double nlinmodSpeedTolerance(bool listing_mode) { return listing_mode ? 2.0 : 3.0; }
+// The tolerances against the tables: thesis_tables.hpp, shared with the tests.
+constexpr double kZetaTolerance = thesis::kTable6DampingRatioTolerance;
+constexpr double kFrequencyTolerance = thesis::kTable6FrequencyTolerance;
+constexpr double kLinmodSpeedTolerance = thesis::kTable8LinmodTolerance_ft_s;
+double nlinmodSpeedTolerance(bool listing_mode) {
+  return listing_mode ? thesis::kTable8NlinmodListingTolerance_ft_s
+                      : thesis::kTable8NlinmodTolerance_ft_s;
+}
 
 struct ValidateOptions {
   CommonOptions common;
@@ -27,13 +29,6 @@ struct ValidateOptions {
   bool skip_nonlinear = false;
   double duration = 20;
 };
-
-Parameters setup(const Parameters& base, double yaw_lbft, double warp_lbft) {
-  Parameters p = base;
-  p.yaw_stiffness = toSi(yaw_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
-  p.warp_stiffness = toSi(warp_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
-  return p;
-}
 
 const Mode& huntingMode(const ModalAnalysis& m) {
   if (m.hunting_mode < 0)
@@ -55,7 +50,8 @@ void run(const ValidateOptions& o) {
   nlohmann::ordered_json t6 = nlohmann::ordered_json::array();
   int t6pass = 0;
   for (const auto& row : thesis::table6Linmod()) {
-    const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+    const Parameters p =
+        thesis::setupParameters(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
     const ModalAnalysis modes = analyseModes(p, row.speed_ft_s * ft);
     const Mode& m = huntingMode(modes);
     const double dz = m.damping_ratio - row.damping_ratio;
@@ -77,7 +73,8 @@ void run(const ValidateOptions& o) {
   // Table 2 (experiment) against the linear model.
   nlohmann::ordered_json t2 = nlohmann::ordered_json::array();
   for (const auto& row : thesis::table2Experiment()) {
-    const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+    const Parameters p =
+        thesis::setupParameters(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
     const ModalAnalysis modes = analyseModes(p, row.speed_ft_s * ft);
     const Mode& m = huntingMode(modes);
     t2.push_back(
@@ -103,7 +100,8 @@ void run(const ValidateOptions& o) {
     std::vector<NonlinearSetup> setups;
     std::vector<const NonlinearModel*> models;
     for (const auto& row : thesis::table8Hunting()) {
-      const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+      const Parameters p =
+          thesis::setupParameters(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
       setups.push_back(makeSetup(o.nonlinear, o.common, p));
       models.push_back(setups.back().model.get());
       geometry = setups.back().geometry->describe();
@@ -116,7 +114,8 @@ void run(const ValidateOptions& o) {
   }
   std::size_t rowIndex = 0;
   for (const auto& row : thesis::table8Hunting()) {
-    const Parameters p = setup(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+    const Parameters p =
+        thesis::setupParameters(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
     const CriticalSpeed c = linearCriticalSpeed(p, 1 * ft, 100 * ft);
     const bool hasLin = c.speed.has_value();
     const double linFt = hasLin ? *c.speed / ft : 0.0;

@@ -2,6 +2,9 @@
 
 #include <array>
 
+#include "rrw/presets.hpp"
+#include "rrw/units.hpp"
+
 namespace rrw::thesis {
 namespace {
 
@@ -49,5 +52,18 @@ constexpr std::array<HuntingRow, 7> kTable8{{
 std::span<const DampingRow> table2Experiment() { return kTable2; }
 std::span<const DampingRow> table6Linmod() { return kTable6; }
 std::span<const HuntingRow> table8Hunting() { return kTable8; }
+
+Parameters setupParameters(const Parameters& base, double yaw_stiffness_lbft,
+                           double warp_stiffness_lbft) {
+  Parameters p = base;
+  p.yaw_stiffness = toSi(yaw_stiffness_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
+  p.warp_stiffness =
+      toSi(warp_stiffness_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
+  return p;
+}
+
+Parameters setupParameters(double yaw_stiffness_lbft, double warp_stiffness_lbft) {
+  return setupParameters(thesisParameterSet().values, yaw_stiffness_lbft, warp_stiffness_lbft);
+}
 
 }  // namespace rrw::thesis

@@ -14,13 +14,14 @@
 #include "rrw/hunting_analysis.hpp"
 #include "rrw/nonlinear_setup.hpp"
 #include "rrw/presets.hpp"
+#include "rrw/thesis_tables.hpp"
 #include "rrw/units.hpp"
 
 using namespace rrw;
 
 namespace {
 
-Parameters thesis() { return thesisParameterSet().values; }
+Parameters thesisTruck() { return thesisParameterSet().values; }
 
 // Largest relative difference of the four coefficients.
 double relativeError(const CreepCoefficients& a, const CreepCoefficients& e) {
@@ -37,7 +38,7 @@ constexpr double kTolerance = 5e-6;
 TEST(TabulatedCreep, MatchesTheExactSourceAcrossTheContactTable) {
   // Lateral positions off the table's grid (an irrational step) over its whole range, flange
   // jumps included, both wheels; and the contacts' rolling curvatures between the tabulated nodes.
-  const Parameters p = thesis();
+  const Parameters p = thesisTruck();
   const TableGeometry g(bundledContactTable(), p);
   const auto tab = makeTabulatedCreep(p, g);
   const HertzKalkerCreep& exact = tab->exact();
@@ -76,7 +77,7 @@ TEST(TabulatedCreep, MatchesTheExactSourceAcrossTheContactTable) {
 
 TEST(TabulatedCreep, OtherLoadsScaleAsHertzSays) {
   // a, b ~ N^(1/3): the table at the set's load serves any load, to the same tolerance.
-  const Parameters p = thesis();
+  const Parameters p = thesisTruck();
   const TableGeometry g(bundledContactTable(), p);
   const auto tab = makeTabulatedCreep(p, g);
   for (double factor : {0.1, 0.5, 0.97, 2.0, 8.0}) {
@@ -92,7 +93,7 @@ TEST(TabulatedCreep, OtherLoadsScaleAsHertzSays) {
 TEST(TabulatedCreep, DefaultSetupKeepsTable5AtTheCentredPosition) {
   // The default setup's source is the tabulated one, and at the centre it still gives Table 5's
   // 100% values (f11 8656.3 lb, f12 4.1406 lb ft, f22 0.0033763 lb ft^2, f33 9547.5 lb) within 1%.
-  const Parameters p = thesis();
+  const Parameters p = thesisTruck();
   const NonlinearSetup s = makeNonlinearSetup(p, {});
   ASSERT_NE(dynamic_cast<const TabulatedHertzKalkerCreep*>(s.creep.get()), nullptr);
   const WheelContact c = s.geometry->at(0.0).contact.left;
@@ -113,7 +114,7 @@ TEST(TabulatedCreep, LeftAndRightAreMirrorImages) {
   // The symmetrised table makes the left wheel at y the right wheel at -y; the tabulated
   // coefficients depend on the contact alone, so they keep that symmetry (to the geometry's
   // round-off: its Hermite cubic evaluates the mirrored segment from the other end).
-  const Parameters p = thesis();
+  const Parameters p = thesisTruck();
   const TableGeometry g(bundledContactTable(), p);
   const auto tab = makeTabulatedCreep(p, g);
   const double N = p.load_per_wheel;
@@ -126,7 +127,7 @@ TEST(TabulatedCreep, LeftAndRightAreMirrorImages) {
 }
 
 TEST(TabulatedCreep, OutsideItsRangeAndBadInputItIsTheExactSource) {
-  const Parameters p = thesis();
+  const Parameters p = thesisTruck();
   const TabulatedHertzKalkerCreep tab(p, 15.0, 20.0, 64);
   const double N = p.load_per_wheel;
   // Rolling curvature cos(0)/0.5 + 1/1 = 3 1/m: below the range, exact (bit for bit).
@@ -154,7 +155,7 @@ TEST(TabulatedCreep, RunsMatchTheExactSource) {
   // The thesis run (19.85 ft/s, x0 = -0.011 ft, saturation and bearing friction on, 10 s),
   // tabulated against exact: the lateral displacement agrees to 1e-5 of its amplitude (measured:
   // 2e-7, the size of the adaptive integrator's own error at rtol 1e-7, docs/performance.md).
-  const Parameters p = thesis();
+  const Parameters p = thesisTruck();
   const NonlinearSetup tab = makeNonlinearSetup(p, {});
   const NonlinearSetup exact = makeNonlinearSetup(
       p, {}, {.kind = GeometryKind::ContactTable, .creep = CreepKind::HertzKalkerExact});
@@ -190,9 +191,7 @@ TEST(TabulatedCreep, HuntingClassesAtTable8SpeedsMatchTheExactSource) {
     double yaw_lbft, warp_lbft, speed_ft_s;
   };
   for (const Row& row : {Row{0.0, 227.6, 20.0}, Row{350.0, 682.8, 45.0}}) {
-    Parameters p = thesis();
-    p.yaw_stiffness = toSi(row.yaw_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
-    p.warp_stiffness = toSi(row.warp_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
+    const Parameters p = thesis::setupParameters(row.yaw_lbft, row.warp_lbft);
     const NonlinearSetup tab = makeNonlinearSetup(p, {});
     const NonlinearSetup exact = makeNonlinearSetup(
         p, {}, {.kind = GeometryKind::ContactTable, .creep = CreepKind::HertzKalkerExact});

@@ -17,13 +17,6 @@ using namespace rrw;
 
 namespace {
 const double kFt = kMetresPerFoot;
-
-Parameters setupOf(double yaw_lbft, double warp_lbft) {
-  Parameters p = thesisParameterSet().values;
-  p.yaw_stiffness = toSi(yaw_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
-  p.warp_stiffness = toSi(warp_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
-  return p;
-}
 }  // namespace
 
 TEST(Table8Nonlinear, DefaultsAreNlinmodsGeometryAndCreep) {
@@ -48,7 +41,7 @@ TEST_P(Table8Row, FlangeContactHuntingSpeedAgainstNlinmod) {
   const thesis::HuntingRow& row = thesis::table8Hunting()[GetParam()];
   HuntingSettings s;  // x0 = -0.011 ft, 20 s, the adaptive integrator
   s.stop_at_flange_contact_speed = true;
-  const Parameters p = setupOf(row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+  const Parameters p = thesis::setupParameters(row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
   const auto setup = makeNonlinearSetup(p, {});
   const HuntingSearch h =
       huntingSpeedSearch(*setup.model, 10 * kFt, (row.nlinmod_ft_s + 4) * kFt, 1 * kFt, s);
@@ -57,7 +50,7 @@ TEST_P(Table8Row, FlangeContactHuntingSpeedAgainstNlinmod) {
   const double v = *h.flange_contact_speed / kFt;
   std::printf("  K_theta %6.1f K_w %6.1f: flange-contact hunting %4.0f ft/s, NLINMOD %4.0f\n",
               row.yaw_stiffness_lbft, row.warp_stiffness_lbft, v, row.nlinmod_ft_s);
-  EXPECT_LE(std::abs(v - row.nlinmod_ft_s), 3.0 + 1e-9)
+  EXPECT_LE(std::abs(v - row.nlinmod_ft_s), thesis::kTable8NlinmodTolerance_ft_s + 1e-9)
       << row.yaw_stiffness_lbft << "/" << row.warp_stiffness_lbft << ": " << v;
   // The bias the docs explain, row by row (the seven rows' mean used to be checked to lie in
   // (-3, 0); every row at or below NLINMOD and within 3 of it implies that): never above.
@@ -89,7 +82,7 @@ TEST(Table8Nonlinear, AFirstSwingThatTouchesTheFlangeIsNotHunting) {
   // x0 = -0.011 ft starts within 0.02 in (full size) of the flange: below the hunting speed the
   // first swings reach it and the truck then settles, which the thesis did not call hunting.
   // K_theta 0, K_w 455.2 at 27 ft/s: flange contact in the transient, none in the last window.
-  const auto setup = makeNonlinearSetup(setupOf(0.0, 455.2), {});
+  const auto setup = makeNonlinearSetup(thesis::setupParameters(0.0, 455.2), {});
   HuntingSettings s;
   const HuntingRun r = classifyHunting(*setup.model, 27 * kFt, s);
   ASSERT_TRUE(r.first_flange_contact.has_value());
@@ -164,5 +157,6 @@ TEST(Table8Nonlinear, ListingModeReproducesFigure21AndItsTable8Row) {
       << huntingClassName(h.runs.front().cls);
   EXPECT_GT(h.runs.front().amplitude, 1e-3 * kFt);  // hunting, not a residual ripple
   ASSERT_TRUE(h.flange_contact_speed.has_value());
-  EXPECT_NEAR(*h.flange_contact_speed / kFt, 42.0, 2.0 + 1e-9);
+  EXPECT_NEAR(*h.flange_contact_speed / kFt, 42.0,
+              thesis::kTable8NlinmodListingTolerance_ft_s + 1e-9);
 }

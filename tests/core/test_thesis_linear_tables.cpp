@@ -6,17 +6,15 @@
 #include <cmath>
 
 #include "rrw/modal_analysis.hpp"
-#include "rrw/presets.hpp"
 #include "rrw/thesis_tables.hpp"
 
 using namespace rrw;
 
 namespace {
+// The thesis setup, checked to be the creep factor the LINMOD tables were computed with.
 Parameters setup(double yaw_lbft, double warp_lbft) {
-  Parameters p = thesisParameterSet().values;
+  const Parameters p = thesis::setupParameters(yaw_lbft, warp_lbft);
   EXPECT_DOUBLE_EQ(p.creep_factor, 0.70);
-  p.yaw_stiffness = toSi(yaw_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
-  p.warp_stiffness = toSi(warp_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
   return p;
 }
 }  // namespace
@@ -29,8 +27,9 @@ TEST_P(Table6, HuntingModeMatchesLinmod) {
                                        row.speed_ft_s * kMetresPerFoot);
   ASSERT_GE(m.hunting_mode, 0);
   const Mode& h = m.modes[static_cast<std::size_t>(m.hunting_mode)];
-  EXPECT_NEAR(h.damping_ratio, row.damping_ratio, 0.002);
-  EXPECT_NEAR(h.natural_frequency / row.natural_frequency_rad_s, 1.0, 0.01)
+  EXPECT_NEAR(h.damping_ratio, row.damping_ratio, thesis::kTable6DampingRatioTolerance);
+  EXPECT_NEAR(h.natural_frequency / row.natural_frequency_rad_s, 1.0,
+              thesis::kTable6FrequencyTolerance)
       << h.natural_frequency << " rad/s";
 }
 
@@ -46,7 +45,7 @@ TEST_P(Table8Linmod, CriticalSpeedWithinOneFootPerSecond) {
       linearCriticalSpeed(setup(row.yaw_stiffness_lbft, row.warp_stiffness_lbft),
                           1.0 * kMetresPerFoot, 100.0 * kMetresPerFoot);
   ASSERT_TRUE(c.speed.has_value());
-  EXPECT_NEAR(*c.speed / kMetresPerFoot, row.linmod_ft_s, 1.0);
+  EXPECT_NEAR(*c.speed / kMetresPerFoot, row.linmod_ft_s, thesis::kTable8LinmodTolerance_ft_s);
 }
 
 INSTANTIATE_TEST_SUITE_P(SevenSetups, Table8Linmod,
