@@ -38,10 +38,12 @@ bool hasFlangeContact(HuntingClass c);
 // The adaptive tolerance of a hunting-speed table (`validate`, the seven-setup benchmark): the
 // table needs each run's class, not its trajectory to 1e-7. At this tolerance every class of the
 // seven Table 8 setups' 1 ft/s scans from 10 to 55 ft/s, and so every onset and flange-contact
-// speed, is the one of the default 1e-7 (tests/core/test_table8_nonlinear.cpp checks it run by
-// run). Chosen with a factor of 30 in hand: 3e-5, 1e-4 and 3e-4 gave the same classes too. It
-// takes 54% of the evaluations of 1e-7; looser ones save little more (45% at 1e-4), as the steps
-// are then bounded by the creep forces' stiff modes rather than by the tolerance.
+// speed, is the one of the default 1e-7 (checked run by run when chosen, up to each setup's
+// flange-contact speed; tests/core/test_table8_nonlinear.cpp keeps checking it from 5 ft/s below
+// each setup's linear critical speed, which covers the flange-contact speeds). Chosen with a factor
+// of 30 in hand: 3e-5, 1e-4 and 3e-4 gave the same classes too. It takes 54% of the evaluations of
+// 1e-7; looser ones save little more (45% at 1e-4), as the steps are then bounded by the creep
+// forces' stiff modes rather than by the tolerance.
 inline constexpr double kHuntingScanRtol = 1e-5;
 
 struct HuntingSettings {
