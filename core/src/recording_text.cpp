@@ -109,6 +109,82 @@ class LineSource {
   bool eof_ = false;
 };
 
+// How a delimiter separates the cells of a line.
+struct CellRules {
+  char sep;  // the delimiter, ' ' for whitespace
+  bool whitespace;  // any run of blanks separates
+  // Padding around a cell: blanks, except a tab when the tab is the delimiter.
+  bool isPadding(char c) const { return isBlank(c) && !(c == '\t' && sep == '\t'); }
+  bool endsCell(char c) const { return whitespace ? isBlank(c) : c == sep; }
+};
+
+CellRules cellRulesOf(Delimiter d) {
+  const char sep = d == Delimiter::Comma       ? ','
+                   : d == Delimiter::Tab       ? '\t'
+                   : d == Delimiter::Semicolon ? ';'
+                                               : ' ';
+  return {sep, d == Delimiter::Whitespace};
+}
+
+// The first index at or after i whose character is not one `skipped` accepts (or the end).
+template <class Skipped>
+std::size_t skipWhile(std::string_view line, std::size_t i, Skipped skipped) {
+  while (i < line.size() && skipped(line[i])) ++i;
+  return i;
+}
+
+// The index of the quote that closes the one at `open` ("" inside stands for one quote), or
+// npos when the line ends first.
+std::size_t closingQuote(std::string_view line, std::size_t open) {
+  std::size_t j = open + 1;
+  while (j < line.size()) {
+    if (line[j] == '"') {
+      if (j + 1 < line.size() && line[j + 1] == '"') {
+        j += 2;
+        continue;
+      }
+      return j;
+    }
+    ++j;
+  }
+  return std::string_view::npos;
+}
+
+// The quoted cell whose opening quote is at i, without its quotes: i moves past the closing quote
+// and the padding after it, which must end the cell.
+std::optional<RowProblem> takeQuotedCell(std::string_view line, const CellRules& rules,
+                                         std::size_t& i, std::vector<std::string_view>& cells) {
+  const int column = static_cast<int>(cells.size()) + 1;
+  const std::size_t close = closingQuote(line, i);
+  if (close == std::string_view::npos)
+    return RowProblem{column, "quote opened but not closed on this line"};
+  cells.push_back(line.substr(i + 1, close - i - 1));
+  i = skipWhile(line, close + 1, [&](char c) { return rules.isPadding(c); });
+  if (i < line.size() && !rules.endsCell(line[i]))
+    return RowProblem{column, "text after the closing quote"};
+  return std::nullopt;
+}
+
+// The unquoted cell starting at i, trimmed: i moves to the character that ends it (or the end).
+void takePlainCell(std::string_view line, const CellRules& rules, std::size_t& i,
+                   std::vector<std::string_view>& cells) {
+  const std::size_t end = skipWhile(line, i, [&](char c) { return !rules.endsCell(c); });
+  cells.push_back(trim(line.substr(i, end - i)));
+  i = end;
+}
+
+// After a cell that ended at i: true when it was the line's last; else i moves past the
+// delimiter. A delimiter with nothing but blanks after it ends the line too.
+bool isLastCell(std::string_view line, const CellRules& rules, std::size_t& i) {
+  if (rules.whitespace) {
+    i = skipWhile(line, i, isBlank);
+    return i == line.size();
+  }
+  if (i >= line.size()) return true;
+  ++i;  // past the delimiter
+  return trim(line.substr(i)).empty();
+}
+
 // Splits one line into cells. A cell may be double-quoted (a "" inside stands for one quote and
 // the delimiter is literal inside); the view then excludes the quotes but keeps "" doubled.
 // A delimiter at the very end of the line does not start a further (empty) cell, since several
@@ -116,53 +192,20 @@ class LineSource {
 std::optional<RowProblem> splitCells(std::string_view line, Delimiter d,
                                      std::vector<std::string_view>& cells) {
   cells.clear();
-  const char sep = d == Delimiter::Comma       ? ','
-                   : d == Delimiter::Tab       ? '\t'
-                   : d == Delimiter::Semicolon ? ';'
-                                               : ' ';
-  const bool ws = d == Delimiter::Whitespace;
-  auto blank = [&](char c) { return isBlank(c) && !(c == '\t' && sep == '\t'); };
-  const std::size_t n = line.size();
+  const CellRules rules = cellRulesOf(d);
   std::size_t i = 0;
-  if (ws) {
-    while (i < n && isBlank(line[i])) ++i;
-    if (i == n) return std::nullopt;
+  if (rules.whitespace) {
+    i = skipWhile(line, i, isBlank);
+    if (i == line.size()) return std::nullopt;
   }
   for (;;) {
-    while (i < n && blank(line[i])) ++i;
-    const int column = static_cast<int>(cells.size()) + 1;
-    if (i < n && line[i] == '"') {
-      std::size_t j = i + 1;
-      while (j < n) {
-        if (line[j] == '"') {
-          if (j + 1 < n && line[j + 1] == '"') {
-            j += 2;
-            continue;
-          }
-          break;
-        }
-        ++j;
-      }
-      if (j >= n) return RowProblem{column, "quote opened but not closed on this line"};
-      cells.push_back(line.substr(i + 1, j - i - 1));
-      i = j + 1;
-      while (i < n && blank(line[i])) ++i;
-      if (i < n && !(ws ? isBlank(line[i]) : line[i] == sep))
-        return RowProblem{column, "text after the closing quote"};
+    i = skipWhile(line, i, [&](char c) { return rules.isPadding(c); });
+    if (i < line.size() && line[i] == '"') {
+      if (auto p = takeQuotedCell(line, rules, i, cells)) return p;
     } else {
-      std::size_t j = i;
-      while (j < n && !(ws ? isBlank(line[j]) : line[j] == sep)) ++j;
-      cells.push_back(trim(line.substr(i, j - i)));
-      i = j;
+      takePlainCell(line, rules, i, cells);
     }
-    if (ws) {
-      while (i < n && isBlank(line[i])) ++i;
-      if (i == n) return std::nullopt;
-      continue;
-    }
-    if (i >= n) return std::nullopt;
-    ++i;  // past the delimiter
-    if (trim(line.substr(i)).empty()) return std::nullopt;
+    if (isLastCell(line, rules, i)) return std::nullopt;
   }
 }
 
@@ -236,6 +279,226 @@ Delimiter detectDelimiter(const std::vector<SampleLine>& sample, HeaderMode mode
     }
   }
   return best;
+}
+
+// The comments before the data and the first kSampleLines data lines, from which the layout is
+// decided.
+struct Sample {
+  std::vector<SampleLine> lines;
+  bool last_terminated = true;  // the last sampled line ended with '\n'
+  std::uint64_t bytes = 0;  // the sampled lines' bytes, newlines included
+};
+
+// Reads up to kSampleLines data lines, keeping the '#' comments before the first of them.
+Sample readSample(LineSource& source, std::vector<std::string>& comments) {
+  Sample sample;
+  std::string_view line;
+  bool terminated = false;
+  while (sample.lines.size() < kSampleLines && source.next(line, terminated)) {
+    bool comment = false;
+    if (isCommentOrBlank(line, comment)) {
+      if (comment && sample.lines.empty()) comments.push_back(commentText(line));
+      continue;
+    }
+    sample.lines.push_back({source.lineNumber(), std::string(line)});
+    sample.bytes += line.size() + 1;
+    sample.last_terminated = terminated;
+  }
+  return sample;
+}
+
+// Throws unless the sample holds a line that is neither blank nor a comment.
+void requireDataLines(const Sample& sample, const LineSource& source, const std::string& file) {
+  if (sample.lines.empty())
+    throw RecordingError(file, 0, 0, "",
+                         source.lineNumber() == 0 ? "the file is empty"
+                                                  : "holds no data rows (only comments or "
+                                                    "blank lines)");
+}
+
+// The first line fixes the header (names or none) and the width, so it must split even under
+// Skip.
+void takeFirstLine(const SampleLine& first, HeaderMode mode, const std::string& file,
+                   TextLayout& layout) {
+  std::vector<std::string_view> cells;
+  if (auto p = splitCells(first.text, layout.delimiter, cells))
+    throw RecordingError(file, first.number, p->column, "", p->message);
+  layout.has_header =
+      mode == HeaderMode::Present || (mode == HeaderMode::Auto && !allNumeric(cells));
+  if (layout.has_header) {
+    layout.header_line = first.number;
+    for (std::string_view c : cells) layout.column_names.push_back(unescapeQuotes(c));
+  }
+  layout.columns = static_cast<int>(cells.size());
+}
+
+// Rows in the whole input at the sample's mean line length, or 0 without a size hint.
+std::uint64_t estimateRows(const Sample& sample, std::uint64_t size_hint) {
+  if (size_hint == 0 || sample.bytes == 0) return 0;
+  return static_cast<std::uint64_t>(
+      static_cast<double>(size_hint) /
+      (static_cast<double>(sample.bytes) / static_cast<double>(sample.lines.size())));
+}
+
+// Delimiter, header, width and row estimate, from the options and the sample.
+void decideLayout(const Sample& sample, const TextReadOptions& options, std::uint64_t size_hint,
+                  const std::string& file, TextLayout& layout) {
+  layout.delimiter = options.delimiter == Delimiter::Auto
+                         ? detectDelimiter(sample.lines, options.header)
+                         : options.delimiter;
+  takeFirstLine(sample.lines.front(), options.header, file, layout);
+  layout.estimated_rows = estimateRows(sample, size_hint);
+}
+
+// Turns data lines into rows for the sink: splits each, checks its width, converts its cells, and
+// rejects a bad line by the BadLinePolicy (throws under Fail, counts it in the report under Skip).
+class RowProcessor {
+ public:
+  RowProcessor(const std::string& file, const TextReadOptions& options, const RowSink& on_row,
+               TextReadResult& result)
+      : file_(file), options_(options), on_row_(on_row), result_(result) {
+    values_.reserve(static_cast<std::size_t>(std::max(result_.layout.columns, 1)));
+  }
+
+  // `is_last`: the file ends inside this line (no newline after it), which a message mentions.
+  void process(std::string_view text, std::uint64_t number, bool is_last) {
+    const RowPosition at{number, data_row_++};
+    if (auto p = toValues(text)) return reject(number, is_last, std::move(*p));
+    if (auto p = on_row_(at, values_)) return reject(number, is_last, std::move(*p));
+    ++result_.rows;
+  }
+
+ private:
+  // The line's cells as numbers in values_, or why they are not a row of the layout.
+  std::optional<RowProblem> toValues(std::string_view text) {
+    const int columns = result_.layout.columns;
+    if (auto p = splitCells(text, result_.layout.delimiter, cells_)) return p;
+    if (static_cast<int>(cells_.size()) != columns) {
+      const int count = static_cast<int>(cells_.size());
+      return RowProblem{
+          std::min(count, columns) + 1,
+          "row has " + std::to_string(count) + " cells, expected " + std::to_string(columns)};
+    }
+    values_.clear();
+    for (std::size_t i = 0; i < cells_.size(); ++i) {
+      double v = 0;
+      if (auto why = parseNumberCell(cells_[i], v))
+        return RowProblem{static_cast<int>(i) + 1, *why};
+      values_.push_back(v);
+    }
+    return std::nullopt;
+  }
+
+  std::string columnName(int column) const {
+    const std::vector<std::string>& names = result_.layout.column_names;
+    return column >= 1 && static_cast<std::size_t>(column) <= names.size()
+               ? names[static_cast<std::size_t>(column - 1)]
+               : std::string();
+  }
+
+  void reject(std::uint64_t number, bool is_last, RowProblem problem) {
+    if (is_last) problem.message += " (the file ends inside this line: truncated?)";
+    if (options_.bad_lines == BadLinePolicy::Fail)
+      throw RecordingError(file_, number, problem.column, columnName(problem.column),
+                           problem.message);
+    SkipReport& skipped = result_.skipped;
+    if (skipped.first.size() < SkipReport::kDetailsKept)
+      skipped.first.push_back({number, problem.column, problem.message});
+    ++skipped.count;
+  }
+
+  const std::string& file_;
+  const TextReadOptions& options_;
+  const RowSink& on_row_;
+  TextReadResult& result_;
+  std::vector<std::string_view> cells_;
+  std::vector<double> values_;
+  std::uint64_t data_row_ = 0;
+};
+
+// One line of look-behind, so that only the file's last line can be called truncated: each data
+// line waits here until the next one arrives (or the input ends).
+class LookBehind {
+ public:
+  explicit LookBehind(RowProcessor& rows) : rows_(rows) {}
+
+  // Processes the line waiting, if any, and makes this one wait. `terminated`: it ended with '\n'.
+  void push(std::string_view text, std::uint64_t number, bool terminated) {
+    if (have_) rows_.process(text_, number_, false);
+    text_.assign(text);
+    number_ = number;
+    terminated_ = terminated;
+    have_ = true;
+  }
+  // The input has ended: processes the line waiting as the last.
+  void finish() {
+    if (have_) rows_.process(text_, number_, !terminated_);
+  }
+
+ private:
+  RowProcessor& rows_;
+  std::string text_;
+  std::uint64_t number_ = 0;
+  bool terminated_ = true;
+  bool have_ = false;
+};
+
+// The sample's data lines (the header left out); only the last one's newline matters.
+void pushSample(const Sample& sample, bool has_header, LookBehind& rows) {
+  for (std::size_t i = has_header ? 1 : 0; i < sample.lines.size(); ++i) {
+    const bool last = i + 1 == sample.lines.size();
+    rows.push(sample.lines[i].text, sample.lines[i].number, last ? sample.last_terminated : true);
+  }
+}
+
+// Progress for the callback, about every kChunk bytes and at the end.
+class ProgressReporter {
+ public:
+  ProgressReporter(const ReadProgressCallback& progress, const LineSource& source,
+                   std::uint64_t size_hint, const TextReadResult& result)
+      : progress_(progress), source_(source), size_hint_(size_hint), result_(result) {}
+
+  bool due() const { return source_.bytesDone() - reported_ >= kChunk; }
+  // False when the callback cancels the read.
+  bool report() {
+    reported_ = source_.bytesDone();
+    return !progress_ || progress_({source_.bytesDone(), std::max(size_hint_, source_.bytesDone()),
+                                    result_.rows});
+  }
+
+ private:
+  const ReadProgressCallback& progress_;
+  const LineSource& source_;
+  std::uint64_t size_hint_;
+  const TextReadResult& result_;
+  std::uint64_t reported_ = 0;
+};
+
+// The data lines after the sample, to the end of the input, reporting progress on the way. False
+// when the callback cancels the read.
+bool pushRemainingLines(LineSource& source, LookBehind& rows, ProgressReporter& progress) {
+  std::string_view line;
+  bool terminated = false;
+  while (source.next(line, terminated)) {
+    bool comment = false;
+    if (isCommentOrBlank(line, comment)) continue;
+    rows.push(line, source.lineNumber(), terminated);
+    if (progress.due() && !progress.report()) return false;
+  }
+  return true;
+}
+
+// Throws when the sink accepted no row: every row was bad, or there were none after the header.
+void requireAcceptedRows(const TextReadResult& result, const std::string& file) {
+  if (result.rows > 0) return;
+  if (result.skipped.count > 0) {
+    const SkippedLine& s = result.skipped.first.front();
+    throw RecordingError(file, 0, 0, "",
+                         "no usable data rows: all " + std::to_string(result.skipped.count) +
+                             " were bad (the first, line " + std::to_string(s.line) + ": " +
+                             s.message + ")");
+  }
+  throw RecordingError(file, result.layout.header_line, 0, "", "has a header but no data rows");
 }
 
 }  // namespace
@@ -317,145 +580,28 @@ TextReadResult readDelimitedText(std::istream& in, std::string_view origin, std:
   const std::string file(origin);
   LineSource source(in, origin, size_hint);
   TextReadResult result;
-  TextLayout& layout = result.layout;
 
-  // Gather comments before the data and the first lines, to decide delimiter and header.
-  std::vector<SampleLine> sample;
-  bool lastTerminated = true;
-  std::string_view line;
-  bool terminated = false;
-  std::uint64_t sampleBytes = 0;
-  while (sample.size() < kSampleLines && source.next(line, terminated)) {
-    bool comment = false;
-    if (isCommentOrBlank(line, comment)) {
-      if (comment && sample.empty()) layout.comments.push_back(commentText(line));
-      continue;
-    }
-    sample.push_back({source.lineNumber(), std::string(line)});
-    sampleBytes += line.size() + 1;
-    lastTerminated = terminated;
-  }
-  if (sample.empty())
-    throw RecordingError(file, 0, 0, "",
-                         source.lineNumber() == 0 ? "the file is empty"
-                                                  : "holds no data rows (only comments or "
-                                                    "blank lines)");
+  // The first lines decide delimiter and header.
+  const Sample sample = readSample(source, result.layout.comments);
+  requireDataLines(sample, source, file);
+  decideLayout(sample, options, size_hint, file, result.layout);
+  on_layout(result.layout);
 
-  layout.delimiter = options.delimiter == Delimiter::Auto ? detectDelimiter(sample, options.header)
-                                                          : options.delimiter;
-  std::vector<std::string_view> cells;
-  // The first line fixes the layout (names or width), so it must split even under Skip.
-  if (auto p = splitCells(sample.front().text, layout.delimiter, cells))
-    throw RecordingError(file, sample.front().number, p->column, "", p->message);
-  layout.has_header = options.header == HeaderMode::Present ||
-                      (options.header == HeaderMode::Auto && !allNumeric(cells));
-  std::size_t first = 0;
-  if (layout.has_header) {
-    layout.header_line = sample.front().number;
-    for (std::string_view c : cells) layout.column_names.push_back(unescapeQuotes(c));
-    layout.columns = static_cast<int>(cells.size());
-    first = 1;
-  } else {
-    layout.columns = static_cast<int>(cells.size());
-  }
-  if (size_hint > 0 && sampleBytes > 0)
-    layout.estimated_rows = static_cast<std::uint64_t>(
-        static_cast<double>(size_hint) /
-        (static_cast<double>(sampleBytes) / static_cast<double>(sample.size())));
-  on_layout(layout);
-
-  std::vector<double> values;
-  values.reserve(static_cast<std::size_t>(std::max(layout.columns, 1)));
-  auto columnName = [&](int column) {
-    return column >= 1 && static_cast<std::size_t>(column) <= layout.column_names.size()
-               ? layout.column_names[static_cast<std::size_t>(column - 1)]
-               : std::string();
-  };
-  auto reject = [&](std::uint64_t number, bool isLast, RowProblem problem) {
-    if (isLast) problem.message += " (the file ends inside this line: truncated?)";
-    if (options.bad_lines == BadLinePolicy::Fail)
-      throw RecordingError(file, number, problem.column, columnName(problem.column),
-                           problem.message);
-    if (result.skipped.first.size() < SkipReport::kDetailsKept)
-      result.skipped.first.push_back({number, problem.column, problem.message});
-    ++result.skipped.count;
-  };
-  std::uint64_t dataRow = 0;
-  auto processRow = [&](std::string_view text, std::uint64_t number, bool isLast) {
-    const RowPosition at{number, dataRow++};
-    if (auto p = splitCells(text, layout.delimiter, cells)) return reject(number, isLast, *p);
-    if (static_cast<int>(cells.size()) != layout.columns) {
-      const int count = static_cast<int>(cells.size());
-      return reject(number, isLast,
-                    {std::min(count, layout.columns) + 1, "row has " + std::to_string(count) +
-                                                              " cells, expected " +
-                                                              std::to_string(layout.columns)});
-    }
-    values.clear();
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      double v = 0;
-      if (auto why = parseNumberCell(cells[i], v))
-        return reject(number, isLast, {static_cast<int>(i) + 1, *why});
-      values.push_back(v);
-    }
-    if (auto p = on_row(at, values)) return reject(number, isLast, *p);
-    ++result.rows;
-  };
-
-  std::uint64_t reported = 0;
-  auto report = [&]() {
-    reported = source.bytesDone();
-    return !progress ||
-           progress({source.bytesDone(), std::max(size_hint, source.bytesDone()), result.rows});
-  };
-
-  // One line of look-behind, so that only the file's last line can be called truncated: the
-  // sample's last line waits as `pending` until we know whether more follows.
-  std::string pending;
-  bool havePending = false;
-  bool pendingTerminated = true;
-  std::uint64_t pendingNumber = 0;
-  for (std::size_t i = first; i < sample.size(); ++i) {
-    if (i + 1 < sample.size()) {
-      processRow(sample[i].text, sample[i].number, false);
-    } else {
-      pending = std::move(sample[i].text);
-      pendingNumber = sample[i].number;
-      pendingTerminated = lastTerminated;
-      havePending = true;
-    }
-  }
-  if (sample.size() == kSampleLines) {
-    while (source.next(line, terminated)) {
-      bool comment = false;
-      if (isCommentOrBlank(line, comment)) continue;
-      if (havePending) processRow(pending, pendingNumber, false);
-      pending.assign(line);
-      havePending = true;
-      pendingTerminated = terminated;
-      pendingNumber = source.lineNumber();
-      if (source.bytesDone() - reported >= kChunk && !report()) {
-        result.cancelled = true;
-        return result;
-      }
-    }
-  }
-  if (havePending) processRow(pending, pendingNumber, !pendingTerminated);
-  if (!report()) {
+  RowProcessor processor(file, options, on_row, result);
+  LookBehind rows(processor);
+  ProgressReporter reporter(progress, source, size_hint, result);
+  pushSample(sample, result.layout.has_header, rows);
+  // A sample cut short of kSampleLines has read the whole input.
+  if (sample.lines.size() == kSampleLines && !pushRemainingLines(source, rows, reporter)) {
     result.cancelled = true;
     return result;
   }
-
-  if (result.rows == 0) {
-    if (result.skipped.count > 0) {
-      const SkippedLine& s = result.skipped.first.front();
-      throw RecordingError(file, 0, 0, "",
-                           "no usable data rows: all " + std::to_string(result.skipped.count) +
-                               " were bad (the first, line " + std::to_string(s.line) + ": " +
-                               s.message + ")");
-    }
-    throw RecordingError(file, layout.header_line, 0, "", "has a header but no data rows");
+  rows.finish();
+  if (!reporter.report()) {
+    result.cancelled = true;
+    return result;
   }
+  requireAcceptedRows(result, file);
   return result;
 }
 
