@@ -40,24 +40,20 @@ nlohmann::ordered_json orNull(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nullptr;
 }
 
-void run(const ValidateOptions& o) {
-  const ParameterSet base = o.common.resolveParameters();
+// Table 6: LINMOD's damping ratio and natural frequency beside the linear model's; `within`
+// counts the rows inside the tolerances.
+nlohmann::ordered_json compareTable6(const Parameters& base, int& within) {
   const double ft = kMetresPerFoot;
-  nlohmann::ordered_json j;
-  j["parameter_set"] = base.name;
-
-  // Table 6: LINMOD's damping ratio and natural frequency.
   nlohmann::ordered_json t6 = nlohmann::ordered_json::array();
-  int t6pass = 0;
   for (const auto& row : thesis::table6Linmod()) {
     const Parameters p =
-        thesis::setupParameters(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+        thesis::setupParameters(base, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
     const ModalAnalysis modes = analyseModes(p, row.speed_ft_s * ft);
     const Mode& m = huntingMode(modes);
     const double dz = m.damping_ratio - row.damping_ratio;
     const double dw = m.natural_frequency / row.natural_frequency_rad_s - 1;
     const bool ok = std::abs(dz) <= kZetaTolerance && std::abs(dw) <= kFrequencyTolerance;
-    t6pass += ok;
+    within += ok;
     t6.push_back({{"speed_ft_s", row.speed_ft_s},
                   {"warp_stiffness_lbft", row.warp_stiffness_lbft},
                   {"yaw_stiffness_lbft", row.yaw_stiffness_lbft},
@@ -69,12 +65,16 @@ void run(const ValidateOptions& o) {
                   {"wn_relative_difference", dw},
                   {"within_tolerance", ok}});
   }
+  return t6;
+}
 
-  // Table 2 (experiment) against the linear model.
+// Table 2 (experiment) against the linear model.
+nlohmann::ordered_json compareTable2(const Parameters& base) {
+  const double ft = kMetresPerFoot;
   nlohmann::ordered_json t2 = nlohmann::ordered_json::array();
   for (const auto& row : thesis::table2Experiment()) {
     const Parameters p =
-        thesis::setupParameters(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+        thesis::setupParameters(base, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
     const ModalAnalysis modes = analyseModes(p, row.speed_ft_s * ft);
     const Mode& m = huntingMode(modes);
     t2.push_back(
@@ -87,109 +87,160 @@ void run(const ValidateOptions& o) {
          {"linear_wn_rad_s", m.natural_frequency},
          {"wn_relative_difference", m.natural_frequency / row.natural_frequency_rad_s - 1}});
   }
+  return t2;
+}
 
-  // Table 8 (and Table 4): hunting speeds per stiffness setup.
-  nlohmann::ordered_json t8 = nlohmann::ordered_json::array();
-  int t8pass = 0, t8nlPass = 0;
-  std::string geometry;
-  // The seven setups' hunting-speed searches, all runs in one pool of threads, with the table's
-  // shortcuts (the scan tolerance unless --tolerance is given, no decay fits; the speeds are
-  // those of the default tolerance, tests/core/test_table8_nonlinear.cpp).
-  std::vector<HuntingSearch> searches;
-  if (!o.skip_nonlinear) {
-    std::vector<NonlinearSetup> setups;
-    std::vector<const NonlinearModel*> models;
-    for (const auto& row : thesis::table8Hunting()) {
-      const Parameters p =
-          thesis::setupParameters(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
-      setups.push_back(makeSetup(o.nonlinear, o.common, p));
-      models.push_back(setups.back().model.get());
-      geometry = setups.back().geometry->describe();
-    }
-    HuntingSettings hs = o.nonlinear.huntingSettings(o.duration);
-    hs.stop_at_flange_contact_speed = true;  // the table needs the speeds, not the runs above
-    hs.fit_decay = false;
-    if (!o.nonlinear.toleranceGiven()) hs.rtol = kHuntingScanRtol;
-    searches = huntingSpeedSearches(models, 10 * ft, 55 * ft, 1 * ft, hs);
-  }
-  std::size_t rowIndex = 0;
+// The seven Table 8 setups' hunting-speed searches, all runs in one pool of threads, with the
+// table's shortcuts (the scan tolerance unless --tolerance is given, no decay fits; the speeds are
+// those of the default tolerance, tests/core/test_table8_nonlinear.cpp). `geometry` describes the
+// nonlinear model's contact geometry.
+std::vector<HuntingSearch> searchTable8HuntingSpeeds(const ValidateOptions& o,
+                                                     const Parameters& base,
+                                                     std::string& geometry) {
+  const double ft = kMetresPerFoot;
+  std::vector<NonlinearSetup> setups;
+  std::vector<const NonlinearModel*> models;
   for (const auto& row : thesis::table8Hunting()) {
     const Parameters p =
-        thesis::setupParameters(base.values, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
-    const CriticalSpeed c = linearCriticalSpeed(p, 1 * ft, 100 * ft);
-    const bool hasLin = c.speed.has_value();
-    const double linFt = hasLin ? *c.speed / ft : 0.0;
-    const nlohmann::ordered_json lin = hasLin ? nlohmann::ordered_json(linFt) : nullptr;
-    const bool ok = hasLin && std::abs(linFt - row.linmod_ft_s) <= kLinmodSpeedTolerance;
-    t8pass += ok;
-    nlohmann::ordered_json r{{"yaw_stiffness_lbft", row.yaw_stiffness_lbft},
-                             {"warp_stiffness_lbft", row.warp_stiffness_lbft},
-                             {"thesis_linmod_ft_s", row.linmod_ft_s},
-                             {"linear_ft_s", lin},
-                             {"linmod_difference_ft_s",
-                              hasLin ? nlohmann::ordered_json(linFt - row.linmod_ft_s) : nullptr},
-                             {"linmod_within_tolerance", ok},
-                             {"thesis_nlinmod_ft_s", row.nlinmod_ft_s},
-                             {"experiment_ft_s", row.experiment_ft_s}};
-    if (!o.skip_nonlinear) {
-      const HuntingSearch& h = searches[rowIndex];
-      auto inFt = [&](const std::optional<double>& v) {
-        // Speeds come back through m/s: round off the conversion's last bits (no "-0" diffs).
-        return v ? std::optional(std::round(*v / ft * 1e9) / 1e9) : std::nullopt;
-      };
-      const auto flange = inFt(h.flange_contact_speed);
-      r["nonlinear_onset_ft_s"] = orNull(inFt(h.onset_speed));
-      r["nonlinear_flange_contact_ft_s"] = orNull(flange);
-      r["nlinmod_difference_ft_s"] =
-          flange ? nlohmann::ordered_json(*flange - row.nlinmod_ft_s) : nullptr;
-      const bool nlOk = flange && std::abs(*flange - row.nlinmod_ft_s) <=
-                                      nlinmodSpeedTolerance(o.nonlinear.listing_mode);
-      r["nlinmod_within_tolerance"] = nlOk;
-      t8nlPass += nlOk;
-    }
-    // The thesis: its models put hunting 5-15% above the experiment.
-    r["linmod_above_experiment"] = row.linmod_ft_s / row.experiment_ft_s - 1;
-    r["nlinmod_above_experiment"] = row.nlinmod_ft_s / row.experiment_ft_s - 1;
-    r["linear_above_experiment"] =
-        hasLin ? nlohmann::ordered_json(linFt / row.experiment_ft_s - 1) : nullptr;
-    t8.push_back(std::move(r));
+        thesis::setupParameters(base, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+    setups.push_back(makeSetup(o.nonlinear, o.common, p));
+    models.push_back(setups.back().model.get());
+    geometry = setups.back().geometry->describe();
+  }
+  HuntingSettings hs = o.nonlinear.huntingSettings(o.duration);
+  hs.stop_at_flange_contact_speed = true;  // the table needs the speeds, not the runs above
+  hs.fit_decay = false;
+  if (!o.nonlinear.toleranceGiven()) hs.rtol = kHuntingScanRtol;
+  return huntingSpeedSearches(models, 10 * ft, 55 * ft, 1 * ft, hs);
+}
+
+// The nonlinear model's columns of a Table 8 row, from its setup's search; `within` counts the
+// row when its flange-contact speed is inside the NLINMOD tolerance.
+void addNonlinearColumns(nlohmann::ordered_json& r, const thesis::HuntingRow& row,
+                         const HuntingSearch& h, bool listing_mode, int& within) {
+  const double ft = kMetresPerFoot;
+  auto inFt = [&](const std::optional<double>& v) {
+    // Speeds come back through m/s: round off the conversion's last bits (no "-0" diffs).
+    return v ? std::optional(std::round(*v / ft * 1e9) / 1e9) : std::nullopt;
+  };
+  const auto flange = inFt(h.flange_contact_speed);
+  r["nonlinear_onset_ft_s"] = orNull(inFt(h.onset_speed));
+  r["nonlinear_flange_contact_ft_s"] = orNull(flange);
+  r["nlinmod_difference_ft_s"] =
+      flange ? nlohmann::ordered_json(*flange - row.nlinmod_ft_s) : nullptr;
+  const bool nlOk =
+      flange && std::abs(*flange - row.nlinmod_ft_s) <= nlinmodSpeedTolerance(listing_mode);
+  r["nlinmod_within_tolerance"] = nlOk;
+  within += nlOk;
+}
+
+// One Table 8 row (and its Table 4 experiment): the linear critical speed beside LINMOD, the
+// nonlinear search's speeds beside NLINMOD when `search` is given, and how far above the
+// experiment each sits. `linmodWithin` and `nlinmodWithin` count the rows inside the tolerances.
+nlohmann::ordered_json compareTable8Row(const thesis::HuntingRow& row, const Parameters& base,
+                                        const HuntingSearch* search, bool listing_mode,
+                                        int& linmodWithin, int& nlinmodWithin) {
+  const double ft = kMetresPerFoot;
+  const Parameters p =
+      thesis::setupParameters(base, row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+  const CriticalSpeed c = linearCriticalSpeed(p, 1 * ft, 100 * ft);
+  const bool hasLin = c.speed.has_value();
+  const double linFt = hasLin ? *c.speed / ft : 0.0;
+  const nlohmann::ordered_json lin = hasLin ? nlohmann::ordered_json(linFt) : nullptr;
+  const bool ok = hasLin && std::abs(linFt - row.linmod_ft_s) <= kLinmodSpeedTolerance;
+  linmodWithin += ok;
+  nlohmann::ordered_json r{{"yaw_stiffness_lbft", row.yaw_stiffness_lbft},
+                           {"warp_stiffness_lbft", row.warp_stiffness_lbft},
+                           {"thesis_linmod_ft_s", row.linmod_ft_s},
+                           {"linear_ft_s", lin},
+                           {"linmod_difference_ft_s",
+                            hasLin ? nlohmann::ordered_json(linFt - row.linmod_ft_s) : nullptr},
+                           {"linmod_within_tolerance", ok},
+                           {"thesis_nlinmod_ft_s", row.nlinmod_ft_s},
+                           {"experiment_ft_s", row.experiment_ft_s}};
+  if (search) addNonlinearColumns(r, row, *search, listing_mode, nlinmodWithin);
+  // The thesis: its models put hunting 5-15% above the experiment.
+  r["linmod_above_experiment"] = row.linmod_ft_s / row.experiment_ft_s - 1;
+  r["nlinmod_above_experiment"] = row.nlinmod_ft_s / row.experiment_ft_s - 1;
+  r["linear_above_experiment"] =
+      hasLin ? nlohmann::ordered_json(linFt / row.experiment_ft_s - 1) : nullptr;
+  return r;
+}
+
+// Every table's comparison, computed before any of it is printed.
+struct Comparison {
+  nlohmann::ordered_json table6;  // compareTable6
+  nlohmann::ordered_json table2;  // compareTable2
+  nlohmann::ordered_json table8 = nlohmann::ordered_json::array();  // compareTable8Row per row
+  int table6_within = 0;
+  int table8_linmod_within = 0;
+  int table8_nlinmod_within = 0;
+  std::string geometry;  // the nonlinear model's, when it ran
+};
+
+Comparison compare(const ValidateOptions& o, const Parameters& base) {
+  Comparison c;
+  c.table6 = compareTable6(base, c.table6_within);
+  c.table2 = compareTable2(base);
+  std::vector<HuntingSearch> searches;
+  if (!o.skip_nonlinear) searches = searchTable8HuntingSpeeds(o, base, c.geometry);
+  std::size_t rowIndex = 0;
+  for (const auto& row : thesis::table8Hunting()) {
+    const HuntingSearch* search = o.skip_nonlinear ? nullptr : &searches[rowIndex];
+    c.table8.push_back(compareTable8Row(row, base, search, o.nonlinear.listing_mode,
+                                        c.table8_linmod_within, c.table8_nlinmod_within));
     ++rowIndex;
   }
+  return c;
+}
 
-  if (o.common.json) {
-    j["table6"] = t6;
-    j["table8"] = t8;
-    j["table2_experiment"] = t2;
-    j["summary"] = {
-        {"table6_rows_within_tolerance", t6pass},
-        {"table6_rows", t6.size()},
-        {"table8_linmod_within_tolerance", t8pass},
-        {"table8_nlinmod_within_tolerance",
-         o.skip_nonlinear ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(t8nlPass)},
-        {"table8_rows", t8.size()},
-        {"tolerances",
-         {{"zeta", kZetaTolerance},
-          {"wn_relative", kFrequencyTolerance},
-          {"linmod_ft_s", kLinmodSpeedTolerance},
-          {"nlinmod_ft_s", nlinmodSpeedTolerance(o.nonlinear.listing_mode)}}},
-        {"nonlinear_geometry",
-         o.skip_nonlinear ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(geometry)},
-        {"nonlinear_comparable_with_nlinmod", o.nonlinear.geometry_kind == "table"},
-        {"note",
-         "NLINMOD's hunting speeds need the Appendix C contact table "
-         "(--geometry table, the default); nothing is tuned to them. The "
-         "hunting speed is the first speed whose flange contact lasts into "
-         "the run's last window (sustained, as the thesis recorded it)"}};
-    printJson(j);
-    return;
-  }
+void printJsonReport(const ValidateOptions& o, const ParameterSet& base, const Comparison& c) {
+  nlohmann::ordered_json j;
+  j["parameter_set"] = base.name;
+  j["table6"] = c.table6;
+  j["table8"] = c.table8;
+  j["table2_experiment"] = c.table2;
+  j["summary"] = {{"table6_rows_within_tolerance", c.table6_within},
+                  {"table6_rows", c.table6.size()},
+                  {"table8_linmod_within_tolerance", c.table8_linmod_within},
+                  {"table8_nlinmod_within_tolerance",
+                   o.skip_nonlinear ? nlohmann::ordered_json(nullptr)
+                                    : nlohmann::ordered_json(c.table8_nlinmod_within)},
+                  {"table8_rows", c.table8.size()},
+                  {"tolerances",
+                   {{"zeta", kZetaTolerance},
+                    {"wn_relative", kFrequencyTolerance},
+                    {"linmod_ft_s", kLinmodSpeedTolerance},
+                    {"nlinmod_ft_s", nlinmodSpeedTolerance(o.nonlinear.listing_mode)}}},
+                  {"nonlinear_geometry", o.skip_nonlinear ? nlohmann::ordered_json(nullptr)
+                                                          : nlohmann::ordered_json(c.geometry)},
+                  {"nonlinear_comparable_with_nlinmod", o.nonlinear.geometry_kind == "table"},
+                  {"note",
+                   "NLINMOD's hunting speeds need the Appendix C contact table "
+                   "(--geometry table, the default); nothing is tuned to them. The "
+                   "hunting speed is the first speed whose flange contact lasts into "
+                   "the run's last window (sustained, as the thesis recorded it)"}};
+  printJson(j);
+}
 
-  std::printf("Validation against the thesis, %s\n\n", base.name.c_str());
+// "-" for a missing number, else the number with `decimals` places (signed if `sign`), in `buf`
+// (32 chars).
+const char* formatCell(const nlohmann::ordered_json& v, int decimals, bool sign, char* buf) {
+  if (v.is_null())
+    std::snprintf(buf, 32, "%s", "-");
+  else if (sign)
+    std::snprintf(buf, 32, "%+.*f", decimals, v.get<double>());
+  else
+    std::snprintf(buf, 32, "%.*f", decimals, v.get<double>());
+  return buf;
+}
+
+void printTable6(const Comparison& c) {
   std::printf("Table 6 (LINMOD) beside the linear model: tolerance %.3f in zeta, %.0f%% in wn\n",
               kZetaTolerance, 100 * kFrequencyTolerance);
   std::printf("  %7s %7s %7s | %7s %7s %8s | %7s %7s %7s |\n", "V ft/s", "K_w", "K_th", "zeta",
               "here", "diff", "wn", "here", "diff%");
-  for (const auto& r : t6)
+  for (const auto& r : c.table6)
     std::printf("  %7.2f %7.1f %7.1f | %7.3f %7.4f %+8.4f | %7.2f %7.3f %+7.2f | %s\n",
                 r["speed_ft_s"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
                 r["yaw_stiffness_lbft"].get<double>(), r["thesis_zeta"].get<double>(),
@@ -197,42 +248,37 @@ void run(const ValidateOptions& o) {
                 r["thesis_wn_rad_s"].get<double>(), r["wn_rad_s"].get<double>(),
                 100 * r["wn_relative_difference"].get<double>(),
                 r["within_tolerance"].get<bool>() ? "ok" : "OUTSIDE");
-  std::printf("  %d of %zu rows within tolerance\n\n", t6pass, t6.size());
+  std::printf("  %d of %zu rows within tolerance\n\n", c.table6_within, c.table6.size());
+}
 
+void printTable8(const ValidateOptions& o, const Comparison& c) {
   std::printf(
       "Table 8 hunting speeds (ft/s): LINMOD beside the linear critical speed "
       "(tolerance %.0f ft/s);\n  NLINMOD beside the nonlinear model's first sustained "
       "flange-contact hunting (tolerance %.0f ft/s)\n",
       kLinmodSpeedTolerance, nlinmodSpeedTolerance(o.nonlinear.listing_mode));
-  if (!o.skip_nonlinear) std::printf("  nonlinear geometry: %s\n", geometry.c_str());
+  if (!o.skip_nonlinear) std::printf("  nonlinear geometry: %s\n", c.geometry.c_str());
   std::printf("  %6s %6s | %6s %7s %6s | %7s %7s %6s | %s\n", "K_th", "K_w", "LINMOD", "here",
               "diff", "NLINMOD", "here", "diff", "within (LINMOD, NLINMOD)");
-  // "-" for a missing number, else the number with `decimals` places (signed if `sign`).
-  auto num = [](const nlohmann::ordered_json& v, int decimals, bool sign, char* buf) {
-    if (v.is_null())
-      std::snprintf(buf, 32, "%s", "-");
-    else if (sign)
-      std::snprintf(buf, 32, "%+.*f", decimals, v.get<double>());
-    else
-      std::snprintf(buf, 32, "%.*f", decimals, v.get<double>());
-    return buf;
-  };
-  for (const auto& r : t8) {
-    char a[32], b[32], c[32], d[32];
+  for (const auto& r : c.table8) {
+    char a[32], b[32], cc[32], d[32];
     const auto nlOk = r.value("nlinmod_within_tolerance", nlohmann::ordered_json());
     std::printf(
         "  %6.1f %6.1f | %6.0f %7s %6s | %7.0f %7s %6s | %s%s\n",
         r["yaw_stiffness_lbft"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
-        r["thesis_linmod_ft_s"].get<double>(), num(r["linear_ft_s"], 2, false, a),
-        num(r["linmod_difference_ft_s"], 2, true, b), r["thesis_nlinmod_ft_s"].get<double>(),
-        num(r.value("nonlinear_flange_contact_ft_s", nlohmann::ordered_json()), 0, false, c),
-        num(r.value("nlinmod_difference_ft_s", nlohmann::ordered_json()), 0, true, d),
+        r["thesis_linmod_ft_s"].get<double>(), formatCell(r["linear_ft_s"], 2, false, a),
+        formatCell(r["linmod_difference_ft_s"], 2, true, b), r["thesis_nlinmod_ft_s"].get<double>(),
+        formatCell(r.value("nonlinear_flange_contact_ft_s", nlohmann::ordered_json()), 0, false,
+                   cc),
+        formatCell(r.value("nlinmod_difference_ft_s", nlohmann::ordered_json()), 0, true, d),
         r["linmod_within_tolerance"].get<bool>() ? "ok" : "OUTSIDE",
         nlOk.is_null() ? "" : (nlOk.get<bool>() ? " ok" : " OUTSIDE"));
   }
-  std::printf("  %d of %zu LINMOD rows within tolerance.\n", t8pass, t8.size());
+  std::printf("  %d of %zu LINMOD rows within tolerance.\n", c.table8_linmod_within,
+              c.table8.size());
   if (!o.skip_nonlinear)
-    std::printf("  %d of %zu NLINMOD rows within tolerance.\n", t8nlPass, t8.size());
+    std::printf("  %d of %zu NLINMOD rows within tolerance.\n", c.table8_nlinmod_within,
+                c.table8.size());
   if (o.nonlinear.geometry_kind != "table")
     std::printf(
         "  The NLINMOD column needs the Appendix C contact table (--geometry table): on the\n"
@@ -240,12 +286,14 @@ void run(const ValidateOptions& o) {
   std::printf(
       "  Nothing is tuned to NLINMOD's column. The corrected model sits 1-3 ft/s below it:\n"
       "  see docs/nonlinear-model.md for why.\n\n");
+}
 
+void printExperiments(const Comparison& c) {
   std::printf("Experiments beside the models\n");
   std::printf("  Table 2 (initial-condition response) beside the linear model:\n");
   std::printf("  %7s %7s %7s | %6s %7s | %6s %7s %7s\n", "V ft/s", "K_w", "K_th", "zeta", "linear",
               "wn", "linear", "diff%");
-  for (const auto& r : t2)
+  for (const auto& r : c.table2)
     std::printf("  %7.2f %7.1f %7.1f | %6.3f %7.4f | %6.1f %7.2f %+7.1f\n",
                 r["speed_ft_s"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
                 r["yaw_stiffness_lbft"].get<double>(), r["experiment_zeta"].get<double>(),
@@ -257,19 +305,36 @@ void run(const ValidateOptions& o) {
       "  (the thesis says 5-15%%: true of the three K_theta = 350 setups, not of the others):\n");
   std::printf("  %6s %6s | %5s | %6s %6s | %7s %6s | %7s %6s\n", "K_th", "K_w", "exp", "LINMOD",
               "above", "NLINMOD", "above", "linear", "above");
-  for (const auto& r : t8) {
+  for (const auto& r : c.table8) {
     char a[32], b[32];
     std::printf(
         "  %6.1f %6.1f | %5.0f | %6.0f %+5.0f%% | %7.0f %+5.0f%% | %7s %6s\n",
         r["yaw_stiffness_lbft"].get<double>(), r["warp_stiffness_lbft"].get<double>(),
         r["experiment_ft_s"].get<double>(), r["thesis_linmod_ft_s"].get<double>(),
         100 * r["linmod_above_experiment"].get<double>(), r["thesis_nlinmod_ft_s"].get<double>(),
-        100 * r["nlinmod_above_experiment"].get<double>(), num(r["linear_ft_s"], 2, false, a),
+        100 * r["nlinmod_above_experiment"].get<double>(),
+        formatCell(r["linear_ft_s"], 2, false, a),
         r["linear_above_experiment"].is_null()
             ? "-"
             : (std::snprintf(b, 32, "%+.0f%%", 100 * r["linear_above_experiment"].get<double>()),
                b));
   }
+}
+
+void printTextReport(const ValidateOptions& o, const ParameterSet& base, const Comparison& c) {
+  std::printf("Validation against the thesis, %s\n\n", base.name.c_str());
+  printTable6(c);
+  printTable8(o, c);
+  printExperiments(c);
+}
+
+void run(const ValidateOptions& o) {
+  const ParameterSet base = o.common.resolveParameters();
+  const Comparison c = compare(o, base.values);
+  if (o.common.json)
+    printJsonReport(o, base, c);
+  else
+    printTextReport(o, base, c);
 }
 
 }  // namespace
