@@ -24,8 +24,59 @@ add_executable(rrw_core_tests
   core/test_recording_alignment.cpp
 )
 target_link_libraries(rrw_core_tests PRIVATE rrw_core GTest::gtest_main rrw_options)
-gtest_discover_tests(rrw_core_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1")
+
+# Labels. Every test carries exactly one of `quick` and `long`:
+#   long   a test that took 3 s or more in the Debug build under `ctest -j2` on two busy cores
+#          (longer still under the CI's ASan build): the nonlinear model's hunting
+#          scans, bifurcation sweeps and long runs, the live rig's simulated seconds, the decay
+#          fit's coverage statistics, the million-row text stream, the Debian package build and the
+#          live rig's wall-clock pacing (tests/ui/CMakeLists.txt).
+#   quick  every other test, by default. `ctest -L quick` must stay under 2 minutes on the ASan
+#          build (Debug, core and CLI: 219 tests, 8 s wall); `ctest -LE long` is the same set.
+# A new test is quick unless it is listed here: time it (`ctest -j2`, the "sec" column) and add
+# it below when it takes 3 s or more. The gtest tests get their label from the filter they are
+# discovered with: one discovery of each program for its long tests, one for the rest.
+set(rrw_core_long_tests
+  Table8Nonlinear/Table8Row.*
+  Table8Nonlinear.StoppingAtTheHuntingSpeedFindsTheSameSpeeds
+  Table8Nonlinear.FrequencyRisesAtTheOnsetOfFlangeContact
+  Table8Nonlinear.ListingModeReproducesFigure21AndItsTable8Row
+  Table8Nonlinear.AFirstSwingThatTouchesTheFlangeIsNotHunting
+  TabulatedCreep.HuntingClassesAtTable8SpeedsMatchTheExactSource
+  TabulatedCreep.RunsMatchTheExactSource
+  HuntingAnalysis.BifurcationSweepsShowHysteresisAboveTheLockedWarpCriticalSpeed
+  HuntingAnalysis.OnTheContactTableFlangeContactRaisesTheFrequency
+  HuntingAnalysis.SeveralModelsInOnePoolGiveEachModelsOwnSearch
+  HuntingAnalysis.ParallelRunsGiveTheSerialAnswer
+  HuntingAnalysis.WithoutFrictionTheOnsetIsTheLinearCriticalSpeed
+  HuntingAnalysis.StuckBearingsGiveSmallAmplitudeHuntingBelowTheLinearCriticalSpeed
+  NonlinearSimulation.BearingFrictionIsDissipativeAndTheListingsSignsFeedEnergyIn
+  NonlinearSimulation.DormandPrinceAgreesWithFineRk4OnTheThesisRun
+  RecordingText.HugeFileStreamsWithProgressAndCancels
+  LiveSimulation.WarpStiffnessDecidesFlangeContactAtOneSpeed
+  LiveSimulation.SurvivesASetupChangeMidRun
+  LiveSimulation.KickAboveTheHuntingSpeedReachesFlangeContact
+  LiveSimulation.KickBelowTheHuntingSpeedDecays
+  DecayFit.StandardErrorsCoverTheTruthAtTheStatedRate
+  DecayFit.StopRequestedCancelsAtTheNextCheckAndIsAskedThroughout
+)
+set(rrw_cli_long_tests
+  Cli.HuntingPrintsTheIssuesJsonShape
+  Cli.BifurcationWritesBothSweeps
+)
+
+# gtest_discover_tests twice: the long tests (a gtest filter of their names) and the others
+# (the same filter negated), each with its label and the shared properties after it.
+function(rrw_discover_labelled_tests target long_tests)
+  list(JOIN long_tests ":" filter)
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_FILTER "${filter}"
+                       PROPERTIES LABELS long ${ARGN})
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_FILTER "-${filter}"
+                       PROPERTIES LABELS quick ${ARGN})
+endfunction()
+
+rrw_discover_labelled_tests(rrw_core_tests "${rrw_core_long_tests}"
+  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1")
 
 # The CLI as scripts use it: run the real binary, parse its JSON and CSV.
 add_executable(rrw_cli_tests cli/cli_runner.cpp cli/test_cli.cpp cli/test_cli_recordings.cpp)
@@ -35,7 +86,7 @@ target_compile_definitions(rrw_cli_tests PRIVATE RRW_CLI_PATH="$<TARGET_FILE:rol
                            RRW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            RRW_MAN_PAGE="${PROJECT_SOURCE_DIR}/packaging/rollerrig-cli.1")
 add_dependencies(rrw_cli_tests rollerrig-cli)
-gtest_discover_tests(rrw_cli_tests DISCOVERY_MODE PRE_TEST)
+rrw_discover_labelled_tests(rrw_cli_tests "${rrw_cli_long_tests}")
 
 if(RRW_BUILD_GUI)
   add_subdirectory(ui)
@@ -44,10 +95,11 @@ endif()
 # The user guide: links, pictures and the screenshot commands it shows agree with the tree.
 add_test(NAME docs_current
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs_current.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_current PROPERTIES LABELS quick)
 
 # The Debian package: build it, unpack it, run what it installed.
 if(RRW_BUILD_GUI)
   add_test(NAME deb_package
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb_package.sh ${CMAKE_BINARY_DIR})
-  set_tests_properties(deb_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  set_tests_properties(deb_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS long)
 endif()

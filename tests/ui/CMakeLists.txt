@@ -8,7 +8,9 @@ function(rrw_ui_test name)
   target_link_libraries(${name} PRIVATE rrw_ui Qt6::Test rrw_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RRW_UI_TEST_ENV}" TIMEOUT 300)
+  # Quick unless relabelled long below (the rule: tests/CMakeLists.txt).
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RRW_UI_TEST_ENV}" TIMEOUT 300
+                       LABELS quick)
 endfunction()
 
 rrw_ui_test(test_main_window shell/test_main_window.cpp)
@@ -27,15 +29,15 @@ function(rrw_gl_test name)
   # On screen under one X server: a GL test's window may cover another's, and the truck-view
   # tests read back what the X server shows, so no two of them run at once.
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RRW_GL_TEST_ENV}" TIMEOUT 300
-                       LABELS gl RESOURCE_LOCK x_screen)
+                       LABELS "gl;quick" RESOURCE_LOCK x_screen)
 endfunction()
 
 rrw_gl_test(test_truck_view view3d/test_truck_view.cpp ui_test_support.hpp)
 # The same tests on the QOpenGLWidget surface (the window container is the default).
 add_test(NAME test_truck_view_widget_backend COMMAND test_truck_view)
 set_tests_properties(test_truck_view_widget_backend PROPERTIES
-                     ENVIRONMENT "${RRW_GL_TEST_ENV};RRW_VIEW3D_BACKEND=widget" TIMEOUT 300 LABELS gl
-                     RESOURCE_LOCK x_screen)
+                     ENVIRONMENT "${RRW_GL_TEST_ENV};RRW_VIEW3D_BACKEND=widget" TIMEOUT 300
+                     LABELS "gl;quick" RESOURCE_LOCK x_screen)
 rrw_ui_test(test_nonlinear_indicators view3d/test_nonlinear_indicators.cpp)
 rrw_ui_test(test_hud_painter view3d/test_hud_painter.cpp ui_test_support.hpp)
 rrw_ui_test(test_frame_figures view3d/test_frame_figures.cpp)
@@ -53,8 +55,8 @@ rrw_ui_test(test_integration_api shell/test_integration_api.cpp ui_test_support.
 rrw_ui_test(test_wheel_panels shell/test_wheel_panels.cpp ui_test_support.hpp)
 rrw_ui_test(test_window_layout shell/test_window_layout.cpp ui_test_support.hpp)
 
-# The live rig. test_live_pacing runs 10 + 4 s of wall time: the only long test, labelled
-# so (ctest -LE long skips it).
+# The live rig. test_live_pacing runs 10 + 4 s of wall time: the only long UI test, labelled
+# so instead of quick (ctest -LE long and ctest -L quick skip it).
 rrw_ui_test(test_live_rig live/test_live_rig.cpp ui_test_support.hpp live_test_support.hpp)
 rrw_ui_test(test_live_demo live/test_live_demo.cpp ui_test_support.hpp live_test_support.hpp)
 rrw_ui_test(test_live_pacing live/test_live_pacing.cpp live_test_support.hpp)
