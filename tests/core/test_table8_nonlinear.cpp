@@ -3,6 +3,7 @@
 // Hertz/Kalker coefficients per wheel, the thesis's x0 = -0.011 ft, 20 s runs, 1 ft/s steps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -17,13 +18,6 @@ using namespace rrw;
 
 namespace {
 const double kFt = kMetresPerFoot;
-
-Parameters setupOf(double yaw_lbft, double warp_lbft) {
-  Parameters p = thesisParameterSet().values;
-  p.yaw_stiffness = toSi(yaw_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
-  p.warp_stiffness = toSi(warp_lbft, Dimension::RotationalStiffness, UnitSystem::Imperial);
-  return p;
-}
 }  // namespace
 
 TEST(Table8Nonlinear, DefaultsAreNlinmodsGeometryAndCreep) {
@@ -33,9 +27,20 @@ TEST(Table8Nonlinear, DefaultsAreNlinmodsGeometryAndCreep) {
   EXPECT_EQ(g.creep, CreepKind::HertzKalker);
 }
 
-// One test per Table 8 row (each about 30 s in a Debug build instead of one of 190 s; ctest
-// runs them side by side).
+// One test per Table 8 row (ctest runs them side by side).
 class Table8Row : public ::testing::TestWithParam<std::size_t> {};
+
+// Where a row's scan starts: 5 ft/s below its linear critical speed, on the whole ft/s, never
+// below the 10 ft/s the scans used to start from. The full scans from 10 ft/s
+// (docs/nonlinear-model.md, `rollerrig-cli validate`) put every row's first flange-contact
+// hunting 0.4-2.2 ft/s below its linear critical speed (the subcritical branch), so 5 leaves at
+// least 2.8 ft/s in hand. The speeds below the start, with no flange contact, were 136 of the
+// seven scans' 174 runs. The test checks that the start is below the hunting speed.
+double scanStartFtS(const Parameters& p) {
+  const CriticalSpeed c = linearCriticalSpeed(p, 1 * kFt, 100 * kFt);
+  if (!c.speed) return 10;
+  return std::max(10.0, std::floor(*c.speed / kFt) - 5);
+}
 
 TEST_P(Table8Row, FlangeContactHuntingSpeedAgainstNlinmod) {
   // Tolerance 3 ft/s, rollerrig-cli validate's for the corrected model, and what it can defend: the
@@ -43,21 +48,31 @@ TEST_P(Table8Row, FlangeContactHuntingSpeedAgainstNlinmod) {
   // and the corrected model sits systematically lower than NLINMOD (by 1-3 ft/s, mean 1.9; see
   // docs/nonlinear-model.md for the investigation): its large-amplitude cycle from x0 = -0.011
   // ft, which starts 0.02 in full size from the flange, exists a little below the linear
-  // critical speed where NLINMOD's sat a little above it. The search scans from 10 ft/s up to 4
-  // past the thesis value; the first flange-contact speed must fall inside, or the test fails.
+  // critical speed where NLINMOD's sat a little above it. The search scans from scanStartFtS up
+  // to 4 past the thesis value; the first flange-contact speed must fall inside, or the test
+  // fails.
   const thesis::HuntingRow& row = thesis::table8Hunting()[GetParam()];
   HuntingSettings s;  // x0 = -0.011 ft, 20 s, the adaptive integrator
   s.stop_at_flange_contact_speed = true;
-  const Parameters p = setupOf(row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
+  const Parameters p = thesis::setupParameters(row.yaw_stiffness_lbft, row.warp_stiffness_lbft);
   const auto setup = makeNonlinearSetup(p, {});
+  const double from = scanStartFtS(p);
   const HuntingSearch h =
-      huntingSpeedSearch(*setup.model, 10 * kFt, (row.nlinmod_ft_s + 4) * kFt, 1 * kFt, s);
+      huntingSpeedSearch(*setup.model, from * kFt, (row.nlinmod_ft_s + 4) * kFt, 1 * kFt, s);
   ASSERT_TRUE(h.flange_contact_speed.has_value())
       << row.yaw_stiffness_lbft << "/" << row.warp_stiffness_lbft;
+  // The scan starts below the hunting speed: no flange contact at its first speed. A start at
+  // or above the hunting speed would report the start itself, so it fails here instead.
+  ASSERT_FALSE(h.runs.empty());
+  EXPECT_FALSE(hasFlangeContact(h.runs.front().cls))
+      << "scan started at " << from << " ft/s, already " << huntingClassName(h.runs.front().cls);
+  EXPECT_GT(*h.flange_contact_speed / kFt, from);
   const double v = *h.flange_contact_speed / kFt;
-  std::printf("  K_theta %6.1f K_w %6.1f: flange-contact hunting %4.0f ft/s, NLINMOD %4.0f\n",
-              row.yaw_stiffness_lbft, row.warp_stiffness_lbft, v, row.nlinmod_ft_s);
-  EXPECT_LE(std::abs(v - row.nlinmod_ft_s), 3.0 + 1e-9)
+  std::printf(
+      "  K_theta %6.1f K_w %6.1f: flange-contact hunting %4.0f ft/s, NLINMOD %4.0f (scan from "
+      "%.0f)\n",
+      row.yaw_stiffness_lbft, row.warp_stiffness_lbft, v, row.nlinmod_ft_s, from);
+  EXPECT_LE(std::abs(v - row.nlinmod_ft_s), thesis::kTable8NlinmodTolerance_ft_s + 1e-9)
       << row.yaw_stiffness_lbft << "/" << row.warp_stiffness_lbft << ": " << v;
   // The bias the docs explain, row by row (the seven rows' mean used to be checked to lie in
   // (-3, 0); every row at or below NLINMOD and within 3 of it implies that): never above.
@@ -72,7 +87,7 @@ TEST_P(Table8Row, FlangeContactHuntingSpeedAgainstNlinmod) {
   table.rtol = kHuntingScanRtol;
   table.fit_decay = false;
   const HuntingSearch t =
-      huntingSpeedSearch(*setup.model, 10 * kFt, (row.nlinmod_ft_s + 4) * kFt, 1 * kFt, table);
+      huntingSpeedSearch(*setup.model, from * kFt, (row.nlinmod_ft_s + 4) * kFt, 1 * kFt, table);
   EXPECT_EQ(t.flange_contact_speed, h.flange_contact_speed);
   EXPECT_EQ(t.onset_speed, h.onset_speed);
   ASSERT_EQ(t.runs.size(), h.runs.size());
@@ -89,7 +104,7 @@ TEST(Table8Nonlinear, AFirstSwingThatTouchesTheFlangeIsNotHunting) {
   // x0 = -0.011 ft starts within 0.02 in (full size) of the flange: below the hunting speed the
   // first swings reach it and the truck then settles, which the thesis did not call hunting.
   // K_theta 0, K_w 455.2 at 27 ft/s: flange contact in the transient, none in the last window.
-  const auto setup = makeNonlinearSetup(setupOf(0.0, 455.2), {});
+  const auto setup = makeNonlinearSetup(thesis::setupParameters(0.0, 455.2), {});
   HuntingSettings s;
   const HuntingRun r = classifyHunting(*setup.model, 27 * kFt, s);
   ASSERT_TRUE(r.first_flange_contact.has_value());
@@ -164,5 +179,6 @@ TEST(Table8Nonlinear, ListingModeReproducesFigure21AndItsTable8Row) {
       << huntingClassName(h.runs.front().cls);
   EXPECT_GT(h.runs.front().amplitude, 1e-3 * kFt);  // hunting, not a residual ripple
   ASSERT_TRUE(h.flange_contact_speed.has_value());
-  EXPECT_NEAR(*h.flange_contact_speed / kFt, 42.0, 2.0 + 1e-9);
+  EXPECT_NEAR(*h.flange_contact_speed / kFt, 42.0,
+              thesis::kTable8NlinmodListingTolerance_ft_s + 1e-9);
 }
