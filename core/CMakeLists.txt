@@ -47,7 +47,8 @@ target_include_directories(rrw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rrw_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json
                       PUBLIC $<BUILD_INTERFACE:rrw_options>)
 
-# Where resources.cpp looks for data files after RRW_RESOURCE_DIR: the source tree, then the
-# install location (packaging/ installs resources/ to share/rollerrig).
-set_source_files_properties(src/resources.cpp PROPERTIES COMPILE_DEFINITIONS
-  "RRW_SOURCE_RESOURCE_DIR=\"${PROJECT_SOURCE_DIR}/resources\";RRW_INSTALL_RESOURCE_DIR=\"${CMAKE_INSTALL_PREFIX}/share/rollerrig\"")
+# resources.cpp finds the data files relative to the executable (see rrw/resources.hpp); a
+# program run from this build tree finds them through the tree's share/rollerrig, a link to the
+# source's resources/ made here, so that no source path is compiled into any binary.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/resources ${CMAKE_BINARY_DIR}/share/rollerrig SYMBOLIC)

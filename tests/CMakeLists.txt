@@ -45,9 +45,16 @@ endif()
 add_test(NAME docs_current
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs_current.sh ${PROJECT_SOURCE_DIR})
 
-# The Debian package: build it, unpack it, run what it installed.
+# The Debian package: build it, check it (lintian), unpack it and run what it installed with the
+# source and build trees hidden. An optimised build without sanitizers is held to the release
+# checks too (lintian's warnings, no source path in the binaries). 77: no mount namespace here.
 if(RRW_BUILD_GUI)
+  set(rrw_package_checks "")
+  if(NOT RRW_SANITIZE AND NOT RRW_FUZZ AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+    set(rrw_package_checks release)
+  endif()
   add_test(NAME deb_package
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb_package.sh ${CMAKE_BINARY_DIR})
-  set_tests_properties(deb_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb_package.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${rrw_package_checks})
+  set_tests_properties(deb_package PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif()

@@ -81,17 +81,18 @@ void openLiveRig(rrw::ui::MainWindow& window, QAction* liveRig, bool demo) {
 }
 
 // Saves the window once everything asked for is drawn (after the start-up run, if any), then
-// ends the application: 0 when the file was written.
+// ends the application: 0 when the file was written and the run, if any, completed.
 void scheduleScreenshot(rrw::ui::MainWindow& window, const QString& file,
                         const std::optional<rrw::ui::StartupRun>& startupRun) {
-  auto shoot = [&window, file] {
+  // The picture is saved after a failed run too (it shows why), but the exit code says it failed.
+  auto shoot = [&window, file](bool runCompleted) {
     const bool ok = window.saveScreenshot(file);
     std::fprintf(ok ? stdout : stderr, "%s %s\n", ok ? "wrote" : "could not write",
                  qPrintable(file));
-    QApplication::exit(ok ? 0 : 1);
+    QApplication::exit(ok && runCompleted ? 0 : 1);
   };
   if (!startupRun) {
-    QTimer::singleShot(0, &window, shoot);
+    QTimer::singleShot(0, &window, [shoot] { shoot(true); });
     return;
   }
   QTimer::singleShot(0, &window, [&window, startupRun, shoot] {
@@ -158,7 +159,7 @@ int main(int argc, char** argv) {
     scheduleScreenshot(window, parser.value(opts.screenshot), startupRun);
   } else if (startupRun) {
     QTimer::singleShot(0, &window, [&window, startupRun] {
-      rrw::ui::startStartupRun(window, *startupRun, [] {});
+      rrw::ui::startStartupRun(window, *startupRun, [](bool) {});
     });
   } else if (benchmarking) {
 #if RRW_GUI_BENCH

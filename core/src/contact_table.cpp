@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "rrw/parameters.hpp"  // InputError
 #include "rrw/resources.hpp"
 
 namespace rrw {

@@ -6,35 +6,69 @@
 
 #include "rrw/parameters.hpp"  // InputError
 
-#ifndef RRW_SOURCE_RESOURCE_DIR
-#error "RRW_SOURCE_RESOURCE_DIR must be defined by the build (core/CMakeLists.txt)"
-#endif
-#ifndef RRW_INSTALL_RESOURCE_DIR
-#error "RRW_INSTALL_RESOURCE_DIR must be defined by the build (core/CMakeLists.txt)"
-#endif
+namespace fs = std::filesystem;
 
 namespace rrw {
 
-std::filesystem::path resourceDir() {
-  if (const char* env = std::getenv("RRW_RESOURCE_DIR"); env != nullptr && *env != '\0')
-    return std::filesystem::path(env);
-  std::error_code ec;
-  const std::filesystem::path source(RRW_SOURCE_RESOURCE_DIR);
-  if (std::filesystem::is_directory(source, ec)) return source;
-  const std::filesystem::path installed(RRW_INSTALL_RESOURCE_DIR);
-  if (std::filesystem::is_directory(installed, ec)) return installed;
-  throw InputError("no resource directory: set RRW_RESOURCE_DIR (looked in " + source.string() +
-                   " and " + installed.string() + ")");
+namespace {
+
+const char* overrideDir() {
+  const char* env = std::getenv("RRW_RESOURCE_DIR");
+  return env != nullptr && *env != '\0' ? env : nullptr;
 }
 
-std::filesystem::path resourcePath(std::string_view relative) {
-  const std::filesystem::path dir = resourceDir();
-  std::filesystem::path path = dir / std::filesystem::path(relative);
+// The running program's directory (symbolic links resolved); empty when the system does not say.
+fs::path executableDir() {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    const char* env = std::getenv("RRW_RESOURCE_DIR");
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || exe.empty()) return {};
+  return exe.parent_path();
+}
+
+// The nearest directory at or above `dir` that is a CMake build tree; empty when there is none.
+fs::path buildTreeAbove(fs::path dir) {
+  std::error_code ec;
+  while (!dir.empty()) {
+    if (fs::is_regular_file(dir / "CMakeCache.txt", ec)) return dir;
+    if (dir == dir.root_path() || dir.parent_path() == dir) break;
+    dir = dir.parent_path();
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<fs::path> resourceSearchPath() {
+  if (const char* env = overrideDir()) return {fs::path(env)};
+  std::vector<fs::path> places;
+  const fs::path exeDir = executableDir();
+  if (exeDir.empty()) return places;
+  places.push_back((exeDir / ".." / "share" / "rollerrig").lexically_normal());
+  if (const fs::path build = buildTreeAbove(exeDir); !build.empty())
+    places.push_back(build / "share" / "rollerrig");
+  return places;
+}
+
+fs::path resourceDir() {
+  const std::vector<fs::path> places = resourceSearchPath();
+  if (overrideDir() != nullptr) return places.front();
+  std::error_code ec;
+  for (const fs::path& place : places)
+    if (fs::is_directory(place, ec)) return place;
+  std::string looked;
+  for (const fs::path& place : places) looked += (looked.empty() ? "" : ", ") + place.string();
+  if (looked.empty()) looked = "nowhere: the executable's location is unknown (/proc/self/exe)";
+  throw InputError("no resource directory found (looked in " + looked +
+                   "); install the package, or set RRW_RESOURCE_DIR to a copy of resources/");
+}
+
+fs::path resourcePath(std::string_view relative) {
+  const fs::path dir = resourceDir();
+  fs::path path = dir / fs::path(relative);
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
     throw InputError("resource file " + path.string() + " does not exist" +
-                     (env != nullptr && *env != '\0' ? " (RRW_RESOURCE_DIR is set)" : ""));
+                     (overrideDir() != nullptr ? " (RRW_RESOURCE_DIR is set)" : ""));
   }
   return path;
 }

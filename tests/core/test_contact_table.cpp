@@ -93,6 +93,19 @@ TEST(ContactTable, ResourceDirectoryFollowsTheEnvironment) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ContactTable, ResourceDirectoryIsFoundFromTheExecutable) {
+  // No override: <exe dir>/../share/rollerrig first, then the build tree's share/rollerrig (a
+  // link to the source's resources/); the test runs from the build tree, so it finds the latter.
+  ASSERT_EQ(std::getenv("RRW_RESOURCE_DIR"), nullptr) << "the test wants no override";
+  const auto exeDir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+  const auto places = resourceSearchPath();
+  ASSERT_GE(places.size(), 1u);
+  EXPECT_EQ(places.front(), (exeDir / ".." / "share" / "rollerrig").lexically_normal());
+  const auto found = resourceDir();
+  EXPECT_NE(std::find(places.begin(), places.end(), found), places.end()) << found;
+  EXPECT_TRUE(std::filesystem::exists(found / "contact" / "whraila1_aar_wide_flange_132re.txt"));
+}
+
 TEST(ContactTable, MalformedTablesNameFileAndLine) {
   struct Case {
     const char* what;

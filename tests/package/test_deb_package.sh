@@ -1,61 +1,177 @@
 #!/usr/bin/env bash
-# Builds the .deb with CPack, checks its metadata and contents, unpacks it into a temporary root
-# and runs the installed CLI and a headless start of the installed GUI from there.
+# The Debian package as a user gets it: build it with CPack, check its metadata and contents,
+# unpack it into a scratch root, then run the installed programs there with the source
+# and build trees hidden (a private mount namespace with an empty tmpfs over each) and
+# RRW_RESOURCE_DIR unset, so that a program reading anything of the trees, or needing the
+# override, fails here.
+#
+#   test_deb_package.sh BUILD_DIR SOURCE_DIR [release]
+#
+# "release" (a build without sanitizers, optimised) adds the check that only such a build can
+# pass: no source path in the binaries (debug builds keep __FILE__ in assertions and Qt's message
+# context).
+# Exit 77 (ctest's SKIP_RETURN_CODE) when no mount namespace can be had.
 set -euo pipefail
-build_dir="$1"
-work="$(mktemp -d)"
+build_dir="$(cd "$1" && pwd -P)"
+source_dir="$(cd "$2" && pwd -P)"
+release="${3:-}"
+work="$(mktemp -d "${TMPDIR:-/tmp}/rrw-deb-test.XXXXXX")"
+work="$(cd "$work" && pwd -P)"
 trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+inside() { [[ "$1/" == "$2/"* ]]; }  # is path $1 the directory $2 or below it?
+if inside "$work" "$source_dir" || inside "$work" "$build_dir"; then
+  fail "the scratch directory $work is inside the trees this test hides; set TMPDIR elsewhere"
+fi
 
+# ---- a private mount namespace: as root, else as a user namespace's root --------------------
+if unshare --mount --propagation private true 2> /dev/null; then
+  unshare_cmd=(unshare --mount --propagation private)
+elif unshare --map-root-user --mount --propagation private true 2> /dev/null; then
+  unshare_cmd=(unshare --map-root-user --mount --propagation private)
+else
+  echo "SKIP: unshare cannot make a mount namespace here (needs root or user namespaces), so the"
+  echo "      source and build trees cannot be hidden from the installed programs"
+  exit 77
+fi
+
+# ---- the package and its metadata -----------------------------------------------------------
 cd "$build_dir"
 cpack -G DEB -B "$work/out" > "$work/cpack.log" 2>&1 || { cat "$work/cpack.log"; exit 1; }
 deb="$(ls "$work"/out/*.deb)"
 echo "package: $(basename "$deb")"
+[ "$(dpkg-deb -f "$deb" Package)" = rollerrig-workbench ] || fail "package name"
 
 depends="$(dpkg-deb -f "$deb" Depends)"
 echo "Depends: $depends"
 for lib in libqt6widgets6 libstdc++6 qt6-qpa-plugins; do
-  grep -q "$lib" <<<"$depends" || { echo "Depends lacks $lib"; exit 1; }
+  grep -q "$lib" <<< "$depends" || fail "Depends lacks $lib"
 done
 
 dpkg-deb -c "$deb" > "$work/contents"
 for f in ./usr/bin/rollerrig ./usr/bin/rollerrig-cli ./usr/share/applications/rollerrig.desktop \
          ./usr/share/mime/packages/rollerrig.xml ./usr/share/icons/hicolor/scalable/apps/rollerrig.svg \
-         ./usr/share/icons/hicolor/48x48/apps/rollerrig.png ./usr/share/man/man1/rollerrig-cli.1; do
-  grep -q " $f" "$work/contents" || { echo "package lacks $f"; exit 1; }
+         ./usr/share/icons/hicolor/48x48/apps/rollerrig.png ./usr/share/man/man1/rollerrig-cli.1 \
+         ./usr/share/rollerrig/contact/whraila1_aar_wide_flange_132re.txt \
+         ./usr/share/rollerrig/recordings/synthetic-vt1989-19.85fps.csv; do
+  grep -q " $f\$" "$work/contents" || fail "package lacks $f"
 done
 
+# ---- the unpacked package -------------------------------------------------------------------
 root="$work/root"
 dpkg-deb -x "$deb" "$root"
 if command -v desktop-file-validate > /dev/null; then
   desktop-file-validate "$root/usr/share/applications/rollerrig.desktop"
 fi
-man -l "$root/usr/share/man/man1/rollerrig-cli.1" > "$work/man.txt" 2>/dev/null || true
-grep -q "rollerrig-cli" "$work/man.txt" || { echo "man page does not render"; exit 1; }
+man -l "$root/usr/share/man/man1/rollerrig-cli.1" > "$work/man.txt" 2> /dev/null || true
+grep -q "rollerrig-cli" "$work/man.txt" || fail "the man page does not render"
+if [ "$release" = release ]; then
+  for bin in "$root"/usr/bin/*; do
+    if grep -qF "$source_dir" "$bin"; then
+      fail "$(basename "$bin") contains the source path $source_dir"
+    fi
+  done
+fi
 
-export ASAN_OPTIONS=detect_leaks=0 RRW_RESOURCE_DIR="$root/usr/share/rollerrig"
-"$root/usr/bin/rollerrig-cli" eig --speed 19.85 --json > "$work/eig.json"
-grep -q '"hunting_mode"' "$work/eig.json"
-QT_QPA_PLATFORM=offscreen "$root/usr/bin/rollerrig" --preset vt-1989 --screenshot "$work/shot.png"
-test -s "$work/shot.png"
+# ---- the installed programs, with the trees hidden --------------------------------------------
+# Run as a script inside the namespace: $1 the command to run after hiding the trees.
+hidden="$work/hidden.sh"
+{
+  echo 'set -euo pipefail'
+  # An empty tmpfs over each tree (the build tree usually lies inside the source tree), and over
+  # an installed copy of the data (the scratch root's programs must not read the system's).
+  for dir in "$source_dir" "$build_dir" /usr/share/rollerrig; do
+    if [ -d "$dir" ] && ! { [ "$dir" != "$source_dir" ] && inside "$dir" "$source_dir"; }; then
+      printf 'mount -t tmpfs -o size=1m,mode=0755 rrw-hidden %q\n' "$dir"
+    fi
+  done
+  printf 'cd %q\n' "$work"
+  printf 'test ! -e %q || { echo "the source tree is not hidden" >&2; exit 1; }\n' \
+    "$source_dir/CMakeLists.txt"
+  printf 'test ! -e %q || { echo "the build tree is not hidden" >&2; exit 1; }\n' \
+    "$build_dir/CMakeCache.txt"
+  echo 'unset RRW_RESOURCE_DIR'
+  echo 'exec "$@"'
+} > "$hidden"
+in_hidden() { "${unshare_cmd[@]}" bash "$hidden" "$@"; }
 
-# Desktop integration as a file manager sees it (GLib's gio reads the same shared-mime-info and
-# desktop-file databases): the package's MIME glob names a .rrp.json file, the desktop entry is
-# its default application, and opening the file starts the installed GUI with it (`rollerrig %f`).
+export ASAN_OPTIONS=detect_leaks=0
+export XDG_CONFIG_HOME="$work/xdg-config" XDG_DATA_HOME="$work/xdg-data"
+export XDG_RUNTIME_DIR="$work/xdg-runtime" XDG_CACHE_HOME="$work/xdg-cache"
+mkdir -p "$XDG_CONFIG_HOME" "$XDG_DATA_HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+cli="$root/usr/bin/rollerrig-cli"
+gui="$root/usr/bin/rollerrig"
+recordings="$root/usr/share/rollerrig/recordings"
+
+# Each check: a name, then the command; its output is kept in $work/<name>.out / .err.
+run() {
+  local name="$1"
+  shift
+  if ! in_hidden "$@" > "$work/$name.out" 2> "$work/$name.err"; then
+    cat "$work/$name.err" >&2
+    fail "$name: $* (exit status non-zero)"
+  fi
+}
+run eig "$cli" eig --speed 19.85 --json
+grep -q '"hunting_mode"' "$work/eig.out" || fail "eig: no hunting mode"
+run simulate-linear "$cli" simulate --model linear --speed 19.85 --duration 1 --json
+run simulate-nonlinear "$cli" simulate --model nonlinear --speed 40 --duration 2 --json
+grep -q '"samples"\|"time_s"\|"final' "$work/simulate-nonlinear.out" ||
+  fail "simulate --model nonlinear printed no result"
+run hunting "$cli" hunting --from 30 --to 40 --step 5 --duration 2 --json
+grep -q '"runs"' "$work/hunting.out" || fail "hunting printed no runs"
+run validate "$cli" validate --duration 2 --json
+run fit "$cli" fit "$recordings/synthetic-vt1989-19.85fps.csv" \
+  --profile "$recordings/synthetic-vt1989-19.85fps.profile.json" --json
+grep -q '"zeta"' "$work/fit.out" || fail "fit printed no damping ratio"
+
+# Without the data directory: the message names every place searched, and the failure shows.
+lonely="$work/lonely/bin"
+mkdir -p "$lonely"
+cp "$cli" "$gui" "$lonely/"
+if in_hidden "$lonely/rollerrig-cli" simulate --model nonlinear --speed 40 --duration 1 \
+     > /dev/null 2> "$work/lonely-cli.err"; then
+  fail "rollerrig-cli without its data directory succeeded"
+fi
+grep -qF "$work/lonely/share/rollerrig" "$work/lonely-cli.err" ||
+  { cat "$work/lonely-cli.err"; fail "the message does not name the place searched"; }
+
+# The GUI, on a display (the ctest run's, else a private Xvfb).
+if [ -n "${DISPLAY:-}" ]; then
+  on_display=(env -u QT_QPA_PLATFORM)
+elif command -v xvfb-run > /dev/null; then
+  on_display=(xvfb-run -a -s '-screen 0 1280x800x24' env -u QT_QPA_PLATFORM)
+else
+  on_display=(env QT_QPA_PLATFORM=offscreen)
+  echo "no DISPLAY and no xvfb-run: the GUI runs on the offscreen platform"
+fi
+run gui-nonlinear "${on_display[@]}" "$gui" --run nonlinear --speed 45 --duration 2 \
+  --screenshot "$work/nonlinear.png"
+test -s "$work/nonlinear.png" || fail "rollerrig --screenshot wrote no picture"
+if in_hidden "${on_display[@]}" "$lonely/rollerrig" --run nonlinear --speed 45 --duration 1 \
+     --screenshot "$work/lonely.png" > /dev/null 2> "$work/lonely-gui.err"; then
+  cat "$work/lonely-gui.err"
+  fail "rollerrig --screenshot after a failed --run exited 0"
+fi
+grep -q "failed" "$work/lonely-gui.err" || { cat "$work/lonely-gui.err"; fail "no failure message"; }
+
+# ---- desktop integration as a file manager sees it --------------------------------------------
+# GLib's gio reads the same shared-mime-info and desktop-file databases: the package's MIME glob
+# names a .rrp.json file, the desktop entry is its default application, and opening the file
+# starts the installed GUI with it (`rollerrig %f`).
 update-mime-database "$root/usr/share/mime" > /dev/null
 update-desktop-database "$root/usr/share/applications"
-export XDG_DATA_DIRS="$root/usr/share:/usr/share" XDG_DATA_HOME="$work/xdg-data"
-export XDG_CONFIG_HOME="$work/xdg-config" XDG_RUNTIME_DIR="$work/xdg-runtime"
+export XDG_DATA_DIRS="$root/usr/share:/usr/share"
 # GLib lists only entries whose Exec program is on PATH, as it is after a real install.
 export PATH="$root/usr/bin:$PATH"
-mkdir -p "$XDG_DATA_HOME" "$XDG_CONFIG_HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
-"$root/usr/bin/rollerrig-cli" params --preset vt-1989-yaw0-warp227.6 --save "$work/setup.rrp.json" > /dev/null
+run params-save "$cli" params --preset vt-1989-yaw0-warp227.6 --save "$work/setup.rrp.json"
 type="$(gio info -a standard::content-type "$work/setup.rrp.json" | sed -n 's/.*content-type: //p')"
 echo "content type of setup.rrp.json: $type"
-[ "$type" = "application/x-rollerrig-params+json" ] || { echo "the MIME glob does not match"; exit 1; }
+[ "$type" = "application/x-rollerrig-params+json" ] || fail "the MIME glob does not match"
 # Captured first: `gio ... | grep -q` under pipefail fails when grep's early exit breaks the pipe.
 handlers="$(gio mime application/x-rollerrig-params+json)"
-grep -q "Default application.*rollerrig.desktop" <<<"$handlers" ||
-  { echo "$handlers"; echo "rollerrig.desktop is not the default"; exit 1; }
+grep -q "Default application.*rollerrig.desktop" <<< "$handlers" ||
+  { echo "$handlers"; fail "rollerrig.desktop is not the default"; }
 if [ -n "${DISPLAY:-}" ]; then
   # The double-click: gio launches the entry's Exec line.
   gio open "$work/setup.rrp.json"
@@ -63,9 +179,9 @@ if [ -n "${DISPLAY:-}" ]; then
     pgrep -f "rollerrig $work/setup.rrp.json" > /dev/null && break
     sleep 0.1
   done
-  pgrep -af "rollerrig $work/setup.rrp.json" || { echo "opening the file did not start rollerrig"; exit 1; }
+  pgrep -af "rollerrig $work/setup.rrp.json" || fail "opening the file did not start rollerrig"
   pkill -f "rollerrig $work/setup.rrp.json"
 else
   echo "no DISPLAY: the double-click launch was not tried"
 fi
-echo "installed CLI and GUI ran from $root"
+echo "the installed CLI and GUI ran from $root with $source_dir and $build_dir hidden"

@@ -21,7 +21,8 @@ set(RRW_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0"
 
 function(rrw_gl_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE rrw_ui Qt6::Test rrw_options)
+  # The GL tests look at the surfaces themselves (QOpenGLWidget), which ui/view3d links privately.
+  target_link_libraries(${name} PRIVATE rrw_ui Qt6::Test Qt6::OpenGLWidgets rrw_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
   # On screen under one X server: a GL test's window may cover another's, and the truck-view

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "model/run_store.hpp"
 #include "rrw/units.hpp"
 #include "runs/run_panel.hpp"
 #include "shell/main_window.hpp"
@@ -64,7 +65,8 @@ StartupRunParse parseStartupRun(const QString& model, const QString& speedFtPerS
   return out;
 }
 
-bool startStartupRun(MainWindow& window, const StartupRun& run, std::function<void()> finished) {
+bool startStartupRun(MainWindow& window, const StartupRun& run,
+                     std::function<void(bool completed)> finished) {
   RunPanel* panel = window.runPanel();
   panel->setModel(run.model);
   if (run.speed) panel->setSpeed(*run.speed);
@@ -81,12 +83,21 @@ bool startStartupRun(MainWindow& window, const StartupRun& run, std::function<vo
       [&window, id, cursor = run.cursor, finished = std::move(finished), connection](int done) {
         if (done != id) return;
         QObject::disconnect(*connection);
+        const RunRecord* record = window.runStore().find(id);
+        const bool completed = record != nullptr && record->status == RunStatus::Completed;
+        if (!completed) {
+          std::fprintf(stderr, "rollerrig: the --run %s%s%s\n",
+                       record != nullptr && record->status == RunStatus::Cancelled ? "was cancelled"
+                                                                                   : "failed",
+                       record != nullptr && !record->message.isEmpty() ? ": " : "",
+                       record != nullptr ? qPrintable(record->message) : "");
+        }
         if (cursor) {
           // As a click on a plot does: the plots take the cursor, the other views (3D) follow.
           window.setTimeCursor(*cursor);
           emit window.timeCursorMoved(*cursor);
         }
-        finished();
+        finished(completed);
       });
   return true;
 }

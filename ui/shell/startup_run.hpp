@@ -31,8 +31,10 @@ StartupRunParse parseStartupRun(const QString& model, const QString& speedFtPerS
                                 const QString& duration, const QString& cursor);
 
 // Sets the run panel, submits the run with the window's parameters and calls `finished` once the
-// run has finished (after moving the time cursor). False, with a message on stderr, when the run
-// is rejected.
-bool startStartupRun(MainWindow& window, const StartupRun& run, std::function<void()> finished);
+// run has finished (after moving the time cursor), with true when it completed and false (after a
+// message on stderr) when it failed or was cancelled. False, with a message on stderr, when the
+// run is rejected.
+bool startStartupRun(MainWindow& window, const StartupRun& run,
+                     std::function<void(bool completed)> finished);
 
 }  // namespace rrw::ui

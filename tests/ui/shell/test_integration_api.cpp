@@ -114,7 +114,7 @@ class TestIntegrationApi : public QObject {
     QVERIFY(run);
     bool finished = false;
     QSignalSpy moved(w.get(), &ui::MainWindow::timeCursorMoved);  // the other views follow
-    QVERIFY(ui::startStartupRun(*w, *run, [&finished] { finished = true; }));
+    QVERIFY(ui::startStartupRun(*w, *run, [&finished](bool completed) { finished = completed; }));
     QTRY_VERIFY_WITH_TIMEOUT(finished, 20000);
     const ui::RunRecord& r = w->runStore().runs().back();
     QCOMPARE(r.status, ui::RunStatus::Completed);
