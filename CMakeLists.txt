@@ -32,6 +32,22 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(rrw_options INTERFACE -Wno-restrict)
 endif()
+# Hardening as Debian builds its packages (dpkg-buildflags): position-independent executables,
+# stack protector, full RELRO with immediate binding, and fortified libc calls. _FORTIFY_SOURCE
+# needs optimisation (glibc warns without it, fatal under RRW_WERROR) and is left to ASan in
+# sanitizer builds, so Debug and sanitizer builds get the rest only.
+option(RRW_HARDEN "Build with the hardening flags Debian packages use" ON)
+include(CheckPIESupported)
+check_pie_supported()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(RRW_HARDEN)
+  target_compile_options(rrw_options INTERFACE -fstack-protector-strong)
+  if(NOT RRW_SANITIZE AND NOT RRW_FUZZ)
+    target_compile_options(rrw_options INTERFACE
+                           $<$<NOT:$<CONFIG:Debug>>:-U_FORTIFY_SOURCE;-D_FORTIFY_SOURCE=2>)
+  endif()
+  target_link_options(rrw_options INTERFACE LINKER:-z,relro LINKER:-z,now)
+endif()
 if(RRW_SANITIZE)
   target_compile_options(rrw_options INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

@@ -27,6 +27,7 @@ add_library(rrw_core STATIC
   src/hunting_analysis.cpp
   src/nonlinear_csv.cpp
   src/resources.cpp
+  src/about.cpp
   src/table_interpolation.cpp
   src/contact_table.cpp
   src/contact_table_geometry.cpp

@@ -19,7 +19,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 libgl-dev fonts-dejavu-core
-  dpkg-dev file man-db desktop-file-utils shared-mime-info libglib2.0-bin procps
+  dpkg-dev file man-db desktop-file-utils shared-mime-info libglib2.0-bin procps lintian
 )
 
 install_deps() {

@@ -50,7 +50,7 @@ add_test(NAME docs_current
 # checks too (lintian's warnings, no source path in the binaries). 77: no mount namespace here.
 if(RRW_BUILD_GUI)
   set(rrw_package_checks "")
-  if(NOT RRW_SANITIZE AND NOT RRW_FUZZ AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+  if(NOT RRW_SANITIZE AND NOT RRW_FUZZ AND RRW_HARDEN AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
     set(rrw_package_checks release)
   endif()
   add_test(NAME deb_package

@@ -4,13 +4,16 @@
 
 #include "cli_common.hpp"
 #include "cli_nonlinear.hpp"
+#include "rrw/about.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "Roller Rig Workbench command line: linear and nonlinear lateral dynamics of the 1/5-scale "
       "three-piece freight truck on the Virginia Tech roller rig (thesis, 1989)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("rollerrig-cli ") + RRW_VERSION);
+  std::string version = rrw::versionText("rollerrig-cli", RRW_VERSION);
+  version.pop_back();  // CLI11 ends the text with a newline itself
+  app.set_version_flag("--version", version);
   int exitCode = 0;
   rrw::cli::registerParamsCommand(app, exitCode);
   rrw::cli::registerEigCommands(app, exitCode);

@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
-# The Debian package as a user gets it: build it with CPack, check its metadata and contents,
-# unpack it into a scratch root, then run the installed programs there with the source
+# The Debian package as a user gets it: build it with CPack, check its metadata, contents and
+# lintian, unpack it into a scratch root, then run the installed programs there with the source
 # and build trees hidden (a private mount namespace with an empty tmpfs over each) and
 # RRW_RESOURCE_DIR unset, so that a program reading anything of the trees, or needing the
 # override, fails here.
 #
 #   test_deb_package.sh BUILD_DIR SOURCE_DIR [release]
 #
-# "release" (a build without sanitizers, optimised) adds the check that only such a build can
-# pass: no source path in the binaries (debug builds keep __FILE__ in assertions and Qt's message
-# context).
+# "release" (a build without sanitizers, optimised) adds the checks that only such a build can
+# pass: lintian's warnings (fortified functions) and no source path in the binaries (debug
+# builds keep __FILE__ in assertions and Qt's message context).
 # Exit 77 (ctest's SKIP_RETURN_CODE) when no mount namespace can be had.
 set -euo pipefail
 build_dir="$(cd "$1" && pwd -P)"
@@ -47,15 +47,43 @@ echo "Depends: $depends"
 for lib in libqt6widgets6 libstdc++6 qt6-qpa-plugins; do
   grep -q "$lib" <<< "$depends" || fail "Depends lacks $lib"
 done
+maintainer="$(dpkg-deb -f "$deb" Maintainer)"
+echo "Maintainer: $maintainer"
+grep -Eq '^[^<]+ <[^@ ]+@[^@ ]+\.[a-z]+>$' <<< "$maintainer" || fail "Maintainer is not Name <address>"
+grep -q localhost <<< "$maintainer" && fail "the maintainer address is a localhost one"
 
 dpkg-deb -c "$deb" > "$work/contents"
-for f in ./usr/bin/rollerrig ./usr/bin/rollerrig-cli ./usr/share/applications/rollerrig.desktop \
-         ./usr/share/mime/packages/rollerrig.xml ./usr/share/icons/hicolor/scalable/apps/rollerrig.svg \
-         ./usr/share/icons/hicolor/48x48/apps/rollerrig.png ./usr/share/man/man1/rollerrig-cli.1 \
+doc=./usr/share/doc/rollerrig-workbench
+for f in ./usr/bin/rollerrig ./usr/bin/rollerrig-cli ./usr/bin/rollerrig-view3d \
+         ./usr/share/applications/rollerrig.desktop ./usr/share/mime/packages/rollerrig.xml \
+         ./usr/share/icons/hicolor/scalable/apps/rollerrig.svg \
+         ./usr/share/icons/hicolor/48x48/apps/rollerrig.png \
+         ./usr/share/man/man1/rollerrig.1.gz ./usr/share/man/man1/rollerrig-cli.1.gz \
+         ./usr/share/man/man1/rollerrig-view3d.1.gz \
          ./usr/share/rollerrig/contact/whraila1_aar_wide_flange_132re.txt \
-         ./usr/share/rollerrig/recordings/synthetic-vt1989-19.85fps.csv; do
+         ./usr/share/rollerrig/recordings/synthetic-vt1989-19.85fps.csv \
+         ./usr/share/lintian/overrides/rollerrig-workbench \
+         $doc/copyright $doc/changelog.gz $doc/README.md $doc/CHANGELOG.md \
+         $doc/docs/cli.md $doc/docs/images/main-window.png; do
   grep -q " $f\$" "$work/contents" || fail "package lacks $f"
 done
+# Every installed program has its man page.
+for bin in $(awk '$6 ~ /^\.\/usr\/bin\/./ {print $6}' "$work/contents"); do
+  grep -q " ./usr/share/man/man1/$(basename "$bin").1.gz\$" "$work/contents" ||
+    fail "$bin has no man page"
+done
+grep -q "RollerRigWorkbench" "$work/contents" && fail "a path still uses the CMake project name"
+
+# ---- lintian: no errors (and, in a release build, no warnings) that are not overridden -------
+if command -v lintian > /dev/null; then
+  fail_on=error
+  [ "$release" = release ] && fail_on=error,warning
+  lintian --fail-on "$fail_on" --show-overrides "$deb" > "$work/lintian.txt" 2>&1 ||
+    { cat "$work/lintian.txt"; fail "lintian (--fail-on $fail_on)"; }
+  echo "lintian: $(grep -c '^E:' "$work/lintian.txt" || true) errors, $(grep -c '^W:' "$work/lintian.txt" || true) warnings, $(grep -c '^O:' "$work/lintian.txt" || true) overridden"
+else
+  echo "lintian is not installed: its checks were not run (scripts/setup.sh installs it)"
+fi
 
 # ---- the unpacked package -------------------------------------------------------------------
 root="$work/root"
@@ -63,8 +91,14 @@ dpkg-deb -x "$deb" "$root"
 if command -v desktop-file-validate > /dev/null; then
   desktop-file-validate "$root/usr/share/applications/rollerrig.desktop"
 fi
-man -l "$root/usr/share/man/man1/rollerrig-cli.1" > "$work/man.txt" 2> /dev/null || true
-grep -q "rollerrig-cli" "$work/man.txt" || fail "the man page does not render"
+for page in rollerrig rollerrig-cli rollerrig-view3d; do
+  man -l "$root/usr/share/man/man1/$page.1.gz" > "$work/man.txt" 2> /dev/null || true
+  grep -q "$page" "$work/man.txt" || fail "the man page of $page does not render"
+done
+# The README's relative links and pictures, from where it is installed, reach installed files.
+for link in $(grep -o '](\([^)#]*\)' "$root/$doc/README.md" | cut -c3- | grep -v '^[a-z]*:'); do
+  [ -e "$root/$doc/$link" ] || fail "README.md links $link, not installed beside it"
+done
 if [ "$release" = release ]; then
   for bin in "$root"/usr/bin/*; do
     if grep -qF "$source_dir" "$bin"; then
@@ -112,6 +146,8 @@ run() {
     fail "$name: $* (exit status non-zero)"
   fi
 }
+run cli-version "$cli" --version
+grep -q "GPL-3.0-or-later" "$work/cli-version.out" || fail "rollerrig-cli --version: no licence"
 run eig "$cli" eig --speed 19.85 --json
 grep -q '"hunting_mode"' "$work/eig.out" || fail "eig: no hunting mode"
 run simulate-linear "$cli" simulate --model linear --speed 19.85 --duration 1 --json
