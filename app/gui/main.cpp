@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "model/command_line.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
 #include "shell/live_rig_window.hpp"
@@ -105,6 +106,21 @@ void scheduleScreenshot(rrw::ui::MainWindow& window, const QString& file,
 int main(int argc, char** argv) {
   QElapsedTimer startup;
   startup.start();
+  const GuiOptions opts;
+#if RRW_GUI_BENCH
+  rrw::ui::GuiBenchOptions bench;
+#endif
+  auto addOptions = [&](QCommandLineParser& parser) {
+    opts.addTo(parser);
+#if RRW_GUI_BENCH
+    bench.addTo(parser);
+#endif
+  };
+  // Without a display too: the QApplication below would abort without one.
+  if (auto answered = rrw::ui::answerHelpOrVersion(argc, argv, QStringLiteral("rollerrig"),
+                                                   QStringLiteral(RRW_VERSION), addOptions))
+    return *answered;
+
   rrw::ui::OsgWidget::prepareProcess();  // before the QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName("Roller Rig Workbench");
@@ -112,12 +128,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(RRW_VERSION);
 
   QCommandLineParser parser;
-  const GuiOptions opts;
-  opts.addTo(parser);
-#if RRW_GUI_BENCH
-  rrw::ui::GuiBenchOptions bench;
-  bench.addTo(parser);
-#endif
+  addOptions(parser);
   parser.process(app);
 #if RRW_GUI_BENCH
   if (auto error = bench.read(parser)) return *error;

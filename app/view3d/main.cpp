@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 
+#include "model/command_line.hpp"
 #include "rrw/linear_response.hpp"
 #include "rrw/presets.hpp"
 #include "rrw/units.hpp"
@@ -79,14 +80,6 @@ void measureFrameRate(rrw::ui::TruckView& view, double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  rrw::ui::OsgWidget::prepareProcess();  // before the QApplication
-  QApplication app(argc, argv);
-  QApplication::setApplicationName("rollerrig-view3d");
-
-  QCommandLineParser cli;
-  cli.setApplicationDescription(
-      "The 1/5-scale truck on the roller rig in 3D, playing a linear run.");
-  cli.addHelpOption();
   QCommandLineOption presetOpt("preset", "Built-in parameter set.", "NAME", "vt-1989");
   QCommandLineOption speedOpt("speed", "Speed, ft/s.", "FT_S", "19.85");
   QCommandLineOption durationOpt("duration", "Run length, s.", "S", "5");
@@ -110,8 +103,26 @@ int main(int argc, char** argv) {
   QCommandLineOption swapOpt("swap-interval", "Buffer swap interval (0: do not wait for vsync).",
                              "N");
   QCommandLineOption samplesOpt("samples", "Multisampling samples per pixel (0: none).", "N");
-  cli.addOptions({presetOpt, speedOpt, durationOpt, exaggerationOpt, cameraOpt, timeOpt, shotOpt,
-                  fpsOpt, liveOpt, sizeOpt, backendOpt, sceneOpt, swapOpt, samplesOpt});
+  auto addOptions = [&](QCommandLineParser& parser) {
+    parser.setApplicationDescription(
+        "The 1/5-scale truck on the roller rig in 3D, playing a linear run.");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOptions({presetOpt, speedOpt, durationOpt, exaggerationOpt, cameraOpt, timeOpt,
+                       shotOpt, fpsOpt, liveOpt, sizeOpt, backendOpt, sceneOpt, swapOpt,
+                       samplesOpt});
+  };
+  // Without a display too: the QApplication below would abort without one.
+  if (auto answered = rrw::ui::answerHelpOrVersion(argc, argv, QStringLiteral("rollerrig-view3d"),
+                                                   QStringLiteral(RRW_VERSION), addOptions))
+    return *answered;
+
+  rrw::ui::OsgWidget::prepareProcess();  // before the QApplication
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("rollerrig-view3d");
+  QApplication::setApplicationVersion(RRW_VERSION);
+  QCommandLineParser cli;
+  addOptions(cli);
   cli.process(app);
 
   // Read by every GL surface created from here on (none exists yet). The profile stays Qt's

@@ -172,7 +172,14 @@ fi
 grep -qF "$work/lonely/share/rollerrig" "$work/lonely-cli.err" ||
   { cat "$work/lonely-cli.err"; fail "the message does not name the place searched"; }
 
-# The GUI, on a display (the ctest run's, else a private Xvfb).
+# The GUI: --help and --version without a display, then runs on a display (the ctest run's,
+# else a private Xvfb).
+run gui-version env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$gui" --version
+grep -q "GPL-3.0-or-later" "$work/gui-version.out" || fail "rollerrig --version: no licence"
+run gui-help env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$gui" --help
+grep -q -- "--screenshot" "$work/gui-help.out" || fail "rollerrig --help lists no --screenshot"
+run view3d-version env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM \
+  "$root/usr/bin/rollerrig-view3d" --version
 if [ -n "${DISPLAY:-}" ]; then
   on_display=(env -u QT_QPA_PLATFORM)
 elif command -v xvfb-run > /dev/null; then

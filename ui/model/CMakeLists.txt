@@ -10,6 +10,8 @@ rrw_ui_library(rrw_ui_model
   background_jobs.hpp
   colour_swatch.cpp
   colour_swatch.hpp
+  command_line.cpp
+  command_line.hpp
   cpu_usage.cpp
   cpu_usage.hpp
   history_columns.hpp
