@@ -26,17 +26,37 @@ foreach(size 16 32 48 64 128 256)
           RENAME rollerrig.png)
 endforeach()
 
+# rollerrig-cli's man page and bash completion, from the built CLI's own option definitions
+# (cli_reference.cmake): no option can be missing from either.
+set(RRW_CLI_MAN_PAGE ${CMAKE_CURRENT_BINARY_DIR}/man/rollerrig-cli.1)  # tests/ uses it too
+set(cli_completion ${CMAKE_CURRENT_BINARY_DIR}/bash-completion/rollerrig-cli)
+add_custom_command(OUTPUT ${RRW_CLI_MAN_PAGE} ${cli_completion}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man
+          ${CMAKE_CURRENT_BINARY_DIR}/bash-completion
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:rollerrig-cli>
+          -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/rollerrig-cli.1.in -DMAN=${RRW_CLI_MAN_PAGE}
+          -DCOMPLETION=${cli_completion} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_reference.cmake
+  DEPENDS rollerrig-cli ${CMAKE_CURRENT_SOURCE_DIR}/rollerrig-cli.1.in
+          ${CMAKE_CURRENT_SOURCE_DIR}/cli_reference.cmake
+  VERBATIM)
+add_custom_target(cli_reference ALL DEPENDS ${RRW_CLI_MAN_PAGE} ${cli_completion})
+install(FILES ${cli_completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+
 # Man pages and the Debian changelog, compressed as Debian policy wants (gzip -9n: no name, no
 # time stamp, so that the package is reproducible).
 find_program(RRW_GZIP gzip REQUIRED)
 set(compressed "")
 foreach(page rollerrig rollerrig-cli rollerrig-view3d)
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/man/${page}.1)
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/${page}.1)
+  if(page STREQUAL rollerrig-cli)
+    set(source ${RRW_CLI_MAN_PAGE})
+  endif()
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/man-gz/${page}.1)
   add_custom_command(OUTPUT ${out}.gz
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man
-    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${page}.1 ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man-gz
+    COMMAND ${CMAKE_COMMAND} -E copy ${source} ${out}
     COMMAND ${RRW_GZIP} -9nf ${out}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${page}.1 VERBATIM)
+    DEPENDS ${source} VERBATIM)
   list(APPEND compressed ${out}.gz)
   install(FILES ${out}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endforeach()

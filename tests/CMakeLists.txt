@@ -33,8 +33,10 @@ target_link_libraries(rrw_cli_tests PRIVATE rrw_core GTest::gtest_main nlohmann_
                       rrw_options)
 target_compile_definitions(rrw_cli_tests PRIVATE RRW_CLI_PATH="$<TARGET_FILE:rollerrig-cli>"
                            RRW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           RRW_MAN_PAGE="${PROJECT_SOURCE_DIR}/packaging/rollerrig-cli.1")
-add_dependencies(rrw_cli_tests rollerrig-cli)
+                           RRW_MAN_PAGE="${CMAKE_BINARY_DIR}/packaging/man/rollerrig-cli.1"
+                           RRW_BASH_COMPLETION="${CMAKE_BINARY_DIR}/packaging/bash-completion/rollerrig-cli")
+# The man page and the completion script the build generates (packaging/CMakeLists.txt).
+add_dependencies(rrw_cli_tests rollerrig-cli cli_reference)
 gtest_discover_tests(rrw_cli_tests DISCOVERY_MODE PRE_TEST)
 
 if(RRW_BUILD_GUI)

@@ -1,7 +1,10 @@
 #include "cli_common.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
@@ -17,7 +20,9 @@ ParameterSet CommonOptions::resolveParameters() const {
   UnitSystem setUnits = UnitSystem::Imperial;  // presets are stated in the thesis's units
   if (!params_file.empty()) {
     // --set values are in the units the file is written in.
-    set = loadParameterFile(params_file, &setUnits);
+    set = params_file == "-"
+              ? parseParameterJson(readInput(params_file), inputName(params_file), &setUnits)
+              : loadParameterFile(params_file, &setUnits);
   } else {
     auto found = findPreset(preset);
     if (!found) {
@@ -48,26 +53,72 @@ double CommonOptions::lengthToSi(double value) const {
 }
 
 void addCommonOptions(CLI::App& cmd, CommonOptions& o) {
-  auto* g = "Parameter set and output";
+  const auto* g = kCommonGroup;
   cmd.add_option("--preset", o.preset, "Built-in parameter set (see 'params --list-presets')")
       ->group(g)
       ->capture_default_str();
-  cmd.add_option("--params", o.params_file, "Parameter file (JSON) instead of a preset")
+  cmd.add_option("--params", o.params_file,
+                 "Parameter file (JSON, *.rrp.json) instead of a preset; '-' reads it from "
+                 "standard input")
       ->group(g)
-      ->check(CLI::ExistingFile);
+      ->type_name("FILE")
+      ->check(ExistingFileOrStdin);
   cmd.add_option("--set", o.assignments,
                  "Override a parameter: key=value, in the units of the file or preset "
                  "(repeatable)")
       ->group(g)
+      ->type_name("KEY=VALUE")
       ->take_all()
       ->allow_extra_args(false);
   cmd.add_option("--units", o.units, "Units of speeds given and of results printed")
       ->group(g)
       ->check(CLI::IsMember({"imperial", "si"}))
       ->capture_default_str();
-  cmd.add_flag("--json", o.json, "Machine-readable JSON on stdout")->group(g);
-  cmd.add_option("--csv", o.csv, "Write results as CSV to this file ('-' for stdout)")->group(g);
+  cmd.add_flag("--json", o.json,
+               std::string("Machine-readable JSON on stdout (\"schema\": \"") + kJsonSchema + "\")")
+      ->group(g);
 }
+
+CLI::Option* addCsvOption(CLI::App& cmd, std::string& target, const std::string& what) {
+  return cmd.add_option("--csv", target, what + " as CSV to this file ('-' for stdout)")
+      ->type_name("FILE");
+}
+
+CLI::Option* addJobsOption(CLI::App& cmd, unsigned& jobs) {
+  return cmd.add_option("--jobs,-j", jobs, "Threads for the runs (0: one per hardware thread)")
+      ->type_name("N")
+      ->check(CLI::Range(0u, 1024u))
+      ->capture_default_str();
+}
+
+CLI::Option* addTimingOption(CLI::App& cmd, bool& timing) {
+  return cmd.add_flag("--timing", timing,
+                      "Print the wall-clock time taken (JSON: \"wall_time_s\"); left out "
+                      "otherwise, so that runs of the same command print the same");
+}
+
+const CLI::Validator ExistingFileOrStdin(
+    [](std::string& path) {
+      if (path == "-") return std::string();
+      return CLI::ExistingFile(path);
+    },
+    "");
+
+std::string readInput(const std::string& path) {
+  if (path == "-") {
+    std::ostringstream s;
+    if (std::cin.peek() != std::char_traits<char>::eof()) s << std::cin.rdbuf();
+    if (std::cin.bad()) throw InputError("standard input: read error");
+    return s.str();
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string inputName(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 
 void writeCsvTarget(const std::string& target, const std::string& text) {
   if (target == "-") {
@@ -77,6 +128,23 @@ void writeCsvTarget(const std::string& target, const std::string& text) {
   writeFileAtomically(target, text);
 }
 
-void printJson(const nlohmann::ordered_json& j) { std::cout << j.dump(2) << '\n'; }
+std::string csvCell(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + '"';
+}
+
+void printJson(const nlohmann::ordered_json& j) {
+  nlohmann::ordered_json out;
+  out["schema"] = kJsonSchema;
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items())
+      if (key != "schema") out[key] = value;
+  } else {
+    out["result"] = j;
+  }
+  std::cout << out.dump(2) << '\n';
+}
 
 }  // namespace rrw::cli

@@ -23,7 +23,8 @@ void run(const ConvertOptions& o) {
   const auto name = [](const std::string& f) {
     return std::filesystem::path(f).filename().string();
   };
-  comments.push_back("converted by rollerrig-cli convert from " + name(o.input.file) +
+  comments.push_back("converted by rollerrig-cli convert from " +
+                     (o.input.file == "-" ? std::string("standard input") : name(o.input.file)) +
                      (o.input.profile.empty() ? "" : " with profile " + name(o.input.profile)));
   comments.push_back("x, yaw, warp from the sensors by core/include/rrw/recording_kinematics.hpp");
   if (r.skipped.count > 0)
@@ -43,7 +44,10 @@ void registerConvertCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--units", o->units, "Length unit of the output's x (ft or m)")
       ->check(CLI::IsMember({"imperial", "si"}))
       ->capture_default_str();
-  cmd->add_option("--csv", o->csv, "Output file (written atomically; '-' for stdout)")->required();
+  cmd->add_option("--csv", o->csv,
+                  "The processed CSV (t, x, yaw, warp) to write, atomically ('-' for stdout)")
+      ->type_name("FILE")
+      ->required();
   cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
 }
 

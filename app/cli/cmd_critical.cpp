@@ -55,6 +55,11 @@ void registerCriticalCommand(CLI::App& app, int& exitCode) {
                                  "Critical speed: where the least-damped mode's real "
                                  "part crosses zero");
   addCommonOptions(*cmd, o->common);
+  cmd->footer(
+      "The largest real part's crossing of zero, refined to 1e-6 ft/s, and the frequency\n"
+      "there. JSON: {\"critical_speed_ft_s\", \"critical_speed_m_s\", \"frequency_rad_s\",\n"
+      "\"unstable_at_start\", \"from_m_s\", \"to_m_s\"}, nulls when there is no crossing in\n"
+      "the range.");
   cmd->add_option("--model", o->model, "Model")
       ->check(CLI::IsMember({"linear"}))
       ->capture_default_str();

@@ -71,6 +71,25 @@ struct LocusOptions {
 void runEig(const EigOptions& o) {
   const ParameterSet set = o.common.resolveParameters();
   const ModalAnalysis m = analyseModes(set.values, o.common.speedToSi(o.speed, "--speed"));
+  if (!o.common.csv.empty()) {
+    std::ostringstream csv;
+    csv << "mode,re [1/s],im [rad/s],zeta,wn [rad/s],wd [rad/s],oscillatory,hunting_mode,"
+           "x_magnitude,x_phase [deg],yaw_magnitude,yaw_phase [deg],warp_magnitude,"
+           "warp_phase [deg]\n";
+    csv.precision(10);
+    for (std::size_t i = 0; i < m.modes.size(); ++i) {
+      const Mode& mode = m.modes[i];
+      csv << i << ',' << mode.eigenvalue.real() << ',' << mode.eigenvalue.imag() << ','
+          << mode.damping_ratio << ',' << mode.natural_frequency << ',' << mode.damped_frequency
+          << ',' << (mode.oscillatory ? 1 : 0) << ','
+          << (static_cast<int>(i) == m.hunting_mode ? 1 : 0);
+      for (std::complex<double> c : {mode.shape.x, mode.shape.yaw, mode.shape.warp})
+        csv << ',' << std::abs(c) << ',' << std::arg(c) * 180.0 / std::numbers::pi;
+      csv << '\n';
+    }
+    writeCsvTarget(o.common.csv, csv.str());
+    if (o.common.csv == "-") return;
+  }
   if (o.common.json)
     printJson(modesJson(m, o.common));
   else
@@ -120,7 +139,14 @@ void registerEigCommands(CLI::App& app, int& exitCode) {
                                  "Eigenvalues, damping ratios, frequencies and mode shapes "
                                  "of the linear model at one speed");
   addCommonOptions(*eig, eo->common);
+  eig->footer(
+      "The hunting mode is the least-damped oscillatory mode. JSON: {\"speed_ft_s\",\n"
+      "\"speed_m_s\", \"units\", \"modes\": [{\"re\", \"im\", \"zeta\", \"wn_rad_s\", "
+      "\"wd_rad_s\",\n\"oscillatory\", \"shape\"}], \"hunting_mode\"}.");
   eig->add_option("--speed", eo->speed, "Forward (roller surface) speed, in --units")->required();
+  addCsvOption(*eig, eo->common.csv,
+               "Write the modes (eigenvalue, zeta, wn, wd, normalised shape magnitudes and "
+               "phases)");
   eig->callback([eo, &exitCode] { guarded(exitCode, [&] { runEig(*eo); }); });
 
   auto lo = std::make_shared<LocusOptions>();
@@ -131,6 +157,9 @@ void registerEigCommands(CLI::App& app, int& exitCode) {
   locus->add_option("--to", lo->to, "Highest speed, in --units")->required();
   locus->add_option("--steps", lo->steps, "Number of speeds (evenly spaced, ends included)")
       ->capture_default_str();
+  addCsvOption(*locus, lo->common.csv,
+               "Write every mode at every speed (speed, mode, re, im, "
+               "zeta, wn)");
   locus->callback([lo, &exitCode] { guarded(exitCode, [&] { runLocus(*lo); }); });
 }
 

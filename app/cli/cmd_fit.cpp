@@ -40,7 +40,8 @@ void run(FitOptions& o) {
       }
   }
   if (!r.has(channel))
-    throw InputError(o.input.file + ": has no " + std::string(channelName(channel)) + " column");
+    throw InputError(inputName(o.input.file) + ": has no " + std::string(channelName(channel)) +
+                     " column");
   // Without --from the window starts where the GUI's does: at the release the recording's
   // largest motion shows (x when present; detectReleaseTime, recording_alignment.hpp), so a
   // recording that sits still before its release is not fitted from its flat start.
@@ -57,11 +58,12 @@ void run(FitOptions& o) {
   try {
     f = fitDecayingSinusoid(r.t, r.channel(channel), fo);
   } catch (const InputError& e) {
-    throw InputError(o.input.file + ": " + std::string(channelName(channel)) + ": " + e.what());
+    throw InputError(inputName(o.input.file) + ": " + std::string(channelName(channel)) + ": " +
+                     e.what());
   }
 
   if (!f.warning.empty())
-    std::fprintf(stderr, "rollerrig-cli: warning: %s: %s\n", o.input.file.c_str(),
+    std::fprintf(stderr, "rollerrig-cli: warning: %s: %s\n", inputName(o.input.file).c_str(),
                  f.warning.c_str());
   const UnitSystem units = o.units == "si" ? UnitSystem::SI : UnitSystem::Imperial;
   const bool isLength = channel == Channel::X;
@@ -116,7 +118,7 @@ void run(FitOptions& o) {
     return;
   }
   std::printf("Decaying-sinusoid fit of %s in %s%s: %zu samples from t = %.6g s%s\n",
-              std::string(channelName(channel)).c_str(), o.input.file.c_str(),
+              std::string(channelName(channel)).c_str(), inputName(o.input.file).c_str(),
               r.synthetic() ? " (SYNTHETIC)" : "", f.samples, t1,
               release ? " (the detected release; --from overrides)" : "");
   std::printf("  zeta      = %.5f +- %.5f\n", f.value.zeta, f.standard_error.zeta);
@@ -138,6 +140,13 @@ void registerFitCommand(CLI::App& app, int& exitCode) {
   auto* cmd = app.add_subcommand(
       "fit", "Fit A exp(-zeta wn t) sin(wn sqrt(1-zeta^2) t + phi) + c to a recording's column");
   addRecordingInputOptions(*cmd, o->input);
+  cmd->footer(
+      "The least-squares fit of the thesis (4.5) to a column of a recording: raw four-\n"
+      "channel (with its import profile), processed (t, x, yaw, warp; also simulate's\n"
+      "CSV) or the thesis programs' LAT, YAW, WARP. Prints zeta, wn, amplitude, phase and\n"
+      "offset with their standard errors, and the RMS residual. Without --from the window\n"
+      "starts at the release detected in the recording (as in the GUI), or at the first\n"
+      "sample when none is found.");
   cmd->add_option("--column", o->column,
                   "Which coordinate to fit (default x, or the LAT/YAW/WARP "
                   "file's own)")
@@ -150,8 +159,10 @@ void registerFitCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--units", o->units, "Units of printed lengths")
       ->check(CLI::IsMember({"imperial", "si"}))
       ->capture_default_str();
-  cmd->add_flag("--json", o->json, "Machine-readable JSON on stdout");
-  cmd->add_option("--csv", o->csv, "Write t, data, fit and residual over the window ('-' stdout)");
+  cmd->add_flag(
+      "--json", o->json,
+      std::string("Machine-readable JSON on stdout (\"schema\": \"") + kJsonSchema + "\")");
+  addCsvOption(*cmd, o->csv, "Write t, the data, the fit and the residual over the window");
   cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
 }
 

@@ -17,7 +17,19 @@ struct SweepOptions {
   NonlinearCliOptions nonlinear;
   double from = 10, to = 55, step = 1;  // in --units speeds (defaults are ft/s)
   double duration = 20;
+  unsigned jobs = 0;
+  bool timing = false;
+
+  HuntingSettings settings() const {
+    HuntingSettings s = nonlinear.huntingSettings(duration);
+    s.threads = jobs;
+    return s;
+  }
 };
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 struct Range {
   double from, to, step;
@@ -42,10 +54,37 @@ void runHunting(const SweepOptions& o) {
   const NonlinearSetup setup = makeSetup(o.nonlinear, o.common, set.values);
   const Range r = speedRange(o);
   const auto t0 = std::chrono::steady_clock::now();
-  const HuntingSearch h = huntingSpeedSearch(*setup.model, r.from, r.to, r.step,
-                                             o.nonlinear.huntingSettings(o.duration));
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const HuntingSearch h = huntingSpeedSearch(*setup.model, r.from, r.to, r.step, o.settings());
+  const double wall = secondsSince(t0);
   const double ft = 1.0 / kMetresPerFoot;
+  if (!o.common.csv.empty()) {
+    const UnitSystem u = o.common.unitSystem();
+    const auto spd = std::string(unitLabel(Dimension::Speed, u));
+    const auto len = std::string(unitLabel(Dimension::Length, u));
+    const double spdScale = fromSi(1.0, Dimension::Speed, u);
+    const double lenScale = fromSi(1.0, Dimension::Length, u);
+    std::ostringstream csv;
+    csv << "speed [" << spd << "],class,amplitude [" << len
+        << "],frequency [rad/s],zeta,wn [rad/s],status,end_time [s],stopped_early,"
+           "first_flange_contact [s],last_flange_contact [s]\n";
+    csv.precision(10);
+    const auto opt = [](const std::optional<double>& v) {
+      std::ostringstream s;
+      s.precision(10);
+      if (v) s << *v;
+      return s.str();
+    };
+    for (const HuntingRun& run : h.runs) {
+      csv << tidy(run.speed * spdScale) << ',' << huntingClassName(run.cls) << ','
+          << run.amplitude * lenScale << ',' << run.frequency << ','
+          << opt(run.fit ? std::optional(run.fit->value.zeta) : std::nullopt) << ','
+          << opt(run.fit ? std::optional(run.fit->value.wn) : std::nullopt) << ','
+          << runStatusName(run.status) << ',' << run.end_time << ',' << (run.stopped_early ? 1 : 0)
+          << ',' << opt(run.first_flange_contact) << ',' << opt(run.last_flange_contact) << '\n';
+    }
+    writeCsvTarget(o.common.csv, csv.str());
+    if (o.common.csv == "-") return;
+  }
   if (o.common.json) {
     nlohmann::ordered_json j;
     j["onset_speed_ft_s"] = optional(h.onset_speed, ft);
@@ -73,7 +112,7 @@ void runHunting(const SweepOptions& o) {
     j["duration_s"] = o.duration;
     j["initial_x_ft"] = thesisInitialState()[kX] * ft;
     j["model_options"] = o.nonlinear.describe(setup);
-    j["wall_time_s"] = wall;
+    if (o.timing) j["wall_time_s"] = wall;
     printJson(j);
     return;
   }
@@ -116,15 +155,16 @@ void runHunting(const SweepOptions& o) {
         "%.4g %s\n",
         below->frequency, o.common.speedFromSi(below->speed), spd.c_str(), at->frequency,
         o.common.speedFromSi(at->speed), spd.c_str());
-  std::printf("  (%.3g s wall time)\n", wall);
+  if (o.timing) std::printf("  (%.3g s wall time)\n", wall);
 }
 
 void runBifurcation(const SweepOptions& o) {
   const ParameterSet set = o.common.resolveParameters();
   const NonlinearSetup setup = makeSetup(o.nonlinear, o.common, set.values);
   const Range r = speedRange(o);
-  const BifurcationDiagram d = bifurcationDiagram(*setup.model, r.from, r.to, r.step,
-                                                  o.nonlinear.huntingSettings(o.duration));
+  const auto t0 = std::chrono::steady_clock::now();
+  const BifurcationDiagram d = bifurcationDiagram(*setup.model, r.from, r.to, r.step, o.settings());
+  const double wall = secondsSince(t0);
   if (!o.common.csv.empty()) {
     std::ostringstream csv;
     writeBifurcationCsv(csv, d, o.common.unitSystem());
@@ -144,6 +184,7 @@ void runBifurcation(const SweepOptions& o) {
       j[sweep == &d.up ? "up" : "down"] = std::move(pts);
     }
     j["model_options"] = o.nonlinear.describe(setup);
+    if (o.timing) j["wall_time_s"] = wall;
     printJson(j);
     return;
   }
@@ -161,14 +202,18 @@ void runBifurcation(const SweepOptions& o) {
                 u.amplitude * lenScale, std::string(huntingClassName(u.cls)).c_str(),
                 w.amplitude * lenScale, std::string(huntingClassName(w.cls)).c_str());
   }
+  if (o.timing) std::printf("  (%.3g s wall time)\n", wall);
 }
 
-void addSweepOptions(CLI::App& cmd, SweepOptions& o) {
+void addSweepOptions(CLI::App& cmd, SweepOptions& o, const std::string& csv) {
   addCommonOptions(cmd, o.common);
   cmd.add_option("--from", o.from, "Lowest speed, in --units")->capture_default_str();
   cmd.add_option("--to", o.to, "Highest speed, in --units")->capture_default_str();
   cmd.add_option("--step", o.step, "Speed step, in --units")->capture_default_str();
   cmd.add_option("--duration", o.duration, "Simulated time per run, s")->capture_default_str();
+  addCsvOption(cmd, o.common.csv, csv);
+  addJobsOption(cmd, o.jobs);
+  addTimingOption(cmd, o.timing);
   addNonlinearOptions(cmd, o.nonlinear, "--rk4-step");
 }
 
@@ -181,7 +226,16 @@ void registerHuntingCommands(CLI::App& app, int& exitCode) {
       "Nonlinear hunting-speed search: classify the response from x0 = -0.011 ft at "
       "each speed; report the onset of sustained oscillation and the first flange "
       "contact");
-  addSweepOptions(*hunting, *h);
+  hunting->footer(
+      "Each run is classed decaying, small-amplitude-limit-cycle, growing,\n"
+      "flange-contact-hunting or derailment. The hunting speed is the first speed whose\n"
+      "flange contact lasts into the run's last 2 s (a first swing from x0 that touches\n"
+      "the flange and settles is not hunting). JSON: {\"onset_speed_ft_s\",\n"
+      "\"flange_contact_speed_ft_s\", \"runs\": [{\"speed_ft_s\", \"class\", \"amplitude_ft\",\n"
+      "\"frequency_rad_s\", ...}], ...}.");
+  addSweepOptions(*hunting, *h,
+                  "Write one row per run (speed, class, amplitude, frequency, fitted zeta and "
+                  "wn, status, flange contacts)");
   hunting->callback([h, &exitCode] { guarded(exitCode, [&] { runHunting(*h); }); });
 
   auto b = std::make_shared<SweepOptions>();
@@ -189,7 +243,10 @@ void registerHuntingCommands(CLI::App& app, int& exitCode) {
       "bifurcation",
       "Limit-cycle amplitude against speed, sweeping up from near-centred and down "
       "from a hunting state (hysteresis)");
-  addSweepOptions(*bif, *b);
+  bif->footer(
+      "Each point starts from the previous point's final state (continuation); after a\n"
+      "derailment the sweep restarts from its own starting state.");
+  addSweepOptions(*bif, *b, "Write both sweeps (sweep, speed, amplitude, frequency, class)");
   bif->callback([b, &exitCode] { guarded(exitCode, [&] { runBifurcation(*b); }); });
 }
 

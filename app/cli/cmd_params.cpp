@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli_common.hpp"
 #include "rrw/parameter_file.hpp"
@@ -20,6 +21,16 @@ struct ParamsOptions {
 
 void run(const ParamsOptions& o) {
   if (o.list_presets) {
+    if (!o.common.csv.empty()) {
+      std::ostringstream csv;
+      csv << "name,description,yaw_stiffness [lbf ft/rad],warp_stiffness [lbf ft/rad]\n";
+      csv.precision(10);
+      for (const auto& p : presets())
+        csv << csvCell(std::string(p.name)) << ',' << csvCell(std::string(p.description)) << ','
+            << p.yaw_stiffness_lbft << ',' << p.warp_stiffness_lbft << '\n';
+      writeCsvTarget(o.common.csv, csv.str());
+      if (o.common.csv == "-") return;
+    }
     if (o.common.json) {
       nlohmann::ordered_json arr = nlohmann::ordered_json::array();
       for (const auto& p : presets())
@@ -27,8 +38,8 @@ void run(const ParamsOptions& o) {
                        {"description", p.description},
                        {"yaw_stiffness_lbft_rad", p.yaw_stiffness_lbft},
                        {"warp_stiffness_lbft_rad", p.warp_stiffness_lbft}});
-      printJson(arr);
-    } else {
+      printJson({{"presets", arr}});
+    } else if (o.common.csv.empty()) {
       for (const auto& p : presets())
         std::printf("%-28s %s\n", std::string(p.name).c_str(), std::string(p.description).c_str());
     }
@@ -50,11 +61,15 @@ void run(const ParamsOptions& o) {
     return;
   }
   if (!o.validate_file.empty()) {
-    loadParameterFile(o.validate_file);  // throws with the reason
+    // Throws with the reason.
+    if (o.validate_file == "-")
+      parseParameterJson(readInput(o.validate_file), inputName(o.validate_file));
+    else
+      loadParameterFile(o.validate_file);
     if (o.common.json)
       printJson({{"file", o.validate_file}, {"valid", true}});
     else
-      std::printf("%s: valid\n", o.validate_file.c_str());
+      std::printf("%s: valid\n", inputName(o.validate_file).c_str());
     return;
   }
   const ParameterSet set = o.common.resolveParameters();
@@ -64,10 +79,24 @@ void run(const ParamsOptions& o) {
     std::fprintf(stderr, "wrote %s (%s units)\n", o.save_file.c_str(),
                  std::string(unitSystemName(units)).c_str());
   }
+  if (!o.common.csv.empty()) {
+    std::ostringstream csv;
+    csv << "key,symbol,unit,value,meaning\n";
+    csv.precision(10);
+    for (const auto& info : parameterTable())
+      csv << info.key << ',' << csvCell(std::string(info.symbol)) << ','
+          << csvCell(std::string(unitLabel(info.dimension, units))) << ','
+          << fromSi(set.values.*info.member, info.dimension, units) << ','
+          << csvCell(std::string(info.meaning)) << '\n';
+    writeCsvTarget(o.common.csv, csv.str());
+    if (o.common.csv == "-") return;
+  }
   if (o.common.json) {
-    std::cout << toParameterJson(set, units);
+    // The parameter file's own format (which --params reads back), with the schema key.
+    printJson(nlohmann::ordered_json::parse(toParameterJson(set, units)));
     return;
   }
+  if (!o.common.csv.empty()) return;
   std::printf("Parameter set: %s (%s units)\n", set.name.c_str(),
               std::string(unitSystemName(units)).c_str());
   ParameterGroup group{};
@@ -92,11 +121,23 @@ void registerParamsCommand(CLI::App& app, int& exitCode) {
   auto* cmd = app.add_subcommand(
       "params", "Print the resolved parameter set, list presets, validate or save a file");
   addCommonOptions(*cmd, o->common);
-  cmd->add_flag("--list-presets", o->list_presets, "List the built-in parameter sets");
-  cmd->add_flag("--markdown", o->markdown, "Print the parameter reference as a Markdown table");
-  cmd->add_option("--validate", o->validate_file,
-                  "Check a parameter file and report the first problem");
-  cmd->add_option("--save", o->save_file, "Save the resolved set to a parameter file (in --units)");
+  auto* list = cmd->add_flag("--list-presets", o->list_presets, "List the built-in parameter sets");
+  auto* markdown =
+      cmd->add_flag("--markdown", o->markdown, "Print the parameter reference as a Markdown table");
+  auto* validate = cmd->add_option("--validate", o->validate_file,
+                                   "Check a parameter file ('-': standard input) and report the "
+                                   "first problem")
+                       ->type_name("FILE")
+                       ->check(ExistingFileOrStdin);
+  cmd->add_option("--save", o->save_file, "Save the resolved set to a parameter file (in --units)")
+      ->type_name("FILE");
+  addCsvOption(*cmd, o->common.csv,
+               "Write the resolved set (key, symbol, unit, value, meaning; with --list-presets "
+               "the presets)")
+      ->excludes(markdown)
+      ->excludes(validate);
+  markdown->excludes(list);
+  validate->excludes(list)->excludes(markdown);
   cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
 }
 

@@ -96,12 +96,22 @@ void runNonlinearModel(const SimulateOptions& o, const ParameterSet& set) {
     return true;
   });
   if (r.status == RunStatus::InvalidInput) throw InputError(r.message);
+  // A derailment is a result; an integrator or model that gave up is a failed computation (exit
+  // status 1), reported after the output, which shows how far the run got.
+  const bool failed = r.status == RunStatus::BlowUp || r.status == RunStatus::StepSizeUnderflow ||
+                      r.status == RunStatus::ModelError;
+  const auto reportFailure = [&] {
+    if (failed)
+      throw ComputationError("the run failed at t = " + std::to_string(r.end_time) +
+                             " s: " + std::string(runStatusName(r.status)) +
+                             (r.message.empty() ? "" : ": " + r.message));
+  };
 
   if (!o.common.csv.empty()) {
     std::ostringstream csv;
     writeNonlinearHistoryCsv(csv, h, o.common.unitSystem(), o.diagnostics);
     writeCsvTarget(o.common.csv, csv.str());
-    if (o.common.csv == "-") return;
+    if (o.common.csv == "-") return reportFailure();
   }
   const double len = fromSi(1.0, Dimension::Length, o.common.unitSystem());
   if (o.common.json) {
@@ -124,7 +134,7 @@ void runNonlinearModel(const SimulateOptions& o, const ParameterSet& set) {
                   {"evaluations", r.evaluations}};
     j["model_options"] = nl.describe(setup);
     printJson(j);
-    return;
+    return reportFailure();
   }
   const auto L = std::string(unitLabel(Dimension::Length, o.common.unitSystem()));
   std::printf("Nonlinear response (%s%s), %s, V = %.6g\n",
@@ -141,6 +151,7 @@ void runNonlinearModel(const SimulateOptions& o, const ParameterSet& set) {
   std::printf("  %lld steps accepted, %lld rejected, %lld evaluations\n", r.accepted_steps,
               r.rejected_steps, r.evaluations);
   std::printf("  (write every sample with --csv FILE; add --diagnostics for per-wheel columns)\n");
+  reportFailure();
 }
 
 void run(const SimulateOptions& o) {
@@ -157,6 +168,12 @@ void registerSimulateCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Time history from an initial lateral displacement");
   addCommonOptions(*cmd, o->common);
+  cmd->footer(
+      "The initial state is the thesis's x0 = -0.011 ft unless --x0 says otherwise. A\n"
+      "nonlinear run ends with a status: completed, flange-climb-derailment (a wheelset\n"
+      "left the geometry's range, at that time), blow-up or step-size-underflow; the last\n"
+      "two, and a contact model that fails, are a failed computation: exit status 1, after\n"
+      "the output.");
   cmd->add_option("--model", o->model, "Model")
       ->check(CLI::IsMember({"linear", "nonlinear"}))
       ->capture_default_str();
@@ -176,6 +193,9 @@ void registerSimulateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--method", o->method, "Linear: exact (matrix exponential) or rk4 (LINMOD's)")
       ->check(CLI::IsMember({"exact", "rk4"}))
       ->capture_default_str();
+  addCsvOption(*cmd, o->common.csv,
+               "Write every sample (t, x, yaw, warp and their rates; with --diagnostics the "
+               "per-wheel columns)");
   addNonlinearOptions(*cmd, o->nonlinear, "");
   cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
 }

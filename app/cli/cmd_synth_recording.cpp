@@ -65,9 +65,18 @@ void registerSynthRecordingCommand(CLI::App& app, int& exitCode) {
       "Write a SYNTHETIC raw four-channel recording of a released truck, from the linear model, "
       "with its import profile");
   addCommonOptions(*cmd, o->common);
+  cmd->footer(
+      "The transducers' noise and a 12-bit converter over 0..10 V are simulated; the\n"
+      "recording says SYNTHETIC in its header, and so does every fit of it.");
   cmd->add_option("--speed", o->speed, "Forward speed, in --units")->required();
+  cmd->add_option("--csv", o->common.csv,
+                  "The raw recording to write (its import profile goes beside it, see "
+                  "--profile-out)")
+      ->type_name("FILE")
+      ->required();
   cmd->add_option("--profile-out", o->profile_out,
-                  "Import profile to write (default: the --csv name with .profile.json)");
+                  "Import profile to write (default: the --csv name with .profile.json)")
+      ->type_name("FILE");
   cmd->add_option("--sample-rate", o->sample_rate, "Hz")->capture_default_str();
   cmd->add_option("--duration", o->duration, "Record length, s")->capture_default_str();
   cmd->add_option("--release", o->release, "Time the held truck is let go, s")

@@ -1,6 +1,7 @@
 // rollerrig-cli validate: the thesis's tables as printed beside this program's numbers: Table 6
 // (LINMOD damping and frequency) and Table 8 (LINMOD and NLINMOD hunting speeds), and the
 // experiments (Tables 2 and 4) beside the models.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -26,6 +27,8 @@ struct ValidateOptions {
   NonlinearCliOptions nonlinear;
   bool skip_nonlinear = false;
   double duration = 20;
+  unsigned jobs = 0;
+  bool timing = false;
 };
 
 Parameters setup(const Parameters& base, double yaw_lbft, double warp_lbft) {
@@ -46,6 +49,7 @@ nlohmann::ordered_json orNull(const std::optional<double>& v) {
 }
 
 void run(const ValidateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
   const ParameterSet base = o.common.resolveParameters();
   const double ft = kMetresPerFoot;
   nlohmann::ordered_json j;
@@ -109,6 +113,7 @@ void run(const ValidateOptions& o) {
       geometry = setups.back().geometry->describe();
     }
     HuntingSettings hs = o.nonlinear.huntingSettings(o.duration);
+    hs.threads = o.jobs;
     hs.stop_at_flange_contact_speed = true;  // the table needs the speeds, not the runs above
     hs.fit_decay = false;
     if (!o.nonlinear.toleranceGiven()) hs.rtol = kHuntingScanRtol;
@@ -157,6 +162,7 @@ void run(const ValidateOptions& o) {
     ++rowIndex;
   }
 
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (o.common.json) {
     j["table6"] = t6;
     j["table8"] = t8;
@@ -181,6 +187,7 @@ void run(const ValidateOptions& o) {
          "(--geometry table, the default); nothing is tuned to them. The "
          "hunting speed is the first speed whose flange contact lasts into "
          "the run's last window (sustained, as the thesis recorded it)"}};
+    if (o.timing) j["wall_time_s"] = wall;
     printJson(j);
     return;
   }
@@ -271,6 +278,7 @@ void run(const ValidateOptions& o) {
             : (std::snprintf(b, 32, "%+.0f%%", 100 * r["linear_above_experiment"].get<double>()),
                b));
   }
+  if (o.timing) std::printf("\n(%.3g s wall time)\n", wall);
 }
 
 }  // namespace
@@ -286,6 +294,8 @@ void registerValidateCommand(CLI::App& app, int& exitCode) {
                 "Leave out the nonlinear hunting-speed searches (seven setups, 10-55 ft/s)");
   cmd->add_option("--duration", o->duration, "Simulated time per nonlinear run, s")
       ->capture_default_str();
+  addJobsOption(*cmd, o->jobs);
+  addTimingOption(*cmd, o->timing);
   addNonlinearOptions(*cmd, o->nonlinear, "--rk4-step");
   cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
 }

@@ -1,17 +1,25 @@
 #include "recording_input.hpp"
 
 #include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli_common.hpp"
 
 namespace rrw::cli {
 
 void addRecordingInputOptions(CLI::App& cmd, RecordingInput& in) {
-  cmd.add_option("FILE", in.file, "Recording: raw (with --profile), processed, or LAT/YAW/WARP")
+  cmd.add_option("FILE", in.file,
+                 "Recording: raw (with --profile), processed, or LAT/YAW/WARP; '-' reads it "
+                 "from standard input")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->type_name("FILE")
+      ->check(ExistingFileOrStdin);
   auto* g = "Reading the recording";
   cmd.add_option("--profile", in.profile, "Import profile (JSON) of a raw four-channel recording")
       ->group(g)
-      ->check(CLI::ExistingFile);
+      ->type_name("FILE")
+      ->check(ExistingFileOrStdin);
   cmd.add_option("--format", in.format, "Kind of file")
       ->group(g)
       ->check(CLI::IsMember({"auto", "raw", "processed", "thesis"}))
@@ -47,10 +55,30 @@ Recording readRecordingInput(const RecordingInput& in) {
   std::string format = in.format;
   if (format == "auto")
     format = !in.profile.empty() ? "raw" : thesisOutputChannel(in.file) ? "thesis" : "processed";
+  if (in.file == "-" && in.profile == "-")
+    throw InputError("--profile: standard input already holds the recording");
+  // Standard input ("-") through the readers' stream entry points, named "<stdin>" in messages.
+  std::istringstream stdinText;
+  if (in.file == "-") stdinText.str(readInput(in.file));
+  const std::string origin = inputName(in.file);
   std::optional<Recording> r;
   if (format == "raw") {
     if (in.profile.empty()) throw InputError("a raw recording needs --profile");
-    r = readRawRecording(in.file, loadImportProfile(in.profile), o);
+    const ImportProfile profile =
+        in.profile == "-" ? parseImportProfileJson(readInput(in.profile), inputName(in.profile))
+                          : loadImportProfile(in.profile);
+    r = in.file == "-" ? readRawRecording(stdinText, origin, profile, o)
+                       : readRawRecording(in.file, profile, o);
+  } else if (in.file == "-") {
+    if (!in.profile.empty())
+      throw InputError("--profile is for raw recordings, not --format " + format);
+    if (format == "thesis") {
+      if (!in.thesis_channel)
+        throw InputError("-: a LAT/YAW/WARP file on standard input needs --column");
+      r = readThesisOutput(stdinText, origin, *in.thesis_channel, o);
+    } else {
+      r = readProcessedRecording(stdinText, origin, o);
+    }
   } else {
     if (!in.profile.empty())
       throw InputError("--profile is for raw recordings, not --format " + format);
@@ -62,10 +90,10 @@ Recording readRecordingInput(const RecordingInput& in) {
     r = format == "thesis" ? readThesisOutput(in.file, o, in.thesis_channel)
                            : readProcessedRecording(in.file, o);
   }
-  if (!r) throw InputError(in.file + ": reading was cancelled");
+  if (!r) throw InputError(origin + ": reading was cancelled");
   if (r->skipped.count > 0) {
-    std::fprintf(stderr, "rollerrig-cli: warning: %s: skipped %llu bad line(s)%s\n",
-                 in.file.c_str(), static_cast<unsigned long long>(r->skipped.count),
+    std::fprintf(stderr, "rollerrig-cli: warning: %s: skipped %llu bad line(s)%s\n", origin.c_str(),
+                 static_cast<unsigned long long>(r->skipped.count),
                  r->skipped.count > r->skipped.first.size() ? "; the first ones:" : ":");
     for (const SkippedLine& s : r->skipped.first)
       std::fprintf(stderr, "  line %llu, column %d: %s\n", static_cast<unsigned long long>(s.line),

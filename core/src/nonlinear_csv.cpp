@@ -1,6 +1,9 @@
 #include "rrw/nonlinear_csv.hpp"
 
 #include <iomanip>
+#include <string>
+
+#include "rrw/time_history_csv.hpp"
 
 namespace rrw {
 
@@ -9,13 +12,32 @@ void writeNonlinearHistoryCsv(std::ostream& out, const std::vector<NonlinearSamp
   const double len = 1.0 / toSiFactor(Dimension::Length, units);
   const double force = 1.0 / toSiFactor(Dimension::Force, units);
   const double moment = 1.0 / toSiFactor(Dimension::Moment, units);
-  out << "t,x,xdot,yaw,yawdot,warp,warpdot";
+  out << timeHistoryCsvHeader(units);
   if (diagnostics) {
+    const auto inverseLength =
+        std::string(" [1/") + std::string(unitLabel(Dimension::Length, units)) + "]";
+    struct Column {
+      const char* name;
+      Dimension dimension;
+    };
+    static const Column kColumns[] = {{"delta", Dimension::Angle},
+                                      {"r", Dimension::Length},
+                                      {"R", Dimension::Length},
+                                      {"gamma_lo", Dimension::Dimensionless},
+                                      {"gamma_la", Dimension::Dimensionless},
+                                      {"gamma_sp", Dimension::Dimensionless},
+                                      {"F_la", Dimension::Force},
+                                      {"F_lo", Dimension::Force},
+                                      {"M_sp", Dimension::Moment},
+                                      {"sat", Dimension::Dimensionless},
+                                      {"flange", Dimension::Dimensionless}};
     for (int i = 1; i <= 4; ++i)
-      for (const char* c : {"delta", "r", "R", "gamma_lo", "gamma_la", "gamma_sp", "F_la", "F_lo",
-                            "M_sp", "sat", "flange"})
-        out << ',' << c << '_' << i;
-    out << ",M_bear";
+      for (const Column& c : kColumns) {
+        const std::string name = std::string(c.name) + '_' + std::to_string(i);
+        out << ',' << csvColumn(name, c.dimension, units)
+            << (std::string_view(c.name) == "gamma_sp" ? inverseLength : "");
+      }
+    out << ',' << csvColumn("M_bear", Dimension::Moment, units);
   }
   out << '\n' << std::setprecision(10);
   for (const NonlinearSample& s : h) {
@@ -37,7 +59,9 @@ void writeNonlinearHistoryCsv(std::ostream& out, const std::vector<NonlinearSamp
 void writeBifurcationCsv(std::ostream& out, const BifurcationDiagram& d, UnitSystem units) {
   const double len = 1.0 / toSiFactor(Dimension::Length, units);
   const double spd = 1.0 / toSiFactor(Dimension::Speed, units);
-  out << "sweep,speed,amplitude,frequency,class\n" << std::setprecision(10);
+  out << "sweep," << csvColumn("speed", Dimension::Speed, units) << ','
+      << csvColumn("amplitude", Dimension::Length, units) << ",frequency [rad/s],class\n"
+      << std::setprecision(10);
   for (const auto* sweep : {&d.up, &d.down})
     for (const BifurcationPoint& p : *sweep)
       out << (sweep == &d.up ? "up" : "down") << ',' << p.speed * spd << ',' << p.amplitude * len

@@ -52,8 +52,10 @@ ParameterSet parseParameterJson(std::string_view text, std::string_view origin,
   }
   if (!doc.is_object()) fail(origin, "the document must be a JSON object");
 
-  static const std::set<std::string> kTopKeys{"format", "format_version", "name",
-                                              "notes",  "units",          "values"};
+  // "schema": what rollerrig-cli adds to all its JSON (params --json prints this format), read
+  // back by --params -; ignored.
+  static const std::set<std::string> kTopKeys{"format", "format_version", "name",  "notes",
+                                              "units",  "values",         "schema"};
   for (const auto& [key, _] : doc.items())
     if (!kTopKeys.count(key)) fail(origin, "unknown key '" + key + "'");
 

@@ -4,9 +4,24 @@
 
 namespace rrw {
 
+std::string csvColumn(std::string_view name, Dimension d, UnitSystem units) {
+  std::string s(name);
+  if (d != Dimension::Dimensionless) (s += " [") += std::string(unitLabel(d, units)) += "]";
+  return s;
+}
+
+std::string timeHistoryCsvHeader(UnitSystem units) {
+  return csvColumn("t", Dimension::Time, units) + ',' + csvColumn("x", Dimension::Length, units) +
+         ',' + csvColumn("xdot", Dimension::Speed, units) + ',' +
+         csvColumn("yaw", Dimension::Angle, units) + ',' +
+         csvColumn("yawdot", Dimension::AngularRate, units) + ',' +
+         csvColumn("warp", Dimension::Angle, units) + ',' +
+         csvColumn("warpdot", Dimension::AngularRate, units);
+}
+
 void writeTimeHistoryCsv(std::ostream& out, const TimeHistory& h, UnitSystem units) {
   const double len = 1.0 / toSiFactor(Dimension::Length, units);
-  out << "t,x,xdot,yaw,yawdot,warp,warpdot\n" << std::setprecision(10);
+  out << timeHistoryCsvHeader(units) << '\n' << std::setprecision(10);
   for (const Sample& s : h) {
     out << s.t << ',' << s.q[kX] * len << ',' << s.q[kXDot] * len << ',' << s.q[kYaw] << ','
         << s.q[kYawDot] << ',' << s.q[kWarp] << ',' << s.q[kWarpDot] << '\n';
@@ -16,7 +31,9 @@ void writeTimeHistoryCsv(std::ostream& out, const TimeHistory& h, UnitSystem uni
 void writeRootLocusCsv(std::ostream& out, const std::vector<ModalAnalysis>& locus,
                        UnitSystem units) {
   const double spd = 1.0 / toSiFactor(Dimension::Speed, units);
-  out << "speed,mode,re,im,zeta,wn\n" << std::setprecision(10);
+  out << csvColumn("speed", Dimension::Speed, units)
+      << ",mode,re [1/s],im [rad/s],zeta,wn [rad/s]\n"
+      << std::setprecision(10);
   for (const ModalAnalysis& m : locus)
     for (std::size_t i = 0; i < m.modes.size(); ++i) {
       const Mode& mode = m.modes[i];

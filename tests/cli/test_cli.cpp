@@ -10,8 +10,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using rrw::test::cli;
@@ -63,7 +66,7 @@ TEST(Cli, SimulateWritesTheCsvContract) {
   std::string header, first;
   std::getline(in, header);
   std::getline(in, first);
-  EXPECT_EQ(header, "t,x,xdot,yaw,yawdot,warp,warpdot");
+  EXPECT_EQ(header, "t [s],x [ft],xdot [ft/s],yaw [rad],yawdot [rad/s],warp [rad],warpdot [rad/s]");
   EXPECT_EQ(first.substr(0, 8), "0,-0.011");
   int rows = 1;
   for (std::string line; std::getline(in, line);) ++rows;
@@ -74,13 +77,14 @@ TEST(Cli, SimulateWritesTheCsvContract) {
 TEST(Cli, LocusCsvHeader) {
   const Result r = cli("locus --from 10 --to 40 --steps 4 --csv -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "speed,mode,re,im,zeta,wn");
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+            "speed [ft/s],mode,re [1/s],im [rad/s],zeta,wn [rad/s]");
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1 + 4 * 6);
 }
 
 TEST(Cli, ParamsListsPresetsAndValidatesFiles) {
   const auto list = json(cli("params --list-presets --json"));
-  EXPECT_EQ(list.size(), 8u);
+  EXPECT_EQ(list["presets"].size(), 8u);
   const fs::path dir = scratch();
   const auto file = (dir / "p.json").string();
   ASSERT_EQ(cli("params --save " + file).exit_code, 0);
@@ -155,8 +159,13 @@ TEST(Cli, SimulateNonlinearWritesDiagnosticColumns) {
   std::string header, first;
   std::getline(in, header);
   std::getline(in, first);
-  EXPECT_EQ(header.rfind("t,x,xdot,yaw,yawdot,warp,warpdot,delta_1,r_1,R_1,", 0), 0u);
-  EXPECT_NE(header.find("flange_4,M_bear"), std::string::npos);
+  EXPECT_EQ(header.rfind("t [s],x [ft],xdot [ft/s],yaw [rad],yawdot [rad/s],warp [rad],"
+                         "warpdot [rad/s],delta_1 [rad],r_1 [ft],R_1 [ft],gamma_lo_1,gamma_la_1,"
+                         "gamma_sp_1 [1/ft],F_la_1 [lbf],F_lo_1 [lbf],M_sp_1 [lbf ft],sat_1,",
+                         0),
+            0u)
+      << header;
+  EXPECT_NE(header.find("flange_4,M_bear [lbf ft]"), std::string::npos);
   EXPECT_EQ(std::count(header.begin(), header.end(), ','),
             std::count(first.begin(), first.end(), ','));
   int rows = 1;
@@ -210,7 +219,7 @@ TEST(Cli, BifurcationWritesBothSweeps) {
   const Result r = cli("bifurcation --from 28 --to 32 --step 2 --duration 4 --csv " + csv.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = slurp(csv);
-  EXPECT_EQ(text.rfind("sweep,speed,amplitude,frequency,class\n", 0), 0u);
+  EXPECT_EQ(text.rfind("sweep,speed [ft/s],amplitude [ft],frequency [rad/s],class\n", 0), 0u);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 7);  // header + 3 up + 3 down
   EXPECT_NE(text.find("down,32,"), std::string::npos);
   fs::remove_all(dir);
@@ -225,22 +234,258 @@ TEST(Cli, ValidatePutsEveryLinearRowInsideTheTolerances) {
   for (const auto& r : j["table8"]) EXPECT_GT(r["linmod_above_experiment"].get<double>(), 0);
 }
 
-TEST(Cli, ManPageDocumentsEverySubcommand) {
-  // The man page is written by hand: this keeps it from drifting behind the CLI.
+// ---- the conventions (cli_common.hpp) ------------------------------------------------------
+
+namespace {
+
+// The subcommands `rollerrig-cli --help` lists.
+std::vector<std::string> subcommands() {
   const Result r = cli("--help");
-  ASSERT_EQ(r.exit_code, 0);
-  const std::string man = slurp(RRW_MAN_PAGE);
-  ASSERT_FALSE(man.empty());
+  EXPECT_EQ(r.exit_code, 0);
+  std::vector<std::string> names;
   std::istringstream help(r.out.substr(r.out.find("Subcommands:")));
   std::string line;
   std::getline(help, line);
-  int documented = 0;
   while (std::getline(help, line)) {
     std::istringstream words(line);
     std::string name;
-    if (!(words >> name)) continue;
-    EXPECT_NE(man.find(".SS " + name + "\n"), std::string::npos) << "man page lacks " << name;
-    ++documented;
+    if (words >> name) names.push_back(name);
   }
-  EXPECT_GE(documented, 5);
+  return names;
+}
+
+// The options of `sub --help`, by the group heading they are listed under ("Options" for the
+// subcommand's own).
+std::map<std::string, std::vector<std::string>> optionsByGroup(const std::string& sub) {
+  const Result r = cli(sub + " --help");
+  EXPECT_EQ(r.exit_code, 0) << sub;
+  std::map<std::string, std::vector<std::string>> groups;
+  std::istringstream help(r.out);
+  std::string group;
+  for (std::string line; std::getline(help, line);) {
+    if (!line.empty() && line[0] != ' ' && line.back() == ':') {
+      group = line.substr(0, line.size() - 1);
+      continue;
+    }
+    if (group.empty() || group == "Positionals") continue;
+    std::istringstream words(line);
+    std::string first;
+    if (!(words >> first)) continue;
+    if (first.rfind("-", 0) != 0) continue;  // a wrapped description
+    // "-j,--jobs" or "--csv": the long name.
+    std::string name = first.substr(0, first.find_first_of(" "));
+    if (const auto comma = name.find(",--"); comma != std::string::npos)
+      name = name.substr(comma + 1);
+    if (name.rfind("--", 0) != 0 || name == "--help") continue;
+    groups[group].push_back(name);
+  }
+  return groups;
+}
+
+std::string roffName(const std::string& option) {
+  std::string out;
+  for (char c : option) out += c == '-' ? std::string("\\-") : std::string(1, c);
+  return out;
+}
+
+// The man page's text from `.S? title` to the next heading of the same level or above.
+std::string manSection(const std::string& man, const std::string& heading) {
+  const auto start = man.find(heading + "\n");
+  if (start == std::string::npos) return {};
+  auto end = man.find("\n.SH ", start + 1);
+  if (heading.rfind(".SS", 0) == 0) end = std::min(end, man.find("\n.SS ", start + 1));
+  return man.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+}  // namespace
+
+TEST(Cli, UsageErrorsExitTwoWithOneLineNamingTheArgument) {
+  struct Case {
+    const char* args;
+    const char* names;
+  };
+  for (const Case& c :
+       {Case{"frobnicate", "frobnicate"}, Case{"", "subcommand"}, Case{"--frob", "--frob"},
+        Case{"eig --sped 10", "--sped"}, Case{"eig", "--speed"}, Case{"eig --speed", "--speed"},
+        Case{"eig --speed fast", "--speed"}, Case{"eig --speed 10 stray", "stray"},
+        Case{"eig --speed 10 --units cubits", "--units"}, Case{"eig --speed 0", "--speed"},
+        Case{"critical --csv out.csv", "--csv"},
+        Case{"simulate --model quantum --speed 1 --duration 1", "--model"},
+        Case{"hunting --jobs many", "--jobs"}, Case{"fit", "FILE"},
+        Case{"fit /nonexistent.csv", "/nonexistent.csv"},
+        Case{"params --params /nonexistent.json", "/nonexistent.json"},
+        Case{"params --markdown --list-presets", "--list-presets"}}) {
+    const Result r = cli(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << c.args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("rollerrig-cli: error: ", 0), 0u) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << ": " << r.err;
+  }
+}
+
+TEST(Cli, EveryAdvertisedCsvIsWritten) {
+  // One cheap command per subcommand whose help offers --csv; a subcommand that starts offering
+  // it without an entry here fails the test.
+  const fs::path recordings = fs::path(RRW_SOURCE_DIR) / "resources" / "recordings";
+  const std::string processed = (recordings / "synthetic-vt1989-19.85fps-processed.csv").string();
+  const std::map<std::string, std::string> commands{
+      {"params", "params"},
+      {"eig", "eig --speed 19.85"},
+      {"locus", "locus --from 10 --to 40 --steps 4"},
+      {"simulate", "simulate --speed 19.85 --duration 0.1"},
+      {"fit", "fit " + processed + " --from 0.5"},
+      {"convert", "convert " + processed},
+      {"synth-recording", "synth-recording --speed 19.85 --duration 1"},
+      {"hunting", "hunting --from 24 --to 30 --step 6 --duration 2"},
+      {"bifurcation", "bifurcation --from 28 --to 30 --step 2 --duration 2"}};
+  const fs::path dir = scratch();
+  for (const std::string& sub : subcommands()) {
+    bool offers = false;
+    for (const auto& [group, options] : optionsByGroup(sub))
+      offers = offers || std::find(options.begin(), options.end(), "--csv") != options.end();
+    const auto it = commands.find(sub);
+    if (!offers) {
+      EXPECT_EQ(it, commands.end()) << sub << " no longer offers --csv";
+      continue;
+    }
+    ASSERT_NE(it, commands.end()) << sub << " offers --csv: add a command for it here";
+    const fs::path file = dir / (sub + ".csv");
+    const Result r = cli(it->second + " --csv " + file.string());
+    ASSERT_EQ(r.exit_code, 0) << it->second << ": " << r.err;
+    const std::string text = slurp(file);
+    ASSERT_FALSE(text.empty()) << sub << " wrote no CSV";
+    // The header: the first line that is not a comment (convert's carry the source's).
+    std::istringstream in(text);
+    std::string header;
+    while (std::getline(in, header) && header.rfind("#", 0) == 0) {
+    }
+    EXPECT_GE(std::count(text.begin(), text.end(), '\n'), 2) << sub;
+    // Units in the header wherever a column has one (params: a unit column).
+    if (sub != "params" && sub != "synth-recording")
+      EXPECT_NE(header.find(" ["), std::string::npos) << sub << ": " << header;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Cli, CsvToStandardOutput) {
+  const Result r = cli("eig --speed 19.85 --csv -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("mode,re [1/s],im [rad/s],zeta,wn [rad/s]", 0), 0u) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 7);  // header + 6 modes
+}
+
+TEST(Cli, DashReadsParametersAndRecordingsFromStandardInput) {
+  const std::string self = RRW_CLI_PATH;
+  // A parameter set through a pipe: params --json prints a parameter file.
+  const Result piped =
+      rrw::test::runCommand("sh -c '" + self + " params --preset vt-1989-yaw0-warp227.6 --json | " +
+                            self + " critical --params - --json'");
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  const auto viaPipe = nlohmann::json::parse(piped.out);
+  const auto direct = json(cli("critical --preset vt-1989-yaw0-warp227.6 --json"));
+  EXPECT_EQ(viaPipe["critical_speed_ft_s"], direct["critical_speed_ft_s"]);
+  const Result valid = rrw::test::runCommand("sh -c '" + self + " params --json | " + self +
+                                             " params --validate -'");
+  EXPECT_EQ(valid.exit_code, 0) << valid.err;
+  EXPECT_NE(valid.out.find("<stdin>: valid"), std::string::npos) << valid.out;
+
+  // A recording: the same fit as from the file.
+  const std::string file = (fs::path(RRW_SOURCE_DIR) / "resources" / "recordings" /
+                            "synthetic-vt1989-19.85fps-processed.csv")
+                               .string();
+  const Result fromStdin =
+      rrw::test::runCommand("sh -c '" + self + " fit - --from 0.5 --json < " + file + "'");
+  ASSERT_EQ(fromStdin.exit_code, 0) << fromStdin.err;
+  const auto a = nlohmann::json::parse(fromStdin.out);
+  const auto b = json(cli("fit " + file + " --from 0.5 --json"));
+  EXPECT_EQ(a["zeta"], b["zeta"]);
+  EXPECT_EQ(a["file"], "-");
+  // Bad input on stdin is named as such.
+  const Result bad = rrw::test::runCommand("sh -c 'echo nonsense | " + self + " fit -'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("<stdin>"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, JsonCarriesTheSchemaAndRepeatsWithoutTiming) {
+  for (const char* args :
+       {"eig --speed 19.85 --json", "critical --json", "params --json",
+        "params --list-presets --json", "locus --from 10 --to 20 --steps 2 --json",
+        "simulate --speed 19.85 --duration 0.1 --json", "validate --skip-nonlinear --json"}) {
+    const Result r = cli(args);
+    const auto j = json(r);
+    ASSERT_TRUE(j.is_object()) << args;
+    EXPECT_EQ(j["schema"], "rollerrig-cli/1") << args;
+    EXPECT_EQ(r.out.rfind("{\n  \"schema\": \"rollerrig-cli/1\",", 0), 0u) << args;  // first
+  }
+  const std::string hunting = "hunting --from 30 --to 36 --step 6 --duration 2 --json";
+  const Result first = cli(hunting), second = cli(hunting);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.out, second.out);  // no wall-clock time unless asked for
+  EXPECT_EQ(json(first).count("wall_time_s"), 0u);
+  const auto timed = json(cli(hunting + " --timing"));
+  EXPECT_TRUE(timed["wall_time_s"].is_number());
+}
+
+TEST(Cli, JobsSetsTheThreadsNotTheResults) {
+  const std::string hunting = "hunting --from 30 --to 42 --step 6 --duration 2 --json";
+  const Result one = cli(hunting + " --jobs 1"), two = cli(hunting + " -j 2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  for (const char* sub : {"hunting", "bifurcation", "validate"}) {
+    const auto groups = optionsByGroup(sub);
+    const auto& own = groups.at("Options");
+    EXPECT_NE(std::find(own.begin(), own.end(), "--jobs"), own.end()) << sub;
+  }
+}
+
+TEST(Cli, ManPageListsEveryOptionOfEverySubcommand) {
+  // The build generates the option sections from the CLI's definitions
+  // (packaging/cli_reference.cmake); this checks the generator leaves nothing out.
+  const std::string man = slurp(RRW_MAN_PAGE);
+  ASSERT_FALSE(man.empty()) << RRW_MAN_PAGE;
+  const std::map<std::string, std::string> shared{{"Parameter set and output", "COMMON OPTIONS"},
+                                                  {"Nonlinear model", "NONLINEAR MODEL OPTIONS"},
+                                                  {"Reading the recording", "RECORDING OPTIONS"}};
+  int checked = 0;
+  for (const std::string& sub : subcommands()) {
+    const std::string section = manSection(man, ".SS " + sub);
+    ASSERT_FALSE(section.empty()) << "man page lacks " << sub;
+    for (const auto& [group, options] : optionsByGroup(sub)) {
+      const auto sh = shared.find(group);
+      const std::string where = sh == shared.end() ? section : manSection(man, ".SH " + sh->second);
+      if (sh != shared.end())
+        EXPECT_NE(section.find(sh->second), std::string::npos) << sub << " omits " << sh->second;
+      for (const std::string& option : options) {
+        EXPECT_NE(where.find(roffName(option)), std::string::npos)
+            << sub << " " << option << " is not in the man page (" << group << ")";
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 60);
+  // The hand-written parts are there too.
+  for (const char* part : {".SH EXIT STATUS", ".SH OUTPUT", "rollerrig\\-cli/1", ".SH EXAMPLES"})
+    EXPECT_NE(man.find(part), std::string::npos) << part;
+}
+
+TEST(Cli, BashCompletionKnowsSubcommandsOptionsAndValues) {
+  const std::string script = RRW_BASH_COMPLETION;
+  ASSERT_EQ(rrw::test::runCommand("bash -n " + script).exit_code, 0);
+  auto complete = [&](const std::string& words) {
+    // COMP_WORDS as bash splits the line; the word under the cursor is the last one.
+    const Result r = rrw::test::runCommand(
+        "bash -c 'source " + script + "; COMP_WORDS=(" + words +
+        "); COMP_CWORD=$((${#COMP_WORDS[@]} - 1)); _rollerrig_cli; echo \"${COMPREPLY[*]}\"'");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.out;
+  };
+  EXPECT_EQ(complete("rollerrig-cli sim"), "simulate\n");
+  EXPECT_NE(complete("rollerrig-cli simulate --mo").find("--model"), std::string::npos);
+  EXPECT_EQ(complete("rollerrig-cli simulate --model \"\""), "linear nonlinear\n");
+  EXPECT_EQ(complete("rollerrig-cli eig --units \"\""), "imperial si\n");
+  EXPECT_NE(complete("rollerrig-cli hunting --j").find("--jobs"), std::string::npos);
 }

@@ -63,6 +63,7 @@ for f in ./usr/bin/rollerrig ./usr/bin/rollerrig-cli ./usr/bin/rollerrig-view3d 
          ./usr/share/rollerrig/contact/whraila1_aar_wide_flange_132re.txt \
          ./usr/share/rollerrig/recordings/synthetic-vt1989-19.85fps.csv \
          ./usr/share/lintian/overrides/rollerrig-workbench \
+         ./usr/share/bash-completion/completions/rollerrig-cli \
          $doc/copyright $doc/changelog.gz $doc/README.md $doc/CHANGELOG.md \
          $doc/docs/cli.md $doc/docs/images/main-window.png; do
   grep -q " $f\$" "$work/contents" || fail "package lacks $f"

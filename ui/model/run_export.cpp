@@ -21,8 +21,8 @@ std::string runCsv(const TimeHistory& samples, const WheelHistory& wheels, UnitS
   // The state columns as core's writeTimeHistoryCsv writes them (its header, precision and
   // units); core's nonlinear writer needs every diagnostic, the run keeps only the plotted ones.
   const double len = 1.0 / toSiFactor(Dimension::Length, units);
-  csv << "t,x,xdot,yaw,yawdot,warp,warpdot";
-  writeWheelCsvHeader(csv);
+  csv << timeHistoryCsvHeader(units);
+  writeWheelCsvHeader(csv, units);
   csv << '\n' << std::setprecision(10);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Sample& s = samples[i];

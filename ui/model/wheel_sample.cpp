@@ -1,5 +1,8 @@
 #include "model/wheel_sample.hpp"
 
+#include <string>
+#include <utility>
+
 namespace rrw::ui {
 
 WheelSample wheelSample(const NonlinearSample& s) {
@@ -13,10 +16,17 @@ WheelSample wheelSample(const NonlinearSample& s) {
   return w;
 }
 
-void writeWheelCsvHeader(std::ostream& out) {
+void writeWheelCsvHeader(std::ostream& out, UnitSystem units) {
+  const std::string force = " [" + std::string(unitLabel(Dimension::Force, units)) + "]";
+  const std::string spin = " [1/" + std::string(unitLabel(Dimension::Length, units)) + "]";
   for (int i = 1; i <= 4; ++i)
-    for (const char* c : {"F_la", "gamma_lo", "gamma_la", "gamma_sp", "sat", "delta"})
-      out << ',' << c << '_' << i;
+    for (const auto& [c, unit] : {std::pair<const char*, std::string>{"F_la", force},
+                                  {"gamma_lo", ""},
+                                  {"gamma_la", ""},
+                                  {"gamma_sp", spin},
+                                  {"sat", ""},
+                                  {"delta", " [rad]"}})
+      out << ',' << c << '_' << i << unit;
 }
 
 void writeWheelCsvValues(std::ostream& out, const WheelSample& w, UnitSystem units) {

@@ -10,13 +10,14 @@
 
 namespace rrw {
 
-// "t,x,xdot,yaw,yawdot,warp,warpdot", then, for samples with diagnostics, per wheel i = 1..4:
-// delta_i, r_i, R_i (lengths), gamma_lo_i, gamma_la_i, gamma_sp_i (1/length), F_la_i, F_lo_i
-// (forces), M_sp_i (moment), sat_i (force ratio r), flange_i (0/1); then M_bear (moment).
+// timeHistoryCsvHeader ("t [s],x [ft],..."), then, for samples with diagnostics, per wheel
+// i = 1..4: delta_i [rad], r_i, R_i (lengths), gamma_lo_i, gamma_la_i, gamma_sp_i (1/length),
+// F_la_i, F_lo_i (forces), M_sp_i (moment), sat_i (force ratio r), flange_i (0/1); then M_bear
+// (moment). Every dimensioned column names its unit, as "r_1 [ft]".
 void writeNonlinearHistoryCsv(std::ostream& out, const std::vector<NonlinearSample>& h,
                               UnitSystem units, bool diagnostics);
 
-// "sweep,speed,amplitude,frequency,class": sweep is "up" or "down".
+// "sweep,speed [ft/s],amplitude [ft],frequency [rad/s],class": sweep is "up" or "down".
 void writeBifurcationCsv(std::ostream& out, const BifurcationDiagram& d, UnitSystem units);
 
 }  // namespace rrw

@@ -6,6 +6,8 @@
 //   "name": "...", "notes": "...", "units": "imperial" | "si",
 //   "values": { "half_gauge": 0.5, ... }
 // }
+//
+// A top-level "schema" key (rollerrig-cli's JSON output carries one) is accepted and ignored.
 #pragma once
 
 #include <filesystem>

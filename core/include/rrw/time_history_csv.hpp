@@ -1,7 +1,10 @@
-// CSV writers for results (time histories, root loci), in a chosen unit system.
+// CSV writers for results (time histories, root loci), in a chosen unit system. Every header
+// names its units as the recording readers understand them ("x [ft]", "t [s]").
 #pragma once
 
 #include <ostream>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "rrw/modal_analysis.hpp"
@@ -10,10 +13,18 @@
 
 namespace rrw {
 
-// Header "t,x,xdot,yaw,yawdot,warp,warpdot", then one row per sample; lengths in ft or m.
+// "name [unit]", or the bare name for a dimensionless quantity.
+std::string csvColumn(std::string_view name, Dimension d, UnitSystem units);
+
+// "t [s],x [ft],xdot [ft/s],yaw [rad],yawdot [rad/s],warp [rad],warpdot [rad/s]" (m, m/s in SI),
+// without a line end.
+std::string timeHistoryCsvHeader(UnitSystem units);
+
+// timeHistoryCsvHeader, then one row per sample; lengths in ft or m.
 void writeTimeHistoryCsv(std::ostream& out, const TimeHistory& h, UnitSystem units);
 
-// Header "speed,mode,re,im,zeta,wn", one row per mode per speed; speed in ft/s or m/s.
+// Header "speed [ft/s],mode,re [1/s],im [rad/s],zeta,wn [rad/s]", one row per mode per speed;
+// speed in ft/s or m/s.
 void writeRootLocusCsv(std::ostream& out, const std::vector<ModalAnalysis>& locus,
                        UnitSystem units);
 

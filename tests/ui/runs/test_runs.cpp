@@ -222,7 +222,9 @@ class TestRuns : public QObject {
     QCOMPARE(files.size(), 2);
     QFile csv(files[0]);
     QVERIFY(csv.open(QIODevice::ReadOnly));
-    QCOMPARE(csv.readLine().trimmed(), QByteArray("t,x,xdot,yaw,yawdot,warp,warpdot"));
+    QCOMPARE(
+        csv.readLine().trimmed(),
+        QByteArray("t [s],x [ft],xdot [ft/s],yaw [rad],yawdot [rad/s],warp [rad],warpdot [rad/s]"));
     int rows = 0;
     while (!csv.readLine().isEmpty()) ++rows;
     QCOMPARE(rows, 101);

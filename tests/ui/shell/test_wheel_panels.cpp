@@ -313,10 +313,11 @@ class TestWheelPanels : public QObject {
     QVERIFY(csv.open(QIODevice::ReadOnly));
     const QList<QByteArray> header = csv.readLine().trimmed().split(',');
     QCOMPARE(header.size(), 7 + 4 * 6);
-    QCOMPARE(header[0], QByteArray("t"));
-    QCOMPARE(header[7], QByteArray("F_la_1"));
-    QCOMPARE(header[12], QByteArray("delta_1"));
-    QCOMPARE(header.back(), QByteArray("delta_4"));
+    QCOMPARE(header[0], QByteArray("t [s]"));
+    QCOMPARE(header[7], QByteArray("F_la_1 [lbf]"));
+    QCOMPARE(header[10], QByteArray("gamma_sp_1 [1/ft]"));
+    QCOMPARE(header[12], QByteArray("delta_1 [rad]"));
+    QCOMPARE(header.back(), QByteArray("delta_4 [rad]"));
     const QList<QByteArray> first = csv.readLine().trimmed().split(',');
     QCOMPARE(first.size(), header.size());
     // F_la_1 in lbf, gamma_sp_2 in 1/ft, to the file's 10 significant digits.
