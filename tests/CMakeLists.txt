@@ -86,8 +86,10 @@ target_link_libraries(rrw_cli_tests PRIVATE rrw_core GTest::gtest_main nlohmann_
                       rrw_options)
 target_compile_definitions(rrw_cli_tests PRIVATE RRW_CLI_PATH="$<TARGET_FILE:rollerrig-cli>"
                            RRW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           RRW_MAN_PAGE="${PROJECT_SOURCE_DIR}/packaging/rollerrig-cli.1")
-add_dependencies(rrw_cli_tests rollerrig-cli)
+                           RRW_MAN_PAGE="${CMAKE_BINARY_DIR}/packaging/man/rollerrig-cli.1"
+                           RRW_BASH_COMPLETION="${CMAKE_BINARY_DIR}/packaging/bash-completion/rollerrig-cli")
+# The man page and the completion script the build generates (packaging/CMakeLists.txt).
+add_dependencies(rrw_cli_tests rollerrig-cli cli_reference)
 rrw_discover_labelled_tests(rrw_cli_tests "${rrw_cli_long_tests}")
 
 if(RRW_BUILD_GUI)
@@ -105,9 +107,17 @@ add_test(NAME docs_current
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs_current.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_current PROPERTIES LABELS quick)
 
-# The Debian package: build it, unpack it, run what it installed.
+# The Debian package: build it, check it (lintian), unpack it and run what it installed with the
+# source and build trees hidden. An optimised build without sanitizers is held to the release
+# checks too (lintian's warnings, no source path in the binaries). 77: no mount namespace here.
 if(RRW_BUILD_GUI)
+  set(rrw_package_checks "")
+  if(NOT RRW_SANITIZE AND NOT RRW_FUZZ AND RRW_HARDEN AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+    set(rrw_package_checks release)
+  endif()
   add_test(NAME deb_package
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb_package.sh ${CMAKE_BINARY_DIR})
-  set_tests_properties(deb_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS long)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb_package.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${rrw_package_checks})
+  set_tests_properties(deb_package PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+                       LABELS long)
 endif()

@@ -1,6 +1,7 @@
 // rollerrig-cli validate: the thesis's tables as printed beside this program's numbers: Table 6
 // (LINMOD damping and frequency) and Table 8 (LINMOD and NLINMOD hunting speeds), and the
 // experiments (Tables 2 and 4) beside the models.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -28,6 +29,8 @@ struct ValidateOptions {
   NonlinearCliOptions nonlinear;
   bool skip_nonlinear = false;
   double duration = 20;
+  unsigned jobs = 0;
+  bool timing = false;
 };
 
 const Mode& huntingMode(const ModalAnalysis& m) {
@@ -108,6 +111,7 @@ std::vector<HuntingSearch> searchTable8HuntingSpeeds(const ValidateOptions& o,
     geometry = setups.back().geometry->describe();
   }
   HuntingSettings hs = o.nonlinear.huntingSettings(o.duration);
+  hs.threads = o.jobs;
   hs.stop_at_flange_contact_speed = true;  // the table needs the speeds, not the runs above
   hs.fit_decay = false;
   if (!o.nonlinear.toleranceGiven()) hs.rtol = kHuntingScanRtol;
@@ -194,7 +198,8 @@ Comparison compare(const ValidateOptions& o, const Parameters& base) {
   return c;
 }
 
-void printJsonReport(const ValidateOptions& o, const ParameterSet& base, const Comparison& c) {
+void printJsonReport(const ValidateOptions& o, const ParameterSet& base, const Comparison& c,
+                     double wall) {
   nlohmann::ordered_json j;
   j["parameter_set"] = base.name;
   j["table6"] = c.table6;
@@ -220,6 +225,7 @@ void printJsonReport(const ValidateOptions& o, const ParameterSet& base, const C
                    "(--geometry table, the default); nothing is tuned to them. The "
                    "hunting speed is the first speed whose flange contact lasts into "
                    "the run's last window (sustained, as the thesis recorded it)"}};
+  if (o.timing) j["wall_time_s"] = wall;
   printJson(j);
 }
 
@@ -329,12 +335,16 @@ void printTextReport(const ValidateOptions& o, const ParameterSet& base, const C
 }
 
 void run(const ValidateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
   const ParameterSet base = o.common.resolveParameters();
   const Comparison c = compare(o, base.values);
-  if (o.common.json)
-    printJsonReport(o, base, c);
-  else
-    printTextReport(o, base, c);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (o.common.json) {
+    printJsonReport(o, base, c, wall);
+    return;
+  }
+  printTextReport(o, base, c);
+  if (o.timing) std::printf("\n(%.3g s wall time)\n", wall);
 }
 
 }  // namespace
@@ -350,6 +360,8 @@ void registerValidateCommand(CLI::App& app, int& exitCode) {
                 "Leave out the nonlinear hunting-speed searches (seven setups, 10-55 ft/s)");
   cmd->add_option("--duration", o->duration, "Simulated time per nonlinear run, s")
       ->capture_default_str();
+  addJobsOption(*cmd, o->jobs);
+  addTimingOption(*cmd, o->timing);
   addNonlinearOptions(*cmd, o->nonlinear, "--rk4-step");
   cmd->callback([o, &exitCode] { guarded(exitCode, [&] { run(*o); }); });
 }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "model/command_line.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
 #include "shell/guarded_application.hpp"
@@ -82,17 +83,18 @@ void openLiveRig(rrw::ui::MainWindow& window, QAction* liveRig, bool demo) {
 }
 
 // Saves the window once everything asked for is drawn (after the start-up run, if any), then
-// ends the application: 0 when the file was written.
+// ends the application: 0 when the file was written and the run, if any, completed.
 void scheduleScreenshot(rrw::ui::MainWindow& window, const QString& file,
                         const std::optional<rrw::ui::StartupRun>& startupRun) {
-  auto shoot = [&window, file] {
+  // The picture is saved after a failed run too (it shows why), but the exit code says it failed.
+  auto shoot = [&window, file](bool runCompleted) {
     const bool ok = window.saveScreenshot(file);
     std::fprintf(ok ? stdout : stderr, "%s %s\n", ok ? "wrote" : "could not write",
                  qPrintable(file));
-    QApplication::exit(ok ? 0 : 1);
+    QApplication::exit(ok && runCompleted ? 0 : 1);
   };
   if (!startupRun) {
-    QTimer::singleShot(0, &window, shoot);
+    QTimer::singleShot(0, &window, [shoot] { shoot(true); });
     return;
   }
   QTimer::singleShot(0, &window, [&window, startupRun, shoot] {
@@ -105,6 +107,21 @@ void scheduleScreenshot(rrw::ui::MainWindow& window, const QString& file,
 int main(int argc, char** argv) {
   QElapsedTimer startup;
   startup.start();
+  const GuiOptions opts;
+#if RRW_GUI_BENCH
+  rrw::ui::GuiBenchOptions bench;
+#endif
+  auto addOptions = [&](QCommandLineParser& parser) {
+    opts.addTo(parser);
+#if RRW_GUI_BENCH
+    bench.addTo(parser);
+#endif
+  };
+  // Without a display too: the QApplication below would abort without one.
+  if (auto answered = rrw::ui::answerHelpOrVersion(argc, argv, QStringLiteral("rollerrig"),
+                                                   QStringLiteral(RRW_VERSION), addOptions))
+    return *answered;
+
   rrw::ui::OsgWidget::prepareProcess();  // before the QApplication
   rrw::ui::GuardedApplication app(argc, argv);
   QApplication::setApplicationName("Roller Rig Workbench");
@@ -112,12 +129,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(RRW_VERSION);
 
   QCommandLineParser parser;
-  const GuiOptions opts;
-  opts.addTo(parser);
-#if RRW_GUI_BENCH
-  rrw::ui::GuiBenchOptions bench;
-  bench.addTo(parser);
-#endif
+  addOptions(parser);
   parser.process(app);
 #if RRW_GUI_BENCH
   if (auto error = bench.read(parser)) return *error;
@@ -159,7 +171,7 @@ int main(int argc, char** argv) {
     scheduleScreenshot(window, parser.value(opts.screenshot), startupRun);
   } else if (startupRun) {
     QTimer::singleShot(0, &window, [&window, startupRun] {
-      rrw::ui::startStartupRun(window, *startupRun, [] {});
+      rrw::ui::startStartupRun(window, *startupRun, [](bool) {});
     });
   } else if (benchmarking) {
 #if RRW_GUI_BENCH
