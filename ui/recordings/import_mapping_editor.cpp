@@ -385,7 +385,7 @@ ProcessedMappingEditor::ProcessedMappingEditor(QWidget* parent) : QWidget(parent
     grid->addWidget(new QLabel(titles[static_cast<std::size_t>(role)]), role, 0);
     grid->addWidget(c, role, 1);
     connect(c, &QComboBox::currentIndexChanged, this, [this, role] {
-      if (role == 0) sampleRate_->setEnabled(combos_[0]->currentData().toInt() <= 0);
+      if (role == TimeRole) sampleRate_->setEnabled(!hasTimeColumn());
       emit changed();
     });
   }
@@ -417,12 +417,16 @@ void ProcessedMappingEditor::setColumns(const FileColumns& f) {
     QComboBox* c = combos_[static_cast<std::size_t>(role)];
     const QSignalBlocker block(c);
     c->clear();
-    c->addItem(role == 0 ? tr("none: use a sample rate") : tr("none"), 0);
+    c->addItem(role == TimeRole ? tr("none: use a sample rate") : tr("none"), 0);
     for (int i = 0; i < f.count; ++i) c->addItem(columnLabel(f, i), i + 1);
     c->setCurrentIndex(pick[static_cast<std::size_t>(role)] + 1);
   }
-  sampleRate_->setEnabled(combos_[0]->currentData().toInt() <= 0);
+  sampleRate_->setEnabled(!hasTimeColumn());
   emit changed();
+}
+
+bool ProcessedMappingEditor::hasTimeColumn() const {
+  return combos_[TimeRole]->currentData().toInt() > 0;
 }
 
 std::array<ColumnRef, 4> ProcessedMappingEditor::columns() const {
@@ -432,7 +436,7 @@ std::array<ColumnRef, 4> ProcessedMappingEditor::columns() const {
 }
 
 double ProcessedMappingEditor::sampleRate(QString* error) const {
-  if (combos_[0]->currentData().toInt() > 0) return 0;
+  if (hasTimeColumn()) return 0;
   if (sampleRate_->text().trimmed().isEmpty()) return 0;  // core says a rate is needed
   double v = 0;
   return readNumber(sampleRate_, tr("sample rate"), v, error) ? v : 0;

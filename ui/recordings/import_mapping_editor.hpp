@@ -98,6 +98,8 @@ class ProcessedMappingEditor : public QWidget {
   void setColumns(const FileColumns& columns);
   // t, x, yaw, warp as 1-based positions (unset: none).
   std::array<ColumnRef, 4> columns() const;
+  // The roles, in the order of columns() and of the combo boxes.
+  enum Role { TimeRole = 0, XRole, YawRole, WarpRole, RoleCount };
   QComboBox* column(int role) const { return combos_[static_cast<std::size_t>(role)]; }
   // Hz when there is no time column, or the reason it is not a number; 0 with a time column.
   double sampleRate(QString* error = nullptr) const;
@@ -106,7 +108,9 @@ class ProcessedMappingEditor : public QWidget {
   void changed();
 
  private:
-  std::array<QComboBox*, 4> combos_{};
+  bool hasTimeColumn() const;
+
+  std::array<QComboBox*, RoleCount> combos_{};
   QLineEdit* sampleRate_ = nullptr;
 };
 
