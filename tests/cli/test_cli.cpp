@@ -365,8 +365,9 @@ TEST(Cli, EveryAdvertisedCsvIsWritten) {
     }
     EXPECT_GE(std::count(text.begin(), text.end(), '\n'), 2) << sub;
     // Units in the header wherever a column has one (params: a unit column).
-    if (sub != "params" && sub != "synth-recording")
+    if (sub != "params" && sub != "synth-recording") {
       EXPECT_NE(header.find(" ["), std::string::npos) << sub << ": " << header;
+    }
   }
   fs::remove_all(dir);
 }
@@ -457,8 +458,9 @@ TEST(Cli, ManPageListsEveryOptionOfEverySubcommand) {
     for (const auto& [group, options] : optionsByGroup(sub)) {
       const auto sh = shared.find(group);
       const std::string where = sh == shared.end() ? section : manSection(man, ".SH " + sh->second);
-      if (sh != shared.end())
+      if (sh != shared.end()) {
         EXPECT_NE(section.find(sh->second), std::string::npos) << sub << " omits " << sh->second;
+      }
       for (const std::string& option : options) {
         EXPECT_NE(where.find(roffName(option)), std::string::npos)
             << sub << " " << option << " is not in the man page (" << group << ")";
