@@ -27,6 +27,34 @@ std::string quoted(std::string_view s) {
   return out + "'";
 }
 
+// A number written with a decimal comma ("1,5", "-2,25e-3"), as spreadsheets in much of Europe
+// save semicolon-separated files: one comma between digits, no point.
+bool hasDecimalComma(std::string_view cell) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < cell.size() && cell[i] >= '0' && cell[i] <= '9') ++i;
+    return i > from;
+  };
+  if (i < cell.size() && (cell[i] == '+' || cell[i] == '-')) ++i;
+  if (!digits() || i >= cell.size() || cell[i] != ',') return false;
+  ++i;
+  if (!digits()) return false;
+  if (i < cell.size() && (cell[i] == 'e' || cell[i] == 'E' || cell[i] == 'd' || cell[i] == 'D')) {
+    ++i;
+    if (i < cell.size() && (cell[i] == '+' || cell[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == cell.size();
+}
+
+std::string decimalCommaMessage(std::string_view cell) {
+  std::string fixed(cell);
+  std::replace(fixed.begin(), fixed.end(), ',', '.');
+  return quoted(cell) + " has a decimal comma: write numbers with a decimal point (" +
+         quoted(fixed) + ")";
+}
+
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
 std::string_view trim(std::string_view s) {
@@ -43,13 +71,24 @@ class LineSource {
   LineSource(std::istream& in, std::string_view origin, std::uint64_t size_hint)
       : in_(in), origin_(origin), hint_(size_hint) {}
 
-  // The next line without '\n' (and a '\r' before it); false at the end of input.
+  // The next line without its end ("\n", "\r\n" or a lone "\r", the classic Mac OS end);
+  // false at the end of input.
   bool next(std::string_view& line, bool& terminated) {
     for (;;) {
-      const std::size_t nl = buf_.find('\n', scan_);
+      const std::size_t nl = buf_.find_first_of("\r\n", scan_);
       if (nl != std::string::npos) {
+        std::size_t end = nl + 1;
+        if (buf_[nl] == '\r') {
+          // A '\r' last in the buffer may be the first half of "\r\n": read on to see.
+          if (end == buf_.size() && !eof_) {
+            scan_ = nl;
+            fill();
+            continue;
+          }
+          if (end < buf_.size() && buf_[end] == '\n') ++end;
+        }
         line = std::string_view(buf_).substr(pos_, nl - pos_);
-        pos_ = nl + 1;
+        pos_ = end;
         scan_ = pos_;
         terminated = true;
         return finish(line);
@@ -94,7 +133,6 @@ class LineSource {
   }
   bool finish(std::string_view& line) {
     ++number_;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (number_ == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 BOM
     if (std::memchr(line.data(), '\0', line.size()) != nullptr)
       throw RecordingError(origin_, number_, 0, "", "contains a NUL byte: not a text file");
@@ -340,13 +378,58 @@ std::uint64_t estimateRows(const Sample& sample, std::uint64_t size_hint) {
       (static_cast<double>(sample.bytes) / static_cast<double>(sample.lines.size())));
 }
 
-// Delimiter, header, width and row estimate, from the options and the sample.
+// The first sampled line (from index `from`) that is a semicolon-separated row of numbers with
+// at least one decimal comma, and the column of its first such cell.
+struct DecimalCommaRow {
+  std::size_t index = 0;
+  int column = 0;
+  std::string cell;
+};
+std::optional<DecimalCommaRow> findDecimalCommaRow(const std::vector<SampleLine>& lines,
+                                                   std::size_t from) {
+  std::vector<std::string_view> cells;
+  double v = 0;
+  for (std::size_t k = from; k < lines.size(); ++k) {
+    if (splitCells(lines[k].text, Delimiter::Semicolon, cells) || cells.size() < 2) continue;
+    int column = 0;
+    bool numbers = true;
+    for (std::size_t c = 0; c < cells.size() && numbers; ++c) {
+      if (hasDecimalComma(cells[c])) {
+        if (column == 0) column = static_cast<int>(c) + 1;
+      } else {
+        numbers = !parseNumberCell(cells[c], v);
+      }
+    }
+    if (numbers && column > 0)
+      return DecimalCommaRow{k, column, std::string(cells[static_cast<std::size_t>(column - 1)])};
+  }
+  return std::nullopt;
+}
+
+// Delimiter, header, width and row estimate, from the options and the sample. Semicolon files
+// with decimal commas are refused here, naming the first such line: split on commas or taken as
+// a header they would otherwise end in a baffling complaint about column names or units.
 void decideLayout(const Sample& sample, const TextReadOptions& options, std::uint64_t size_hint,
                   const std::string& file, TextLayout& layout) {
   layout.delimiter = options.delimiter == Delimiter::Auto
                          ? detectDelimiter(sample.lines, options.header)
                          : options.delimiter;
+  std::optional<DecimalCommaRow> comma;
+  if (options.delimiter == Delimiter::Auto || options.delimiter == Delimiter::Semicolon) {
+    comma = findDecimalCommaRow(sample.lines, options.header == HeaderMode::Present ? 1 : 0);
+    if (comma) layout.delimiter = Delimiter::Semicolon;
+  }
+  // A first line of numbers is data whatever its commas, so it cannot name the columns.
+  if (comma && comma->index == 0)
+    throw RecordingError(file, sample.lines.front().number, comma->column, "",
+                         decimalCommaMessage(comma->cell));
   takeFirstLine(sample.lines.front(), options.header, file, layout);
+  if (comma) {
+    const auto c = static_cast<std::size_t>(comma->column - 1);
+    throw RecordingError(file, sample.lines[comma->index].number, comma->column,
+                         c < layout.column_names.size() ? layout.column_names[c] : std::string(),
+                         decimalCommaMessage(comma->cell));
+  }
   layout.estimated_rows = estimateRows(sample, size_hint);
 }
 
@@ -568,6 +651,7 @@ std::optional<std::string> parseNumberCell(std::string_view cell, double& out) {
   if (ec != std::errc() || ptr != s.data() + s.size()) {
     if (cell.find_first_not_of('*') == std::string_view::npos)
       return quoted(cell) + " is a Fortran field overflow, not a number";
+    if (hasDecimalComma(cell)) return decimalCommaMessage(cell);
     return quoted(cell) + " is not a number";
   }
   if (!std::isfinite(out)) return quoted(cell) + " is not a finite number";

@@ -88,6 +88,49 @@ TEST(RecordingText, CommentsBlankLinesCrlfBomQuotesAndTrailingDelimiters) {
   EXPECT_DOUBLE_EQ(r.t[1], 0.01);
 }
 
+TEST(RecordingText, CarriageReturnOnlyLineEndsAreLineEnds) {
+  // Classic Mac OS line ends: without them being taken as ends, the whole file is one line that
+  // starts with '#', and the reader said it held only comments.
+  const Recording r = processed("# old Mac file\rt,x,yaw,warp\r0,1,2,3\r\r0.1,1,2,3\r");
+  ASSERT_EQ(r.comments.size(), 1u);
+  EXPECT_EQ(r.comments[0], "old Mac file");
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.t[1], 0.1);
+  EXPECT_DOUBLE_EQ(r.channel(Channel::Warp)[1], 3.0);
+  // Mixed ends, and a file without a final line end, count lines as an editor does.
+  EXPECT_EQ(processedError("t,x,yaw,warp\r\n0,1,2,3\r0.1,1,2,3\n0.2,1,x,3"),
+            "f.csv:4: column 3 (yaw): 'x' is not a number (the file ends inside this line: "
+            "truncated?)");
+}
+
+TEST(RecordingText, CarriageReturnOnlyLineEndsAcrossReadChunks) {
+  // More than one 1 MiB read chunk, so that some "\r" ends a chunk.
+  std::string text = "t,x,yaw,warp\r";
+  const int rows = 120000;
+  for (int i = 0; i < rows; ++i) text += std::to_string(i) + ",1.25,2,3\r";
+  ASSERT_GT(text.size(), std::size_t{1} << 20);
+  const Recording r = processed(text);
+  ASSERT_EQ(r.size(), static_cast<std::size_t>(rows));
+  EXPECT_DOUBLE_EQ(r.t.back(), rows - 1);
+}
+
+TEST(RecordingText, DecimalCommasAreNamedWithTheirLine) {
+  EXPECT_EQ(processedError("t;x;yaw;warp\n0;1,5;2;3\n0,1;1,5;2;3\n"),
+            "f.csv:2: column 2 (x): '1,5' has a decimal comma: write numbers with a decimal point "
+            "('1.5')");
+  // Without a header the first line is all decimal commas.
+  EXPECT_EQ(processedError("0;1,5;2;3\n0,1;1,5;2,25;3\n"),
+            "f.csv:1: column 2: '1,5' has a decimal comma: write numbers with a decimal point "
+            "('1.5')");
+  // A decimal comma past the sampled lines.
+  std::string text = "t;x;yaw;warp\n";
+  for (int i = 0; i < 100; ++i) text += std::to_string(i) + ";1;2;3\n";
+  text += "100;1;-2,25;3\n";
+  EXPECT_EQ(processedError(text),
+            "f.csv:102: column 3 (yaw): '-2,25' has a decimal comma: write numbers with a decimal "
+            "point ('-2.25')");
+}
+
 TEST(RecordingText, ReadsSimulateOutputAndIgnoresItsVelocityColumns) {
   const Recording r = processed(
       "t,x,xdot,yaw,yawdot,warp,warpdot\n0,-0.011,0,0,0,0,0\n0.01,-0.0109,0.02,1e-5,3,2e-5,4\n");
