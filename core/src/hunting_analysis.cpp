@@ -1,5 +1,7 @@
 #include "rrw/hunting_analysis.hpp"
 
+#include "rrw/parallel_for.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -57,23 +59,6 @@ Window windowOf(const std::vector<double>& t, const std::vector<double>& x, doub
     if (halfPeriod > 0) w.frequency = std::numbers::pi / halfPeriod;
   }
   return w;
-}
-
-template <class F>
-void parallelFor(std::size_t n, unsigned threads, F&& body) {
-  unsigned k = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-  k = static_cast<unsigned>(std::min<std::size_t>(k, n));
-  if (k <= 1) {
-    for (std::size_t i = 0; i < n; ++i) body(i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::vector<std::jthread> pool;
-  pool.reserve(k);
-  for (unsigned j = 0; j < k; ++j)
-    pool.emplace_back([&] {
-      for (std::size_t i; (i = next.fetch_add(1)) < n;) body(i);
-    });
 }
 
 std::vector<double> speedGrid(double from, double to, double step) {

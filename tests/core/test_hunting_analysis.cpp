@@ -2,9 +2,16 @@
 // parallel runs against serial ones.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
 #include "rrw/hunting_analysis.hpp"
 #include "rrw/modal_analysis.hpp"
 #include "rrw/nonlinear_setup.hpp"
+#include "rrw/parallel_for.hpp"
 #include "rrw/presets.hpp"
 
 using namespace rrw;
@@ -187,4 +194,38 @@ TEST(HuntingAnalysis, OnTheContactTableFlangeContactRaisesTheFrequency) {
   const HuntingSearch h = huntingSpeedSearch(*setup.model, 30 * kFt, 44 * kFt, 2 * kFt, {});
   ASSERT_TRUE(h.onset_speed && h.flange_contact_speed);
   EXPECT_LT(*h.onset_speed, *h.flange_contact_speed);
+}
+
+TEST(ParallelFor, ATaskThatThrowsReachesTheCallerAfterTheJoin) {
+  // An exception escaping a pool thread used to end the program (std::terminate); it must come
+  // out of parallelFor, after every worker has stopped, and stop the tasks not yet started.
+  for (unsigned threads : {1u, 2u, 4u}) {
+    std::atomic<int> ran{0};
+    try {
+      parallelFor(1000, threads, [&](std::size_t i) {
+        ++ran;
+        if (i == 3) throw std::runtime_error("task 3 failed");
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      });
+      ADD_FAILURE() << "no exception with " << threads << " threads";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "task 3 failed");
+    }
+    EXPECT_LT(ran.load(), 1000) << threads << " threads";
+  }
+}
+
+TEST(ParallelFor, OnlyOneOfSeveralExceptionsIsRethrownAndEveryTaskElseRuns) {
+  std::vector<std::atomic<int>> calls(200);
+  EXPECT_THROW(parallelFor(calls.size(), 4,
+                           [&](std::size_t i) {
+                             ++calls[i];
+                             if (i % 50 == 49) throw std::logic_error("bad");
+                           }),
+               std::logic_error);
+  for (const auto& c : calls) EXPECT_LE(c.load(), 1);
+  // Without a throw every index runs exactly once.
+  std::vector<std::atomic<int>> all(500);
+  parallelFor(all.size(), 3, [&](std::size_t i) { ++all[i]; });
+  for (const auto& c : all) EXPECT_EQ(c.load(), 1);
 }
