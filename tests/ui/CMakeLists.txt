@@ -52,6 +52,17 @@ target_link_libraries(test_truck_scene_geometry PRIVATE ${OPENSCENEGRAPH_LIBRARI
 rrw_ui_test(test_parameter_editor parameters/test_parameter_editor.cpp ui_test_support.hpp)
 rrw_ui_test(test_parameter_files parameters/test_parameter_files.cpp ui_test_support.hpp)
 rrw_ui_test(test_autosave model/test_autosave.cpp ui_test_support.hpp)
+# Model-only tests: rrw_ui_model and QtTest, no widgets, so they build without the rest of the
+# GUI (`cmake --build <dir> --target test_staging_buffer`, as the ThreadSanitizer build does).
+function(rrw_ui_model_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rrw_ui_model Qt6::Test rrw_options)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RRW_UI_TEST_ENV}" TIMEOUT 300
+                       LABELS quick)
+endfunction()
+rrw_ui_model_test(test_staging_buffer model/test_staging_buffer.cpp)
 rrw_ui_test(test_runs runs/test_runs.cpp ui_test_support.hpp)
 rrw_ui_test(test_root_locus plot/test_root_locus.cpp ui_test_support.hpp)
 rrw_ui_test(test_screenshots shell/test_screenshots.cpp ui_test_support.hpp)
