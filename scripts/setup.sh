@@ -3,7 +3,9 @@
 # configure, build, then either start the GUI (`run`, the default) or run every test (`test`).
 #
 #   scripts/setup.sh run    install, build (Release) and start the GUI with the vt-1989 preset
-#   scripts/setup.sh test   install, build (ASan+UBSan, -Werror) and run ctest (GUI tests headless)
+#   scripts/setup.sh test   install, build (ASan+UBSan, -Werror) and run ctest (GUI tests headless),
+#                           then build the libFuzzer targets with clang (build/fuzz, core only) and
+#                           run each for RRW_FUZZ_SECONDS (default 45 s; 0 skips the fuzzing)
 #   scripts/setup.sh deps   install the packages only
 set -euo pipefail
 
@@ -20,6 +22,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 libgl-dev fonts-dejavu-core
   clang-format lintian
+  clang libclang-rt-14-dev
   dpkg-dev file man-db desktop-file-utils shared-mime-info libglib2.0-bin procps
 )
 
@@ -55,6 +58,14 @@ case "$mode" in
     # GL tests need a real X server with Mesa; widget tests use the offscreen platform.
     xvfb-run -a -s '-screen 0 1280x800x24' \
       ctest --test-dir "$here/build/test" --output-on-failure -j "$jobs"
+    # Fuzzing: the core and the fuzz targets only, instrumented by clang (docs/recordings.md).
+    if [ "${RRW_FUZZ_SECONDS:-45}" != 0 ]; then
+      cmake -S "$here" -B "$here/build/fuzz" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCMAKE_CXX_COMPILER=clang++ -DRRW_FUZZ=ON \
+        -DRRW_BUILD_GUI=OFF -DRRW_BUILD_TESTS=OFF -DRRW_BUILD_BENCH=OFF
+      cmake --build "$here/build/fuzz" -j "$jobs" --target fuzz_targets
+      "$here/scripts/run_fuzzers.sh" "$here/build/fuzz" "${RRW_FUZZ_SECONDS:-45}"
+    fi
     ;;
   *)
     echo "usage: $0 [run|test|deps]" >&2

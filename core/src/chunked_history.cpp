@@ -1,7 +1,6 @@
 #include "rrw/chunked_history.hpp"
 
 #include <algorithm>
-#include <ranges>
 
 namespace rrw {
 
@@ -35,10 +34,18 @@ State ChunkedHistory::stateAt(double t) const {
   if (empty()) return State::Zero();
   if (t <= front().t) return front().q;
   if (t >= back().t) return back().q;
-  // The first sample after t (there is one: t < back().t), found over the joined indices.
-  const auto indices = std::views::iota(std::size_t{0}, size_);
-  const std::size_t after =
-      *std::ranges::partition_point(indices, [&](std::size_t i) { return (*this)[i].t <= t; });
+  // The first sample after t (there is one: t < back().t), by bisection over the joined
+  // indices. (Not std::ranges::partition_point over std::views::iota: clang 14 cannot compile
+  // libstdc++ 12's ranges, and the fuzz build uses clang.)
+  std::size_t lo = 0, hi = size_;
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if ((*this)[mid].t <= t)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  const std::size_t after = lo;
   const Sample& b = (*this)[after - 1];
   const Sample& a = (*this)[after];
   const double span = a.t - b.t;

@@ -1,5 +1,16 @@
-# libFuzzer targets (RRW_FUZZ=ON, clang only). Not part of ctest or CI; see "Fuzzing" in
-# docs/recordings.md.
-add_executable(fuzz_recording_reader fuzz_recording_reader.cpp)
-target_link_libraries(fuzz_recording_reader PRIVATE rrw_core rrw_options)
-target_link_options(fuzz_recording_reader PRIVATE -fsanitize=fuzzer)
+# libFuzzer targets (RRW_FUZZ=ON, clang only), each with a seed corpus in corpus/<target>/ (the
+# name without "fuzz_"). `scripts/setup.sh test` builds them in build/fuzz and runs each for a
+# bounded time (scripts/run_fuzzers.sh); see "Fuzzing" in docs/recordings.md.
+set(rrw_fuzz_targets
+  fuzz_recording_reader
+  fuzz_parameter_file
+  fuzz_import_profile
+  fuzz_speed_comments
+  fuzz_contact_table
+)
+foreach(target IN LISTS rrw_fuzz_targets)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE rrw_core rrw_options)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
+add_custom_target(fuzz_targets DEPENDS ${rrw_fuzz_targets})
