@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <sstream>
 
 #include "rrw/ode_steppers.hpp"
@@ -319,6 +320,19 @@ class Driver {
     }
   }
 
+ public:
+  // The result of a run an exception ended: a model error at the last accepted step.
+  NonlinearRunResult abandoned(const std::string& why) {
+    r_.status = RunStatus::ModelError;
+    r_.message = why;
+    r_.end_time = t_;
+    r_.final_state = q_;
+    r_.final_slider = rhs_.slider;
+    r_.evaluations = rhs_.evaluations;
+    return r_;
+  }
+
+ private:
   NonlinearRunResult finish(RunStatus status, double t, const State& q, std::string why = {}) {
     if (status != RunStatus::Cancelled && status != RunStatus::InvalidInput &&
         std::abs(t - last_emitted_) > 1e-12 * std::max(1.0, t) && q.allFinite())
@@ -347,14 +361,15 @@ class Driver {
 
 NonlinearRunResult runNonlinear(const NonlinearModel& m, const NonlinearRunSettings& s,
                                 const NonlinearSampleSink& sink) {
-  // Sources may throw where their tables end (Hertz and Kalker's): a status, not a crash.
+  // Sources may throw where their tables end (Hertz and Kalker's), a sink may run out of memory:
+  // a status that says where the run stopped, not a crash and not a run that never started.
+  Driver d(m, s, sink);
   try {
-    return Driver(m, s, sink).run();
+    return d.run();
+  } catch (const std::bad_alloc&) {
+    return d.abandoned("out of memory (std::bad_alloc)");
   } catch (const std::exception& e) {
-    NonlinearRunResult r;
-    r.status = RunStatus::ModelError;
-    r.message = e.what();
-    return r;
+    return d.abandoned(e.what());
   }
 }
 

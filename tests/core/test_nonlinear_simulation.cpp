@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <new>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
@@ -363,4 +364,28 @@ TEST(NonlinearSimulation, ListingModesFrozenForcesMakeRk4FirstOrder) {
   };
   EXPECT_NEAR(observedOrder(error(printed, 2e-4), error(printed, 1e-4)), 1.0, 0.2);
   EXPECT_NEAR(observedOrder(error(corrected, 2e-3), error(corrected, 1e-3)), 4.0, 0.3);
+}
+
+// A sink that runs out of memory (a CLI keeping every sample) ends the run as a model error that
+// says so and where it stopped, not as a run that failed at t = 0 after no steps.
+TEST(NonlinearSimulation, AnExceptionInTheSinkKeepsWhereTheRunStopped) {
+  const Parameters p = thesis();
+  const ConicalGeometry g(p);
+  const ConstantCreepCoefficients c(p);
+  const NonlinearModel m(p, g, c);
+  NonlinearRunSettings s;
+  s.speed = 19.85 * kFt;
+  s.duration = 1;
+  s.initial = thesisInitialState();
+  s.output_interval = 0.01;
+  const auto r = runNonlinear(m, s, [&](const NonlinearSample& x) {
+    if (x.t > 0.495) throw std::bad_alloc();
+    return true;
+  });
+  EXPECT_EQ(r.status, RunStatus::ModelError);
+  EXPECT_NE(r.message.find("out of memory"), std::string::npos) << r.message;
+  EXPECT_NEAR(r.end_time, 0.5, 0.01);
+  EXPECT_GT(r.accepted_steps, 0);
+  EXPECT_TRUE(r.final_state.allFinite());
+  EXPECT_NE(r.final_state[kX], 0.0);
 }
