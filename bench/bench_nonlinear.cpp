@@ -12,9 +12,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "rrw/hunting_analysis.hpp"
+#include "rrw/nonlinear_csv.hpp"
 #include "rrw/nonlinear_setup.hpp"
 #include "rrw/presets.hpp"
 
@@ -112,6 +116,38 @@ void BM_TenSecondsDefaultAccuracy(benchmark::State& state) {
 BENCHMARK(BM_TenSecondsDefaultAccuracy)->Unit(benchmark::kMillisecond);
 void BM_TenSecondsRk4Step1e4(benchmark::State& state) { runTenSeconds(state, IntegratorKind::Rk4); }
 BENCHMARK(BM_TenSecondsRk4Step1e4)->Unit(benchmark::kMillisecond);
+
+// Writing the CSV of the 10 s run (10,001 samples at the default 1 ms interval, as simulate
+// --csv does) against computing it (BM_TenSecondsDefaultAccuracy): Arg 0 the writers'
+// std::to_chars rows, Arg 1 the iostream formatting (setprecision(10)) they replaced.
+void BM_TenSecondsCsvWrite(benchmark::State& state) {
+  std::vector<NonlinearSample> h;
+  runNonlinear(*thesisSetup().model, thesisRun(10), [&](const NonlinearSample& x) {
+    h.push_back(x);
+    return true;
+  });
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    std::string out = nonlinearHistoryCsvHeader(UnitSystem::Imperial, false);
+    if (state.range(0) == 0) {
+      for (const NonlinearSample& x : h)
+        appendNonlinearHistoryRow(out, x, UnitSystem::Imperial, false);
+    } else {
+      std::ostringstream os;
+      os << std::setprecision(10);
+      const double len = 1 / kMetresPerFoot;
+      for (const NonlinearSample& x : h)
+        os << x.t << ',' << x.q[kX] * len << ',' << x.q[kXDot] * len << ',' << x.q[kYaw] << ','
+           << x.q[kYawDot] << ',' << x.q[kWarp] << ',' << x.q[kWarpDot] << '\n';
+      out += os.str();
+    }
+    bytes = out.size();
+    benchmark::DoNotOptimize(out);
+  }
+  state.counters["rows"] = static_cast<double>(h.size());
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_TenSecondsCsvWrite)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The error of a 10 s run's x(t): the largest |x - x_ref| over the output samples, over the
 // largest |x_ref|, against Dormand-Prince at rtol 1e-12.

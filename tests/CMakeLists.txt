@@ -65,6 +65,7 @@ set(rrw_core_long_tests
 set(rrw_cli_long_tests
   Cli.HuntingPrintsTheIssuesJsonShape
   Cli.BifurcationWritesBothSweeps
+  Cli.SimulateCsvStreamsWithFlatMemory
 )
 
 # gtest_discover_tests twice: the long tests (a gtest filter of their names) and the others

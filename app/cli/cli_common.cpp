@@ -129,6 +129,35 @@ void writeCsvTarget(const std::string& target, const std::string& text) {
   writeFileAtomically(target, text);
 }
 
+CsvStream::CsvStream(const std::string& target) {
+  if (target != "-") file_.emplace(target);
+}
+
+void CsvStream::write(std::string_view text) {
+  buffer_ += text;
+  if (buffer_.size() >= (std::size_t{1} << 16)) flush();
+}
+
+void CsvStream::flush() {
+  if (file_) {
+    file_->write(buffer_);
+  } else {
+    std::cout.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    if (!std::cout) throw InputError("standard output: cannot write the CSV");
+  }
+  buffer_.clear();
+}
+
+void CsvStream::commit() {
+  flush();
+  if (file_) {
+    file_->commit();
+  } else {
+    std::cout.flush();
+    if (!std::cout) throw InputError("standard output: cannot write the CSV");
+  }
+}
+
 std::string csvCell(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";

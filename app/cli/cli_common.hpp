@@ -13,10 +13,13 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "rrw/atomic_file.hpp"
 #include "rrw/parameters.hpp"
 #include "rrw/units.hpp"
 
@@ -76,6 +79,21 @@ std::string inputName(const std::string& path);
 
 // Writes `text` to the --csv target ("-" = stdout) atomically; throws InputError.
 void writeCsvTarget(const std::string& target, const std::string& text);
+// A --csv target written while the run computes (memory flat in the run's length): rows go to
+// stdout ("-") or to a temporary file beside the target that commit() puts in place. Throws
+// InputError when a write fails.
+class CsvStream {
+ public:
+  explicit CsvStream(const std::string& target);
+  void write(std::string_view text);
+  void commit();
+
+ private:
+  void flush();
+  std::optional<AtomicFileWriter> file_;
+  std::string buffer_;
+};
+
 // One CSV cell: quoted when it holds a comma, a quote or a line break.
 std::string csvCell(const std::string& text);
 

@@ -2,7 +2,9 @@
 // the nonlinear model.
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli_common.hpp"
@@ -41,25 +43,41 @@ void runLinearModel(const SimulateOptions& o, const ParameterSet& set) {
   s.step = o.step;
   s.method = o.method == "rk4" ? LinearMethod::Rk4 : LinearMethod::Exact;
   s.initial = initialState(o);
-  const TimeHistory h = linearResponse(set.values, s);
-
+  validate(s);
+  // The CSV is written as the run computes; without one only the summary's numbers are kept.
+  std::optional<CsvStream> csv;
   if (!o.common.csv.empty()) {
-    std::ostringstream csv;
-    writeTimeHistoryCsv(csv, h, o.common.unitSystem());
-    writeCsvTarget(o.common.csv, csv.str());
+    csv.emplace(o.common.csv);
+    csv->write(timeHistoryCsvHeader(o.common.unitSystem()) + '\n');
+  }
+  double peak = 0;
+  std::size_t samples = 0;
+  Sample last;
+  std::string row;
+  runLinear(set.values, s, [&](const Sample& x) {
+    peak = std::max(peak, std::abs(x.q[kX]));
+    ++samples;
+    last = x;
+    if (csv) {
+      row.clear();
+      appendTimeHistoryRow(row, x.t, x.q, o.common.unitSystem());
+      row += '\n';
+      csv->write(row);
+    }
+    return true;
+  });
+  if (csv) {
+    csv->commit();
     if (o.common.csv == "-") return;
   }
   const double len = fromSi(1.0, Dimension::Length, o.common.unitSystem());
-  double peak = 0;
-  for (const Sample& x : h) peak = std::max(peak, std::abs(x.q[kX]));
-  const Sample& last = h.back();
   if (o.common.json) {
     printJson(
         {{"model", o.model},
          {"method", o.method},
          {"speed_m_s", s.speed},
          {"speed_ft_s", s.speed / kMetresPerFoot},
-         {"samples", h.size()},
+         {"samples", samples},
          {"duration_s", last.t},
          {"units", unitSystemName(o.common.unitSystem())},
          {"peak_abs_x", peak * len},
@@ -68,7 +86,7 @@ void runLinearModel(const SimulateOptions& o, const ParameterSet& set) {
   }
   const auto L = std::string(unitLabel(Dimension::Length, o.common.unitSystem()));
   std::printf("Linear %s response, %s, V = %.6g, %zu samples over %.4g s\n", o.method.c_str(),
-              set.name.c_str(), o.speed, h.size(), last.t);
+              set.name.c_str(), o.speed, samples, last.t);
   std::printf("  peak |x| = %.6g %s; at t = %.4g s: x = %.6g %s, yaw = %.6g rad, warp = %.6g rad\n",
               peak * len, L.c_str(), last.t, last.q[kX] * len, L.c_str(), last.q[kYaw],
               last.q[kWarp]);
@@ -88,29 +106,47 @@ void runNonlinearModel(const SimulateOptions& o, const ParameterSet& set) {
   s.rtol = nl.tolerance;
   s.output_interval = o.output_interval;
   s.diagnostics = o.diagnostics;
-  std::vector<NonlinearSample> h;
+  // The CSV is written as the run computes (memory flat in the run's length). A write that
+  // fails stops the run (the sink cancels it) and is reported after.
+  std::optional<CsvStream> csv;
+  if (!o.common.csv.empty()) {
+    csv.emplace(o.common.csv);
+    csv->write(nonlinearHistoryCsvHeader(o.common.unitSystem(), o.diagnostics));
+  }
+  std::exception_ptr writeError;
+  std::string row;
   double peak = 0;
   const auto r = runNonlinear(*setup.model, s, [&](const NonlinearSample& x) {
     peak = std::max(peak, std::abs(x.q[kX]));
-    if (!o.common.csv.empty()) h.push_back(x);
-    return true;
+    if (!csv) return true;
+    try {
+      row.clear();
+      appendNonlinearHistoryRow(row, x, o.common.unitSystem(), o.diagnostics);
+      csv->write(row);
+      return true;
+    } catch (...) {
+      writeError = std::current_exception();
+      return false;
+    }
   });
+  if (writeError) std::rethrow_exception(writeError);
   if (r.status == RunStatus::InvalidInput) throw InputError(r.message);
-  // A derailment is a result; an integrator or model that gave up is a failed computation (exit
-  // status 1), reported after the output, which shows how far the run got.
+  // A derailment is a result; a run that stopped short of its end for any other reason (the
+  // integrator or model gave up, memory ran out, it was cancelled) is a failed computation
+  // (exit status 1), reported after the output, which shows how far the run got.
   const bool failed = r.status == RunStatus::BlowUp || r.status == RunStatus::StepSizeUnderflow ||
-                      r.status == RunStatus::ModelError;
+                      r.status == RunStatus::ModelError || r.status == RunStatus::Cancelled;
   const auto reportFailure = [&] {
-    if (failed)
-      throw ComputationError("the run failed at t = " + std::to_string(r.end_time) +
-                             " s: " + std::string(runStatusName(r.status)) +
-                             (r.message.empty() ? "" : ": " + r.message));
+    if (failed) {
+      std::ostringstream why;
+      why << "the run stopped at t = " << r.end_time << " s of " << s.duration
+          << " s: " << runStatusName(r.status) << (r.message.empty() ? "" : ": ") << r.message;
+      throw ComputationError(why.str());
+    }
   };
 
-  if (!o.common.csv.empty()) {
-    std::ostringstream csv;
-    writeNonlinearHistoryCsv(csv, h, o.common.unitSystem(), o.diagnostics);
-    writeCsvTarget(o.common.csv, csv.str());
+  if (csv) {
+    csv->commit();
     if (o.common.csv == "-") return reportFailure();
   }
   const double len = fromSi(1.0, Dimension::Length, o.common.unitSystem());

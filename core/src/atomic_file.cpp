@@ -84,32 +84,45 @@ void syncDirectory(const std::filesystem::path& dir, const std::filesystem::path
 
 }  // namespace
 
-void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
-  const std::filesystem::path target = finalTarget(path);
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
-  std::string tmp = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkostemp(tmp.data(), O_CLOEXEC);
-  if (fd < 0) fail(path, "create a temporary file in " + dir.string(), errno);
-  try {
-    writeAll(fd, contents, path);
-    copyModeAndOwner(fd, target, path);
-    if (::fsync(fd) != 0) fail(path, "flush to disk", errno);
-  } catch (...) {
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw;
+AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path)
+    : path_(path), target_(finalTarget(path)) {
+  dir_ = target_.has_parent_path() ? target_.parent_path() : ".";
+  tmp_ = (dir_ / ("." + target_.filename().string() + ".XXXXXX")).string();
+  fd_ = ::mkostemp(tmp_.data(), O_CLOEXEC);
+  if (fd_ < 0) fail(path_, "create a temporary file in " + dir_.string(), errno);
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(tmp_.c_str());
   }
+}
+
+void AtomicFileWriter::write(std::string_view data) { writeAll(fd_, data, path_); }
+
+void AtomicFileWriter::commit() {
+  copyModeAndOwner(fd_, target_, path_);
+  if (::fsync(fd_) != 0) fail(path_, "flush to disk", errno);
+  const int fd = fd_;
+  fd_ = -1;
   if (::close(fd) != 0) {
     const int err = errno;
-    ::unlink(tmp.c_str());
-    fail(path, "close", err);
+    ::unlink(tmp_.c_str());
+    fail(path_, "close", err);
   }
-  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+  if (::rename(tmp_.c_str(), target_.c_str()) != 0) {
     const int err = errno;
-    ::unlink(tmp.c_str());
-    fail(path, "rename into place", err);
+    ::unlink(tmp_.c_str());
+    fail(path_, "rename into place", err);
   }
-  syncDirectory(dir, path);
+  syncDirectory(dir_, path_);
+}
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view contents) {
+  AtomicFileWriter w(path);
+  w.write(contents);
+  w.commit();
 }
 
 }  // namespace rrw

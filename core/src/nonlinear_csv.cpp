@@ -7,12 +7,8 @@
 
 namespace rrw {
 
-void writeNonlinearHistoryCsv(std::ostream& out, const std::vector<NonlinearSample>& h,
-                              UnitSystem units, bool diagnostics) {
-  const double len = 1.0 / toSiFactor(Dimension::Length, units);
-  const double force = 1.0 / toSiFactor(Dimension::Force, units);
-  const double moment = 1.0 / toSiFactor(Dimension::Moment, units);
-  out << timeHistoryCsvHeader(units);
+std::string nonlinearHistoryCsvHeader(UnitSystem units, bool diagnostics) {
+  std::string out = timeHistoryCsvHeader(units);
   if (diagnostics) {
     const auto inverseLength =
         std::string(" [1/") + std::string(unitLabel(Dimension::Length, units)) + "]";
@@ -34,25 +30,51 @@ void writeNonlinearHistoryCsv(std::ostream& out, const std::vector<NonlinearSamp
     for (int i = 1; i <= 4; ++i)
       for (const Column& c : kColumns) {
         const std::string name = std::string(c.name) + '_' + std::to_string(i);
-        out << ',' << csvColumn(name, c.dimension, units)
-            << (std::string_view(c.name) == "gamma_sp" ? inverseLength : "");
+        out += ',' + csvColumn(name, c.dimension, units) +
+               (std::string_view(c.name) == "gamma_sp" ? inverseLength : "");
       }
-    out << ',' << csvColumn("M_bear", Dimension::Moment, units);
+    out += ',' + csvColumn("M_bear", Dimension::Moment, units);
   }
-  out << '\n' << std::setprecision(10);
-  for (const NonlinearSample& s : h) {
-    out << s.t << ',' << s.q[kX] * len << ',' << s.q[kXDot] * len << ',' << s.q[kYaw] << ','
-        << s.q[kYawDot] << ',' << s.q[kWarp] << ',' << s.q[kWarpDot];
-    if (diagnostics) {
-      for (const WheelDiagnostics& w : s.diagnostics.wheels)
-        out << ',' << w.contact.contact_angle << ',' << w.contact.wheel_radius * len << ','
-            << w.contact.roller_radius * len << ',' << w.creepage.longitudinal << ','
-            << w.creepage.lateral << ',' << w.creepage.spin / len << ',' << w.forces.lateral * force
-            << ',' << w.forces.longitudinal * force << ',' << w.forces.spin_moment * moment << ','
-            << w.saturation_ratio << ',' << (w.flange_contact ? 1 : 0);
-      out << ',' << s.diagnostics.bearing_moment * moment;
+  return out + '\n';
+}
+
+void appendNonlinearHistoryRow(std::string& out, const NonlinearSample& s, UnitSystem units,
+                               bool diagnostics) {
+  appendTimeHistoryRow(out, s.t, s.q, units);
+  if (diagnostics) {
+    const double len = 1.0 / toSiFactor(Dimension::Length, units);
+    const double force = 1.0 / toSiFactor(Dimension::Force, units);
+    const double moment = 1.0 / toSiFactor(Dimension::Moment, units);
+    const auto cell = [&out](double v) {
+      out += ',';
+      appendCsvNumber(out, v);
+    };
+    for (const WheelDiagnostics& w : s.diagnostics.wheels) {
+      cell(w.contact.contact_angle);
+      cell(w.contact.wheel_radius * len);
+      cell(w.contact.roller_radius * len);
+      cell(w.creepage.longitudinal);
+      cell(w.creepage.lateral);
+      cell(w.creepage.spin / len);
+      cell(w.forces.lateral * force);
+      cell(w.forces.longitudinal * force);
+      cell(w.forces.spin_moment * moment);
+      cell(w.saturation_ratio);
+      out += w.flange_contact ? ",1" : ",0";
     }
-    out << '\n';
+    cell(s.diagnostics.bearing_moment * moment);
+  }
+  out += '\n';
+}
+
+void writeNonlinearHistoryCsv(std::ostream& out, const std::vector<NonlinearSample>& h,
+                              UnitSystem units, bool diagnostics) {
+  out << nonlinearHistoryCsvHeader(units, diagnostics);
+  std::string row;
+  for (const NonlinearSample& s : h) {
+    row.clear();
+    appendNonlinearHistoryRow(row, s, units, diagnostics);
+    out << row;
   }
 }
 

@@ -1,8 +1,24 @@
-#include <iomanip>
-
 #include "rrw/time_history_csv.hpp"
 
+#include <charconv>
+#include <iomanip>
+
 namespace rrw {
+
+void appendCsvNumber(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+void appendTimeHistoryRow(std::string& out, double t, const State& q, UnitSystem units) {
+  const double len = 1.0 / toSiFactor(Dimension::Length, units);
+  appendCsvNumber(out, t);
+  for (int i = 0; i < 6; ++i) {
+    out += ',';
+    appendCsvNumber(out, i == kX || i == kXDot ? q[i] * len : q[i]);
+  }
+}
 
 std::string csvColumn(std::string_view name, Dimension d, UnitSystem units) {
   std::string s(name);
@@ -20,11 +36,13 @@ std::string timeHistoryCsvHeader(UnitSystem units) {
 }
 
 void writeTimeHistoryCsv(std::ostream& out, const TimeHistory& h, UnitSystem units) {
-  const double len = 1.0 / toSiFactor(Dimension::Length, units);
-  out << timeHistoryCsvHeader(units) << '\n' << std::setprecision(10);
+  out << timeHistoryCsvHeader(units) << '\n';
+  std::string row;
   for (const Sample& s : h) {
-    out << s.t << ',' << s.q[kX] * len << ',' << s.q[kXDot] * len << ',' << s.q[kYaw] << ','
-        << s.q[kYawDot] << ',' << s.q[kWarp] << ',' << s.q[kWarpDot] << '\n';
+    row.clear();
+    appendTimeHistoryRow(row, s.t, s.q, units);
+    row += '\n';
+    out << row;
   }
 }
 

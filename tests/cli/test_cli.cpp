@@ -3,6 +3,7 @@
 
 #include "cli_runner.hpp"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <algorithm>
 #include <cmath>
@@ -365,8 +366,9 @@ TEST(Cli, EveryAdvertisedCsvIsWritten) {
     }
     EXPECT_GE(std::count(text.begin(), text.end(), '\n'), 2) << sub;
     // Units in the header wherever a column has one (params: a unit column).
-    if (sub != "params" && sub != "synth-recording")
+    if (sub != "params" && sub != "synth-recording") {
       EXPECT_NE(header.find(" ["), std::string::npos) << sub << ": " << header;
+    }
   }
   fs::remove_all(dir);
 }
@@ -457,8 +459,9 @@ TEST(Cli, ManPageListsEveryOptionOfEverySubcommand) {
     for (const auto& [group, options] : optionsByGroup(sub)) {
       const auto sh = shared.find(group);
       const std::string where = sh == shared.end() ? section : manSection(man, ".SH " + sh->second);
-      if (sh != shared.end())
+      if (sh != shared.end()) {
         EXPECT_NE(section.find(sh->second), std::string::npos) << sub << " omits " << sh->second;
+      }
       for (const std::string& option : options) {
         EXPECT_NE(where.find(roffName(option)), std::string::npos)
             << sub << " " << option << " is not in the man page (" << group << ")";
@@ -488,4 +491,40 @@ TEST(Cli, BashCompletionKnowsSubcommandsOptionsAndValues) {
   EXPECT_EQ(complete("rollerrig-cli simulate --model \"\""), "linear nonlinear\n");
   EXPECT_EQ(complete("rollerrig-cli eig --units \"\""), "imperial si\n");
   EXPECT_NE(complete("rollerrig-cli hunting --j").find("--jobs"), std::string::npos);
+}
+
+// The CSV is written while the run computes: the CLI's peak memory does not grow with the run's
+// length. 600,000 linear samples kept in memory and formatted into one string took about 150 MB;
+// streamed, the CLI stays near its start-up size. (Under AddressSanitizer the allocator's own
+// bookkeeping decides the peak: there the test checks only the output.)
+#if defined(__SANITIZE_ADDRESS__)
+#define RRW_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RRW_TEST_ASAN 1
+#endif
+#endif
+
+TEST(Cli, SimulateCsvStreamsWithFlatMemory) {
+  const fs::path dir = scratch();
+  const auto csv = (dir / "long.csv").string();
+  const Result r =
+      cli("simulate --model linear --speed 19.85 --duration 600 --step 0.001 --csv " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(csv);
+  std::string line, last;
+  long long rows = 0;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 600001);
+  EXPECT_EQ(last.rfind("600,", 0), 0u) << last;
+  rusage usage{};
+  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
+#ifndef RRW_TEST_ASAN
+  EXPECT_LT(usage.ru_maxrss, 60 * 1024) << "peak RSS of the CLI, KiB";
+#endif
+  fs::remove_all(dir);
 }

@@ -2,6 +2,7 @@
 
 #include <iomanip>
 #include <sstream>
+#include <string>
 
 #include "model/run_store.hpp"
 #include "rrw/atomic_file.hpp"
@@ -21,14 +22,14 @@ std::string runCsv(const TimeHistory& samples, const WheelHistory& wheels, UnitS
                      std::to_string(samples.size()) + " samples");
   // The state columns as core's writeTimeHistoryCsv writes them (its header, precision and
   // units); core's nonlinear writer needs every diagnostic, the run keeps only the plotted ones.
-  const double len = 1.0 / toSiFactor(Dimension::Length, units);
   csv << timeHistoryCsvHeader(units);
   writeWheelCsvHeader(csv, units);
   csv << '\n' << std::setprecision(10);
+  std::string row;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Sample& s = samples[i];
-    csv << s.t << ',' << s.q[kX] * len << ',' << s.q[kXDot] * len << ',' << s.q[kYaw] << ','
-        << s.q[kYawDot] << ',' << s.q[kWarp] << ',' << s.q[kWarpDot];
+    row.clear();
+    appendTimeHistoryRow(row, samples[i].t, samples[i].q, units);
+    csv << row;
     writeWheelCsvValues(csv, wheels[i], units);
     csv << '\n';
   }

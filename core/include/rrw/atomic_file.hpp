@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace rrw {
@@ -14,5 +15,23 @@ namespace rrw {
 // target is replaced and the link stays. Throws InputError naming the path, the step and the
 // system's reason.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
+
+// The same, written as it comes (memory flat in the file's length): write() appends to the
+// temporary file, commit() puts it in place; destroyed uncommitted, the temporary file goes and
+// the target is untouched. Throws InputError as writeFileAtomically does.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(const std::filesystem::path& path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  void write(std::string_view data);
+  void commit();
+
+ private:
+  std::filesystem::path path_, target_, dir_;
+  std::string tmp_;
+  int fd_ = -1;
+};
 
 }  // namespace rrw

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "rrw/hunting_analysis.hpp"
@@ -16,6 +17,12 @@ namespace rrw {
 // (moment). Every dimensioned column names its unit, as "r_1 [ft]".
 void writeNonlinearHistoryCsv(std::ostream& out, const std::vector<NonlinearSample>& h,
                               UnitSystem units, bool diagnostics);
+
+// The same header and rows one at a time, for writing while the run computes: the header with its
+// line end; a row (with its line end) appended to `out`.
+std::string nonlinearHistoryCsvHeader(UnitSystem units, bool diagnostics);
+void appendNonlinearHistoryRow(std::string& out, const NonlinearSample& s, UnitSystem units,
+                               bool diagnostics);
 
 // "sweep,speed [ft/s],amplitude [ft],frequency [rad/s],class": sweep is "up" or "down".
 void writeBifurcationCsv(std::ostream& out, const BifurcationDiagram& d, UnitSystem units);

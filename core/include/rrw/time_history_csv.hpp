@@ -20,6 +20,11 @@ std::string csvColumn(std::string_view name, Dimension d, UnitSystem units);
 // without a line end.
 std::string timeHistoryCsvHeader(UnitSystem units);
 
+// Appends `v` as the shortest text that reads back to the same double (std::to_chars).
+void appendCsvNumber(std::string& out, double v);
+// Appends one time-history row ("t,x,xdot,yaw,yawdot,warp,warpdot", no line end).
+void appendTimeHistoryRow(std::string& out, double t, const State& q, UnitSystem units);
+
 // timeHistoryCsvHeader, then one row per sample; lengths in ft or m.
 void writeTimeHistoryCsv(std::ostream& out, const TimeHistory& h, UnitSystem units);
 
