@@ -25,6 +25,7 @@ add_library(rrw_core STATIC
   src/bearing_friction.cpp
   src/nonlinear_model.cpp
   src/nonlinear_simulation.cpp
+  src/rk4_stability.cpp
   src/nonlinear_setup.cpp
   src/hunting_analysis.cpp
   src/nonlinear_csv.cpp

@@ -11,6 +11,7 @@
 #include "cli_nonlinear.hpp"
 #include "rrw/linear_response.hpp"
 #include "rrw/nonlinear_csv.hpp"
+#include "rrw/rk4_stability.hpp"
 #include "rrw/time_history_csv.hpp"
 
 namespace rrw::cli {
@@ -29,6 +30,20 @@ struct SimulateOptions {
   bool x0_given = false;
 };
 
+// Refuses a fixed RK4 step past the stability limit of the model's fastest mode: such a run
+// diverges by round-off alone, and its blow-up would read as a physical result (a derailment, a
+// huge amplitude).
+void requireStableRk4Step(double step, const Rk4StabilityLimit& limit, const std::string& model) {
+  if (step <= limit.max_step) return;
+  std::ostringstream why;
+  why << "--step: " << step << " s is beyond fixed-step RK4's stability limit of " << limit.max_step
+      << " s for the " << model
+      << " here (its fastest eigenvalue has |lambda| = " << limit.fastest_eigenvalue
+      << " 1/s, and RK4 needs |h lambda| <= " << kRk4RealAxisLimit
+      << "); the run would diverge numerically. Give a smaller --step";
+  throw InputError(why.str());
+}
+
 State initialState(const SimulateOptions& o) {
   State q = State::Zero();
   q[kX] = o.x0_given ? o.common.lengthToSi(o.x0) : -0.011 * kMetresPerFoot;
@@ -44,6 +59,8 @@ void runLinearModel(const SimulateOptions& o, const ParameterSet& set) {
   s.method = o.method == "rk4" ? LinearMethod::Rk4 : LinearMethod::Exact;
   s.initial = initialState(o);
   validate(s);
+  if (s.method == LinearMethod::Rk4)
+    requireStableRk4Step(s.step, rk4StabilityLimit(set.values, s.speed), "linear model");
   // The CSV is written as the run computes; without one only the summary's numbers are kept.
   std::optional<CsvStream> csv;
   if (!o.common.csv.empty()) {
@@ -54,7 +71,14 @@ void runLinearModel(const SimulateOptions& o, const ParameterSet& set) {
   std::size_t samples = 0;
   Sample last;
   std::string row;
+  // A non-finite state (an overflow from an extreme initial state or parameter) ends the run: it
+  // is an error, never rows of nan or a "final: null".
+  std::optional<double> nonFiniteAt;
   runLinear(set.values, s, [&](const Sample& x) {
+    if (!x.q.allFinite()) {
+      nonFiniteAt = x.t;
+      return false;
+    }
     peak = std::max(peak, std::abs(x.q[kX]));
     ++samples;
     last = x;
@@ -66,10 +90,14 @@ void runLinearModel(const SimulateOptions& o, const ParameterSet& set) {
     }
     return true;
   });
-  if (csv) {
-    csv->commit();
-    if (o.common.csv == "-") return;
+  if (csv) csv->commit();
+  if (nonFiniteAt) {
+    std::ostringstream why;
+    why << "the response became non-finite (an overflow) at t = " << *nonFiniteAt << " s of "
+        << s.duration << " s; the output stops at t = " << last.t << " s";
+    throw ComputationError(why.str());
   }
+  if (o.common.csv == "-") return;
   const double len = fromSi(1.0, Dimension::Length, o.common.unitSystem());
   if (o.common.json) {
     printJson(
@@ -106,6 +134,11 @@ void runNonlinearModel(const SimulateOptions& o, const ParameterSet& set) {
   s.rtol = nl.tolerance;
   s.output_interval = o.output_interval;
   s.diagnostics = o.diagnostics;
+  if (s.integrator == IntegratorKind::Rk4 && std::isfinite(s.step) && s.step > 0 &&
+      std::isfinite(s.speed) && s.speed > 0 && s.initial.allFinite())
+    requireStableRk4Step(
+        s.step, rk4StabilityLimit(*setup.model, s.speed, s.initial, SliderState{s.initial[kWarp]}),
+        "nonlinear model at the initial state");
   // The CSV is written as the run computes (memory flat in the run's length). A write that
   // fails stops the run (the sink cancels it) and is reported after.
   std::optional<CsvStream> csv;

@@ -528,3 +528,37 @@ TEST(Cli, SimulateCsvStreamsWithFlatMemory) {
 #endif
   fs::remove_all(dir);
 }
+
+// A fixed RK4 step past the stability limit of the model's fastest mode is refused (usage error,
+// naming --step and the limit), not run into a blow-up reported as a derailment (nonlinear) or
+// as a 1e11 ft response with exit status 0 (linear).
+TEST(Cli, SimulateRefusesAnUnstableRk4Step) {
+  const Result lin =
+      cli("simulate --model linear --method rk4 --step 0.5 --speed 19.85 --duration 10 --json");
+  EXPECT_EQ(lin.exit_code, 2) << lin.out;
+  EXPECT_NE(lin.err.find("--step"), std::string::npos) << lin.err;
+  EXPECT_NE(lin.err.find("stability limit"), std::string::npos) << lin.err;
+  EXPECT_TRUE(lin.out.empty()) << lin.out;
+
+  const Result nl = cli(
+      "simulate --model nonlinear --integrator rk4 --step 0.1 --speed 19.85 --duration 2 --json");
+  EXPECT_EQ(nl.exit_code, 2) << nl.out;
+  EXPECT_NE(nl.err.find("--step"), std::string::npos) << nl.err;
+  EXPECT_NE(nl.err.find("stability limit"), std::string::npos) << nl.err;
+  EXPECT_EQ(nl.out.find("derailment"), std::string::npos) << nl.out;
+
+  // A stable step still runs.
+  const Result ok =
+      cli("simulate --model linear --method rk4 --step 0.001 --speed 19.85 --duration 1 --json");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+// A linear response that overflows is an error (exit status 1, saying where), not rows of nan
+// and a summary with "final": null and exit status 0.
+TEST(Cli, SimulateReportsANonFiniteLinearResponseAsAFailure) {
+  const Result r =
+      cli("simulate --model linear --x0 1e308 --speed 19.85 --duration 1 --step 0.01 --json");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.err.find("non-finite"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
+}

@@ -3,12 +3,14 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 
 #include "rrw/linear_model.hpp"
 #include "rrw/linear_response.hpp"
 #include "rrw/modal_analysis.hpp"
 #include "rrw/parameter_file.hpp"
 #include "rrw/presets.hpp"
+#include "rrw/rk4_stability.hpp"
 
 using namespace rrw;
 
@@ -234,4 +236,36 @@ TEST(LinearModel, BadRunSettingsAreRejected) {
   s.duration = 1;
   s.initial[0] = std::nan("");
   EXPECT_THROW(linearResponse(thesis(), s), InputError);
+}
+
+// The RK4 step limit from the fastest eigenvalue: a diagonal system's is 2.785 over its largest
+// |lambda|; on the thesis truck, RK4 just inside the limit stays bounded and just outside it
+// diverges from round-off, with no physical cause.
+TEST(LinearModel, Rk4StabilityLimitSeparatesBoundedFromDivergentRuns) {
+  StateMatrix d = StateMatrix::Zero();
+  d.diagonal() << -1, -10, -1000, -2, -3, -4;
+  EXPECT_NEAR(rk4StabilityLimit(d).max_step, 2.785e-3, 1e-12);
+  EXPECT_EQ(rk4StabilityLimit(StateMatrix::Zero()).max_step,
+            std::numeric_limits<double>::infinity());
+
+  const Parameters p = thesis();
+  const Rk4StabilityLimit lim = rk4StabilityLimit(p, 19.85 * kFt);
+  ASSERT_GT(lim.max_step, 1e-3);  // the default step is inside
+  ASSERT_LT(lim.max_step, 1e-2);
+  auto peak = [&](double h) {
+    LinearRunSettings s;
+    s.speed = 19.85 * kFt;
+    s.duration = 5.0;
+    s.initial = thesisInitialState();
+    s.step = h;
+    s.method = LinearMethod::Rk4;
+    double m = 0;
+    runLinear(p, s, [&](const Sample& x) {
+      m = std::max(m, std::abs(x.q[kX]));
+      return true;
+    });
+    return m;
+  };
+  EXPECT_LT(peak(0.95 * lim.max_step), 0.011 * kFt * 1.5);
+  EXPECT_GT(peak(1.2 * lim.max_step), 1.0);  // metres, from a 3.4 mm start
 }
