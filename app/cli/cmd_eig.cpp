@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "rrw/linear_model.hpp"
 #include "rrw/modal_analysis.hpp"
 #include "rrw/time_history_csv.hpp"
 
@@ -57,6 +58,34 @@ void printModesText(const ModalAnalysis& m, const CommonOptions& o, const std::s
   }
 }
 
+// A mode with a non-finite number (an overflow from an extreme parameter) is an error, never
+// printed as a valid result.
+void requireFiniteModes(const Parameters& p, const ModalAnalysis& m, bool shapes) {
+  // An overflow in the matrices gives the eigen-solver nothing to work on: it returns zeros.
+  if (!stateMatrix(p, m.speed).allFinite()) {
+    std::ostringstream why;
+    why << "the linear model's state matrix at V = " << m.speed
+        << " m/s is not finite (an overflow): a parameter is probably far outside its plausible "
+           "range";
+    throw ComputationError(why.str());
+  }
+  for (const Mode& mode : m.modes) {
+    const bool finite =
+        std::isfinite(mode.eigenvalue.real()) && std::isfinite(mode.eigenvalue.imag()) &&
+        std::isfinite(mode.damping_ratio) && std::isfinite(mode.natural_frequency) &&
+        (!shapes ||
+         (std::isfinite(std::abs(mode.shape.x)) && std::isfinite(std::abs(mode.shape.yaw)) &&
+          std::isfinite(std::abs(mode.shape.warp))));
+    if (!finite) {
+      std::ostringstream why;
+      why << "the modal analysis at V = " << m.speed
+          << " m/s gave non-finite numbers (an eigenvalue, damping ratio or mode shape is nan or "
+             "inf): a parameter is probably far outside its plausible range";
+      throw ComputationError(why.str());
+    }
+  }
+}
+
 struct EigOptions {
   CommonOptions common;
   double speed = 0;
@@ -71,6 +100,7 @@ struct LocusOptions {
 void runEig(const EigOptions& o) {
   const ParameterSet set = o.common.resolveParameters();
   const ModalAnalysis m = analyseModes(set.values, o.common.speedToSi(o.speed, "--speed"));
+  requireFiniteModes(set.values, m, true);
   if (!o.common.csv.empty()) {
     std::ostringstream csv;
     csv << "mode,re [1/s],im [rad/s],zeta,wn [rad/s],wd [rad/s],oscillatory,hunting_mode,"
@@ -104,6 +134,7 @@ void runLocus(const LocusOptions& o) {
   const double to = o.common.speedToSi(o.to, "--to");
   const auto locus = rootLocus(set.values, from, to, o.steps,
                                o.common.json ? ShapeOutput::Compute : ShapeOutput::Skip);
+  for (const ModalAnalysis& m : locus) requireFiniteModes(set.values, m, o.common.json);
   if (!o.common.csv.empty()) {
     std::ostringstream csv;
     writeRootLocusCsv(csv, locus, o.common.unitSystem());

@@ -562,3 +562,12 @@ TEST(Cli, SimulateReportsANonFiniteLinearResponseAsAFailure) {
   EXPECT_NE(r.err.find("non-finite"), std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
 }
+
+// An extreme parameter that overflows the modal analysis is an error (exit status 1), not
+// all-zero eigenvalues and nan mode shapes printed as a result.
+TEST(Cli, EigReportsNonFiniteModesAsAFailure) {
+  const Result r = cli("eig --speed 19.85 --set half_gauge=1e308 --json");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
