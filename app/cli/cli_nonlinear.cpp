@@ -1,6 +1,7 @@
 #include "cli_nonlinear.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace rrw::cli {
 
@@ -104,6 +105,18 @@ void addNonlinearOptions(CLI::App& cmd, NonlinearCliOptions& o, const std::strin
   cmd.add_flag("--no-saturation", o.no_saturation, "Linear (unsaturated) creep forces")->group(g);
   cmd.add_flag("--no-bearing-friction", o.no_bearing_friction, "No Coulomb bearing friction")
       ->group(g);
+}
+
+void requireStableRk4Step(const std::string& option, double step, const Rk4StabilityLimit& limit,
+                          const std::string& model) {
+  if (step <= limit.max_step) return;
+  std::ostringstream why;
+  why << option << ": " << step << " s is beyond fixed-step RK4's stability limit of "
+      << limit.max_step << " s for the " << model
+      << " (its fastest eigenvalue has |lambda| = " << limit.fastest_eigenvalue
+      << " 1/s, and RK4 needs |h lambda| <= " << kRk4RealAxisLimit
+      << "); the run would diverge numerically. Give a smaller " << option;
+  throw InputError(why.str());
 }
 
 NonlinearSetup makeSetup(const NonlinearCliOptions& o, const CommonOptions& c,

@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "rrw/hunting_analysis.hpp"
 #include "rrw/nonlinear_setup.hpp"
+#include "rrw/rk4_stability.hpp"
 
 namespace rrw::cli {
 
@@ -43,6 +44,12 @@ void addNonlinearOptions(CLI::App& cmd, NonlinearCliOptions& o, const std::strin
 
 // The model on the resolved parameters; throws InputError.
 NonlinearSetup makeSetup(const NonlinearCliOptions& o, const CommonOptions& c, const Parameters& p);
+
+// Refuses (InputError naming `option`) a fixed RK4 step past the stability limit of the model's
+// fastest mode: such a run diverges by round-off alone, and its blow-up would read as a physical
+// result (a derailment, a huge amplitude, a hunting speed).
+void requireStableRk4Step(const std::string& option, double step, const Rk4StabilityLimit& limit,
+                          const std::string& model);
 
 void registerHuntingCommands(CLI::App& app, int& exitCode);
 void registerValidateCommand(CLI::App& app, int& exitCode);

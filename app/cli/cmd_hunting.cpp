@@ -42,6 +42,15 @@ Range speedRange(const SweepOptions& o) {
   return {from, to, toSi(o.step, Dimension::Speed, o.common.unitSystem())};
 }
 
+// The creep damping goes as 1/V: the lowest speed has the fastest mode, from x0.
+void requireStableSweepStep(const SweepOptions& o, const NonlinearSetup& setup, const Range& r) {
+  if (o.nonlinear.integratorKind() != IntegratorKind::Rk4 || !(o.nonlinear.step > 0)) return;
+  const State q = thesisInitialState();
+  requireStableRk4Step("--rk4-step", o.nonlinear.step,
+                       rk4StabilityLimit(*setup.model, r.from, q, SliderState{q[kWarp]}),
+                       "nonlinear model at the lowest speed, from x0");
+}
+
 // Speeds come back through m/s: round off the conversion's last bits for printing.
 double tidy(double v) { return std::round(v * 1e9) / 1e9; }
 
@@ -53,6 +62,7 @@ void runHunting(const SweepOptions& o) {
   const ParameterSet set = o.common.resolveParameters();
   const NonlinearSetup setup = makeSetup(o.nonlinear, o.common, set.values);
   const Range r = speedRange(o);
+  requireStableSweepStep(o, setup, r);
   const auto t0 = std::chrono::steady_clock::now();
   const HuntingSearch h = huntingSpeedSearch(*setup.model, r.from, r.to, r.step, o.settings());
   const double wall = secondsSince(t0);
@@ -162,6 +172,7 @@ void runBifurcation(const SweepOptions& o) {
   const ParameterSet set = o.common.resolveParameters();
   const NonlinearSetup setup = makeSetup(o.nonlinear, o.common, set.values);
   const Range r = speedRange(o);
+  requireStableSweepStep(o, setup, r);
   const auto t0 = std::chrono::steady_clock::now();
   const BifurcationDiagram d = bifurcationDiagram(*setup.model, r.from, r.to, r.step, o.settings());
   const double wall = secondsSince(t0);

@@ -30,20 +30,6 @@ struct SimulateOptions {
   bool x0_given = false;
 };
 
-// Refuses a fixed RK4 step past the stability limit of the model's fastest mode: such a run
-// diverges by round-off alone, and its blow-up would read as a physical result (a derailment, a
-// huge amplitude).
-void requireStableRk4Step(double step, const Rk4StabilityLimit& limit, const std::string& model) {
-  if (step <= limit.max_step) return;
-  std::ostringstream why;
-  why << "--step: " << step << " s is beyond fixed-step RK4's stability limit of " << limit.max_step
-      << " s for the " << model
-      << " here (its fastest eigenvalue has |lambda| = " << limit.fastest_eigenvalue
-      << " 1/s, and RK4 needs |h lambda| <= " << kRk4RealAxisLimit
-      << "); the run would diverge numerically. Give a smaller --step";
-  throw InputError(why.str());
-}
-
 State initialState(const SimulateOptions& o) {
   State q = State::Zero();
   q[kX] = o.x0_given ? o.common.lengthToSi(o.x0) : -0.011 * kMetresPerFoot;
@@ -60,7 +46,7 @@ void runLinearModel(const SimulateOptions& o, const ParameterSet& set) {
   s.initial = initialState(o);
   validate(s);
   if (s.method == LinearMethod::Rk4)
-    requireStableRk4Step(s.step, rk4StabilityLimit(set.values, s.speed), "linear model");
+    requireStableRk4Step("--step", s.step, rk4StabilityLimit(set.values, s.speed), "linear model");
   // The CSV is written as the run computes; without one only the summary's numbers are kept.
   std::optional<CsvStream> csv;
   if (!o.common.csv.empty()) {
@@ -137,7 +123,8 @@ void runNonlinearModel(const SimulateOptions& o, const ParameterSet& set) {
   if (s.integrator == IntegratorKind::Rk4 && std::isfinite(s.step) && s.step > 0 &&
       std::isfinite(s.speed) && s.speed > 0 && s.initial.allFinite())
     requireStableRk4Step(
-        s.step, rk4StabilityLimit(*setup.model, s.speed, s.initial, SliderState{s.initial[kWarp]}),
+        "--step", s.step,
+        rk4StabilityLimit(*setup.model, s.speed, s.initial, SliderState{s.initial[kWarp]}),
         "nonlinear model at the initial state");
   // The CSV is written as the run computes (memory flat in the run's length). A write that
   // fails stops the run (the sink cancels it) and is reported after.

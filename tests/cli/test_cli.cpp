@@ -571,3 +571,13 @@ TEST(Cli, EigReportsNonFiniteModesAsAFailure) {
   EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
+
+// hunting's RK4 step is held to the same limit (at the lowest speed, where the creep damping is
+// fastest): a step of 0.05 s gave a "hunting speed" of 30 ft/s made of numerical blow-ups.
+TEST(Cli, HuntingRefusesAnUnstableRk4Step) {
+  const Result r =
+      cli("hunting --integrator rk4 --rk4-step 0.05 --from 20 --to 22 --step 1 --json");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find("--rk4-step"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("stability limit"), std::string::npos) << r.err;
+}
