@@ -3,6 +3,7 @@
 
 #include "cli_runner.hpp"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <algorithm>
 #include <cmath>
@@ -490,4 +491,93 @@ TEST(Cli, BashCompletionKnowsSubcommandsOptionsAndValues) {
   EXPECT_EQ(complete("rollerrig-cli simulate --model \"\""), "linear nonlinear\n");
   EXPECT_EQ(complete("rollerrig-cli eig --units \"\""), "imperial si\n");
   EXPECT_NE(complete("rollerrig-cli hunting --j").find("--jobs"), std::string::npos);
+}
+
+// The CSV is written while the run computes: the CLI's peak memory does not grow with the run's
+// length. 600,000 linear samples kept in memory and formatted into one string took about 150 MB;
+// streamed, the CLI stays near its start-up size. (Under AddressSanitizer the allocator's own
+// bookkeeping decides the peak: there the test checks only the output.)
+#if defined(__SANITIZE_ADDRESS__)
+#define RRW_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RRW_TEST_ASAN 1
+#endif
+#endif
+
+TEST(Cli, SimulateCsvStreamsWithFlatMemory) {
+  const fs::path dir = scratch();
+  const auto csv = (dir / "long.csv").string();
+  const Result r =
+      cli("simulate --model linear --speed 19.85 --duration 600 --step 0.001 --csv " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(csv);
+  std::string line, last;
+  long long rows = 0;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 600001);
+  EXPECT_EQ(last.rfind("600,", 0), 0u) << last;
+  rusage usage{};
+  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
+#ifndef RRW_TEST_ASAN
+  EXPECT_LT(usage.ru_maxrss, 60 * 1024) << "peak RSS of the CLI, KiB";
+#endif
+  fs::remove_all(dir);
+}
+
+// A fixed RK4 step past the stability limit of the model's fastest mode is refused (usage error,
+// naming --step and the limit), not run into a blow-up reported as a derailment (nonlinear) or
+// as a 1e11 ft response with exit status 0 (linear).
+TEST(Cli, SimulateRefusesAnUnstableRk4Step) {
+  const Result lin =
+      cli("simulate --model linear --method rk4 --step 0.5 --speed 19.85 --duration 10 --json");
+  EXPECT_EQ(lin.exit_code, 2) << lin.out;
+  EXPECT_NE(lin.err.find("--step"), std::string::npos) << lin.err;
+  EXPECT_NE(lin.err.find("stability limit"), std::string::npos) << lin.err;
+  EXPECT_TRUE(lin.out.empty()) << lin.out;
+
+  const Result nl = cli(
+      "simulate --model nonlinear --integrator rk4 --step 0.1 --speed 19.85 --duration 2 --json");
+  EXPECT_EQ(nl.exit_code, 2) << nl.out;
+  EXPECT_NE(nl.err.find("--step"), std::string::npos) << nl.err;
+  EXPECT_NE(nl.err.find("stability limit"), std::string::npos) << nl.err;
+  EXPECT_EQ(nl.out.find("derailment"), std::string::npos) << nl.out;
+
+  // A stable step still runs.
+  const Result ok =
+      cli("simulate --model linear --method rk4 --step 0.001 --speed 19.85 --duration 1 --json");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+// A linear response that overflows is an error (exit status 1, saying where), not rows of nan
+// and a summary with "final": null and exit status 0.
+TEST(Cli, SimulateReportsANonFiniteLinearResponseAsAFailure) {
+  const Result r =
+      cli("simulate --model linear --x0 1e308 --speed 19.85 --duration 1 --step 0.01 --json");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.err.find("non-finite"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
+}
+
+// An extreme parameter that overflows the modal analysis is an error (exit status 1), not
+// all-zero eigenvalues and nan mode shapes printed as a result.
+TEST(Cli, EigReportsNonFiniteModesAsAFailure) {
+  const Result r = cli("eig --speed 19.85 --set half_gauge=1e308 --json");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+// hunting's RK4 step is held to the same limit (at the lowest speed, where the creep damping is
+// fastest): a step of 0.05 s gave a "hunting speed" of 30 ft/s made of numerical blow-ups.
+TEST(Cli, HuntingRefusesAnUnstableRk4Step) {
+  const Result r =
+      cli("hunting --integrator rk4 --rk4-step 0.05 --from 20 --to 22 --step 1 --json");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find("--rk4-step"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("stability limit"), std::string::npos) << r.err;
 }
