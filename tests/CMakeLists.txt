@@ -35,6 +35,7 @@ target_link_libraries(rrw_core_tests PRIVATE rrw_core GTest::gtest_main rrw_opti
 #          live rig's wall-clock pacing (tests/ui/CMakeLists.txt).
 #   quick  every other test, by default. `ctest -L quick` must stay under 2 minutes on the ASan
 #          build (Debug, core and CLI: 219 tests, 8 s wall); `ctest -LE long` is the same set.
+#          UI tests of 10 s or more under ASan are long too (tests/ui/CMakeLists.txt).
 # A new test is quick unless it is listed here: time it (`ctest -j2`, the "sec" column) and add
 # it below when it takes 3 s or more. The gtest tests get their label from the filter they are
 # discovered with: one discovery of each program for its long tests, one for the rest.

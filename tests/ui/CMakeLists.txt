@@ -70,8 +70,8 @@ rrw_ui_test(test_integration_api shell/test_integration_api.cpp ui_test_support.
 rrw_ui_test(test_wheel_panels shell/test_wheel_panels.cpp ui_test_support.hpp)
 rrw_ui_test(test_window_layout shell/test_window_layout.cpp ui_test_support.hpp)
 
-# The live rig. test_live_pacing runs 10 + 4 s of wall time: the only long UI test, labelled
-# so instead of quick (ctest -LE long and ctest -L quick skip it).
+# The live rig. test_live_pacing runs 10 + 4 s of wall time, labelled long instead of quick
+# (ctest -LE long and ctest -L quick skip it); the other long UI tests are listed at the end.
 rrw_ui_test(test_live_rig live/test_live_rig.cpp ui_test_support.hpp live_test_support.hpp)
 rrw_ui_test(test_live_demo live/test_live_demo.cpp ui_test_support.hpp live_test_support.hpp)
 rrw_ui_test(test_live_pacing live/test_live_pacing.cpp live_test_support.hpp)
@@ -80,3 +80,11 @@ rrw_gl_test(test_live_rig_gl live/test_live_rig_gl.cpp ui_test_support.hpp live_
 rrw_ui_test(test_recordings recordings/test_recordings.cpp ui_test_support.hpp)
 rrw_ui_test(test_recording_import recordings/test_recording_import.cpp ui_test_support.hpp)
 rrw_ui_test(test_recording_fits recordings/test_recording_fits.cpp ui_test_support.hpp)
+
+# Long on the CI's ASan build: 10 s or more there (2026-12-21: live demo 41 s, live rig 32, runs
+# 24, recordings 23, recording fits 20, parameter files 13, wheel panels 13, live rig GL 11,
+# parameter editor 11, root locus 11), so that `ctest -L quick` stays under 2 minutes.
+set_tests_properties(test_live_demo test_live_rig test_runs test_recordings test_recording_fits
+                     test_parameter_files test_wheel_panels test_parameter_editor test_root_locus
+                     PROPERTIES LABELS long)
+set_tests_properties(test_live_rig_gl PROPERTIES LABELS "gl;long")
