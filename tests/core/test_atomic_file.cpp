@@ -10,22 +10,14 @@
 
 #include "rrw/atomic_file.hpp"
 #include "rrw/parameters.hpp"
+#include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using rrw::writeFileAtomically;
 
-namespace {
+using rrw::test::ScratchDir;
 
-struct ScratchDir {
-  fs::path path =
-      fs::temp_directory_path() / ("rrw-atomic-" + std::to_string(::getpid()) + "-" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  ScratchDir() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() { fs::remove_all(path); }
-};
+namespace {
 
 std::string contentsOf(const fs::path& p) {
   std::ifstream in(p);

@@ -13,22 +13,14 @@
 #include "rrw/parameters.hpp"
 #include "rrw/recording_profile.hpp"
 #include "rrw/recording_readers.hpp"
+#include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace rrw;
 
-namespace {
+using rrw::test::ScratchDir;
 
-struct ScratchDir {
-  fs::path path =
-      fs::temp_directory_path() / ("rrw-input-" + std::to_string(::getpid()) + "-" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  ScratchDir() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() { fs::remove_all(path); }
-};
+namespace {
 
 template <class F>
 std::string errorOf(F&& f) {
